@@ -1,56 +1,54 @@
 """The smooth (LSE) robustness of a formula on CasADi symbols, evaluated lazily per time index.
 
-Two ways to turn each min/max block into CasADi:
+Positions come as one matrix per drone, shaped (3, n_steps): CasADi ``SX``/``MX`` for the
+optimizer, or a numpy array (n_drones, n_steps, 3) to evaluate numerically with the very same
+traversal (the optimizer uses that to start its auxiliary variables).
 
-* ``expression`` (default): the LSE itself with the max-shift. Equal to ``Formula.smooth``.
-* a ``block`` callback: called as ``block(kind, terms)`` for every block of more than one
-  leaf, it returns a symbol standing for that block (the optimizer uses this to introduce one
-  auxiliary variable per block, with the constraint sum_i exp(+-c (x_i - z)) <= / >= 1, which
-  keeps the Hessian sparse).
+Each min/max block becomes either
 
-Only the time indices the formula reaches from t = 0 are built, so a mission of a few
-top-level conjuncts over a long horizon costs one leaf per sample and operator.
+* its LSE with the max-shift (default), which equals ``Formula.smooth``, or
+* whatever a ``block(kind, leaves)`` callback returns for the stacked leaf vector (the
+  optimizer introduces one auxiliary variable per block there).
+
+Only the time indices the formula reaches from t = 0 are built.
 """
 
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from typing import Callable
 
 import casadi as ca
 import numpy as np
 
-from towerbench.stl.formula import (
-    MAX,
-    MIN,
-    Always,
-    Eventually,
-    Formula,
-    Not,
-    Polytope,
-    Separation,
-    Until,
-    _DUAL,
-    _NAry,
-)
+from towerbench.stl.formula import MAX, MIN, Always, Eventually, Formula, Not, Polytope, Separation, Until, _DUAL, _NAry
 
-Block = Callable[[str, list], object]
+Block = Callable[[str, object], object]
 
 
 class CasadiSemantics:
-    """Smooth robustness of ``formula`` over symbolic positions.
+    """Smooth robustness of formulas over symbolic (or numeric) drone positions.
 
-    ``positions[d][k]`` is the symbolic 3-vector (or a length-3 sequence of symbols) of drone d
-    at grid sample k; ``Ts`` is that grid's period.
+    ``share_nested_min``: inside a temporal operator that is itself evaluated at many times
+    (``F(G(...))``), give a min-kind child its own block instead of copying its leaves into every
+    window. Only value-preserving when min blocks are exact (the optimizer's epigraph encoding).
     """
 
-    def __init__(self, positions: Sequence[Sequence], Ts: float, c: float, block: Block | None = None):
+    def __init__(self, positions, Ts: float, c: float, block: Block | None = None, share_nested_min: bool = False):
         if not c > 0:
             raise ValueError(f"LSE scaling c must be > 0 (got {c})")
-        self.positions, self.Ts, self.c = positions, float(Ts), float(c)
-        self.n_steps = len(positions[0])
+        if isinstance(positions, np.ndarray):
+            self._numeric = True
+            self.P = [np.asarray(positions[d], float).T for d in range(positions.shape[0])]
+        else:
+            self._numeric = False
+            self.P = list(positions)
+        self.Ts, self.c = float(Ts), float(c)
+        self.n_steps = int(self.P[0].shape[1])
         self._block = block or self._lse
+        self.share_nested_min = share_nested_min
         self._values: dict = {}
         self._terms: dict = {}
+        self._faces: dict = {}
 
     # public ---------------------------------------------------------------------------------
     def value(self, node: Formula, k: int = 0):
@@ -62,69 +60,84 @@ class CasadiSemantics:
                 self._values[key] = self.reduce(node.kind, self.terms(node, node.kind, k))
         return self._values[key]
 
-    def reduce(self, kind: str, terms: list):
-        if not terms:
-            return ca.inf if kind == MIN else -ca.inf
-        if len(terms) == 1:
-            return terms[0]
-        return self._block(kind, terms)
+    def reduce(self, kind: str, chunks: list):
+        n = sum(self._size(ch) for ch in chunks)
+        if n == 0:
+            return np.inf if kind == MIN else -np.inf
+        x = self._stack(chunks)
+        if n == 1:
+            return x[0] if self._numeric else x
+        return self._block(kind, x)
 
-    # the LSE itself -------------------------------------------------------------------------
-    def _lse(self, kind: str, terms: list):
-        x = ca.vertcat(*terms)
+    # backend helpers ------------------------------------------------------------------------
+    def _size(self, ch) -> int:
+        return int(np.size(ch)) if self._numeric else int(ch.numel())
+
+    def _stack(self, chunks):
+        if self._numeric:
+            return np.concatenate([np.atleast_1d(np.asarray(ch, float)) for ch in chunks])
+        return ca.vertcat(*chunks)
+
+    def _lse(self, kind: str, x):
         s = 1.0 if kind == MAX else -1.0
         y = s * self.c * x
+        if self._numeric:
+            m = y.max()
+            return s * (m + np.log(np.exp(y - m).sum())) / self.c
         m = ca.mmax(y)
         return s * (m + ca.log(ca.sum1(ca.exp(y - m)))) / self.c
 
     # tree walk -------------------------------------------------------------------------------
-    def terms(self, node: Formula, kind: str, k: int) -> list:
-        """Leaves x_i of ``node``'s ``kind``-block at time k: the block's value is LSE_kind(x_i)."""
-        key = (id(node), kind, k)
+    def terms(self, node: Formula, kind: str, k: int, nested: bool = False) -> list:
+        """Leaf chunks of ``node``'s ``kind``-block at time k: its value is LSE_kind of all leaves."""
+        key = (id(node), kind, k, nested)
         if key in self._terms:
             return self._terms[key]
         if isinstance(node, Not):
-            out = [-x for x in self.terms(node.phi, _DUAL[kind], k)]
-        elif node.kind != kind:
+            out = [-x for x in self.terms(node.phi, _DUAL[kind], k, nested)]
+        elif node.kind != kind or (nested and kind == MIN and self.share_nested_min
+                                   and isinstance(node, (Always, Polytope))):
             out = [self.value(node, k)]
         elif isinstance(node, Polytope):
-            p = self._pos(node.drone, k)
-            d = [float(node.b[i]) - sum(float(node.A[i, j]) * p[j] for j in range(3) if node.A[i, j] != 0.0)
-                 for i in range(node.A.shape[0])]
-            out = d if node.inside else [-x for x in d]
+            d = self._face_distances(node)[:, k]
+            out = [d if node.inside else -d]
         elif isinstance(node, _NAry):
-            out = [x for p in node.phis for x in self.terms(p, kind, k)]
+            out = [x for p in node.phis for x in self.terms(p, kind, k, nested)]
         elif isinstance(node, (Always, Eventually)):
-            out = [x for kk in self._window(node, k) for x in self.terms(node.phi, kind, kk)]
+            out = [x for kk in self._window(node, k) for x in self.terms(node.phi, kind, kk, True)]
         elif isinstance(node, Until):
             out = []
             for kk in self._window(node, k):
-                inner = list(self.terms(node.psi, MIN, kk))
+                inner = list(self.terms(node.psi, MIN, kk, True))
                 for j in range(k, kk + 1):
-                    inner.extend(self.terms(node.phi, MIN, j))
+                    inner.extend(self.terms(node.phi, MIN, j, True))
                 out.append(self.reduce(MIN, inner))
         else:
             raise TypeError(f"no CasADi semantics for {type(node).__name__}")
         self._terms[key] = out
         return out
 
+    def _face_distances(self, node: Polytope):
+        """b - A p for every face and sample of the node's drone: (m, n_steps), built once."""
+        key = id(node)
+        if key not in self._faces:
+            P = self.P[node.drone]
+            if self._numeric:
+                self._faces[key] = node.b[:, None] - node.A @ P
+            else:
+                self._faces[key] = ca.repmat(ca.DM(node.b), 1, self.n_steps) - ca.mtimes(ca.DM(node.A), P)
+        return self._faces[key]
+
     def _window(self, node, k: int) -> range:
         ka, kb = node._steps(self.Ts)
         return range(k + ka, min(k + kb, self.n_steps - 1) + 1)
 
-    def _pos(self, d: int, k: int):
-        p = self.positions[d][k]
-        return [p[j] for j in range(3)]
-
     def _atom(self, node: Formula, k: int):
         if isinstance(node, Separation):
-            pi, pj = self._pos(node.i, k), self._pos(node.j, k)
-            return ca.sqrt(sum((pi[a] - pj[a]) ** 2 for a in range(3))) - node.d
+            diff = self.P[node.i][:, k] - self.P[node.j][:, k]
+            if self._numeric:
+                return float(np.linalg.norm(diff)) - node.d
+            return ca.norm_2(diff) - node.d
         if isinstance(node, Not):
             return -self._atom(node.phi, k)
         raise TypeError(f"no CasADi semantics for atom {type(node).__name__}")
-
-
-def numeric_positions(positions: np.ndarray) -> list:
-    """Wrap a numeric (n_drones, n_steps, 3) array so ``CasadiSemantics`` can read it (tests)."""
-    return [[list(map(float, positions[d, k])) for k in range(positions.shape[1])] for d in range(positions.shape[0])]

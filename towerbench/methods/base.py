@@ -1,0 +1,65 @@
+"""What every method returns: a trajectory on the Ts grid and the solver's own account of itself."""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+
+
+class Status(str, enum.Enum):
+    """Outcome of one run as reported by the method (or the harness, for crashes)."""
+
+    SOLVED = "solved"  # the solver says it converged; our checks decide whether it is a solution
+    ACCEPTABLE = "acceptable"  # IPOPT's Solved_To_Acceptable_Level
+    ITERATION_LIMIT = "iteration_limit"
+    TIMEOUT = "timeout"
+    INFEASIBLE = "infeasible"
+    INVALID_OUTPUT = "invalid_output"  # NaN or inf in what the solver returned
+    ERROR = "error"
+    CRASHED = "crashed"
+
+    @property
+    def has_plan(self) -> bool:
+        return self in (Status.SOLVED, Status.ACCEPTABLE)
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """Positions, velocities and accelerations shaped (n_drones, n_steps, 3) on a grid of period Ts."""
+
+    t: np.ndarray
+    p: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+
+    @property
+    def Ts(self) -> float:
+        return float(self.t[1] - self.t[0])
+
+    @property
+    def n_drones(self) -> int:
+        return self.p.shape[0]
+
+    def is_finite(self) -> bool:
+        return bool(np.all(np.isfinite(self.p)) and np.all(np.isfinite(self.v)) and np.all(np.isfinite(self.a)))
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    status: Status
+    trajectory: Trajectory | None
+    solver_status: str = ""  # the solver's own words, kept as is (IPOPT return_status)
+    iterations: int | None = None
+    solve_time_s: float | None = None
+    build_time_s: float | None = None
+    message: str = ""
+    info: dict[str, Any] = field(default_factory=dict)
+
+
+class Method(Protocol):
+    name: str
+
+    def plan(self, scenario, *, seed: int) -> PlanResult: ...

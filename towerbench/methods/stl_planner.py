@@ -1,0 +1,292 @@
+"""The STL planner of Silano et al. (eq. 3): maximise smooth robustness over jerk-optimal primitives.
+
+Decision variables are knot states (position, velocity, acceleration per axis) every
+``knot_dt`` seconds; between knots each axis follows the fixed-end jerk-optimal primitive, so
+every sampled position is a linear function of two neighbouring knots. The mission's smooth
+(LSE, Def. 2) robustness is evaluated on a grid of period ``eval_dt`` and encoded with one
+auxiliary variable z per min/max block and the constraint
+
+    min block:  sum_i exp(-c (x_i - z)) <= 1   (z <= LSE-min of the x_i)
+    max block:  sum_i exp(+c (x_i - z)) >= 1   (z <= LSE-max of the x_i)
+
+Robustness is monotone in every block, so at the optimum each z equals its block's smooth
+value; the Hessian stays sparse because each constraint is a sum of terms that touch only one
+segment. |v| <= v_max and |a| <= a_max hold on the whole trajectory, not only at knots: they
+are imposed on the Bernstein coefficients of each segment's velocity (degree 4) and
+acceleration (degree 3) polynomials, which bound the polynomial (convex-hull property), on
+``hull_splits`` sub-intervals per segment. The problem couples all axes and drones (polytope
+and separation predicates), so it is solved jointly, not per axis as eq. (3) suggests.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+import scipy.sparse
+
+from towerbench.dynamics import Primitive, sample_piecewise
+from towerbench.methods.base import PlanResult, Status, Trajectory
+from towerbench.methods.initial_guess import knot_guess
+from towerbench.scenarios import Scenario
+from towerbench.stl import CasadiSemantics
+from towerbench.stl.formula import MAX, MIN
+
+_IPOPT_STATUS = {
+    "Solve_Succeeded": Status.SOLVED,
+    "Solved_To_Acceptable_Level": Status.ACCEPTABLE,
+    "Maximum_Iterations_Exceeded": Status.ITERATION_LIMIT,
+    "Maximum_CpuTime_Exceeded": Status.TIMEOUT,
+    "Maximum_WallTime_Exceeded": Status.TIMEOUT,
+    "Infeasible_Problem_Detected": Status.INFEASIBLE,
+}
+
+
+def _segment_weights(h: float, taus: np.ndarray, what: str) -> np.ndarray:
+    """Weights (len(taus), 6) of (p0, v0, a0, p1, v1, a1) giving ``what`` at times taus in a segment."""
+    E = np.eye(6)
+    prim = Primitive.between(E[0], E[1], E[2], h, E[3], E[4], E[5])
+    W = prim.sample(np.asarray(taus, float)[:, None])[what]
+    W[np.abs(W) < 1e-12] = 0.0  # round-off would make the sparse problem dense
+    return W
+
+
+def _bernstein_weights(h: float, degree: int, what: str, u0: float, u1: float) -> np.ndarray:
+    """Weights (degree+1, 6) of the Bernstein coefficients of ``what`` on [u0 h, u1 h] of a segment."""
+    s = np.linspace(0.0, 1.0, degree + 1)
+    B = np.array([[math.comb(degree, i) * sj**i * (1 - sj) ** (degree - i) for i in range(degree + 1)] for sj in s])
+    W = np.linalg.solve(B, _segment_weights(h, h * (u0 + s * (u1 - u0)), what))
+    W[np.abs(W) < 1e-10] = 0.0
+    return W
+
+
+def _sparse_dm(rows, cols, vals, shape) -> ca.DM:
+    """A CasADi sparse matrix from triplets (duplicates summed), via SciPy's CSC layout."""
+    m = scipy.sparse.csc_matrix((vals, (rows, cols)), shape=shape)
+    m.sum_duplicates()
+    m.sort_indices()
+    return ca.DM(ca.Sparsity(shape[0], shape[1], m.indptr.tolist(), m.indices.tolist()), m.data.tolist())
+
+
+@dataclass
+class STLPlanner:
+    """CasADi + IPOPT planner maximising the mission's smooth robustness (eq. 3)."""
+
+    name: str = "stl"
+    knot_dt: float = 1.0
+    eval_dt: float = 0.25
+    c: float | None = None  # LSE scaling; None takes the scenario's (Table I: 5)
+    hull_splits: int = 2
+    min_encoding: str = "epigraph"  # "epigraph" (exact min) or "lse" (Def. 2 for mins too)
+    fan_in: int = 16  # LSE blocks with more leaves become a tree of blocks (same value)
+    reg_weight: float = 1e-4  # small penalty on knot accelerations^2 that removes flat directions
+    rest_at_end: bool = True
+    cruise_mps: float = 1.5
+    guess_margin_m: float = 1.0
+    max_iter: int = 1000
+    max_wall_time_s: float = 300.0
+    tol: float = 1e-5
+    print_level: int = 0
+    linear_solver: str = "mumps"
+
+    def plan(self, scenario: Scenario, *, seed: int = 0) -> PlanResult:
+        # deterministic: the seed is unused, the problem has no randomness
+        t0 = time.perf_counter()
+        prob = self._build(scenario)
+        build_s = time.perf_counter() - t0
+        solver = ca.nlpsol("stl", "ipopt", prob["nlp"], self._ipopt_options())
+        t1 = time.perf_counter()
+        sol = solver(x0=prob["x0"], lbx=prob["lbx"], ubx=prob["ubx"], lbg=prob["lbg"], ubg=prob["ubg"])
+        solve_s = time.perf_counter() - t1
+        stats = solver.stats()
+        raw = str(stats.get("return_status", "unknown"))
+        status = _IPOPT_STATUS.get(raw, Status.ERROR)
+        x = np.asarray(sol["x"]).ravel()
+        info = {"n_variables": int(x.size), "n_constraints": int(prob["lbg"].size),
+        "n_aux": prob["n_aux"], "c": prob["c"], "objective_smooth": -float(sol["f"])}
+        if not np.all(np.isfinite(x)):
+            return PlanResult(Status.INVALID_OUTPUT, None, raw, stats.get("iter_count"), solve_s, build_s,
+                              "solver returned NaN or inf", info)
+        traj = self.trajectory(scenario, prob["knot_t"], prob["unpack"](x))
+        if not traj.is_finite():
+            return PlanResult(Status.INVALID_OUTPUT, None, raw, stats.get("iter_count"), solve_s, build_s,
+                              "trajectory has NaN or inf", info)
+        return PlanResult(status, traj, raw, int(stats.get("iter_count", -1)), solve_s, build_s, "", info)
+
+    # ---------------------------------------------------------------------------------------
+    def _ipopt_options(self) -> dict:
+        return {
+            "print_time": False,
+            "ipopt.print_level": self.print_level,
+            "ipopt.sb": "yes",
+            "ipopt.max_iter": self.max_iter,
+            "ipopt.max_wall_time": self.max_wall_time_s,
+            "ipopt.tol": self.tol,
+            "ipopt.linear_solver": self.linear_solver,
+            "ipopt.mu_strategy": "adaptive",
+        }
+
+    def _grid(self, scn: Scenario):
+        p = scn.params
+        for key, dt in (("knot_dt", self.knot_dt), ("eval_dt", self.eval_dt)):
+            n = p.T / dt
+            if not (dt > 0 and abs(n - round(n)) < 1e-6):
+                raise ValueError(f"method.{key} must divide the horizon T = {p.T} (got {dt})")
+        r = self.knot_dt / self.eval_dt
+        if abs(r - round(r)) > 1e-6:
+            raise ValueError(f"method.knot_dt must be a multiple of eval_dt (got {self.knot_dt}, {self.eval_dt})")
+        K = int(round(p.T / self.knot_dt)) + 1
+        M = int(round(p.T / self.eval_dt)) + 1
+        return np.linspace(0.0, p.T, K), np.linspace(0.0, p.T, M)
+
+    def _build(self, scn: Scenario) -> dict:
+        p = scn.params
+        c = float(self.c if self.c is not None else p.c)
+        knot_t, eval_t = self._grid(scn)
+        scn.mission.check(self.eval_dt, p.T)
+        K, M, D, h = knot_t.size, eval_t.size, scn.n_drones, self.knot_dt
+        nseg = 3 * K  # variables per drone and axis: p[0..K), v[0..K), a[0..K)
+
+        # positions on the eval grid: linear in the knots of each sample's segment
+        seg = np.minimum((eval_t / h + 1e-9).astype(int), K - 2)
+        tau = eval_t - knot_t[seg]
+        rows, cols, vals = [], [], []
+        for m in range(M):
+            w = _segment_weights(h, tau[m:m + 1], "p")[0]
+            s = seg[m]
+            for q, col in enumerate([s, K + s, 2 * K + s, s + 1, K + s + 1, 2 * K + s + 1]):
+                if w[q] != 0.0:
+                    rows.append(m), cols.append(col), vals.append(w[q])
+        Wp = _sparse_dm(rows, cols, vals, (M, nseg))
+
+        # Bernstein hull rows for |v| and |a| on every segment and sub-interval
+        hr, hc, hv, bound = [], [], [], []
+        row = 0
+        splits = np.linspace(0.0, 1.0, self.hull_splits + 1)
+        blocks = []
+        for u0, u1 in zip(splits[:-1], splits[1:]):
+            blocks.append((_bernstein_weights(h, 4, "v", u0, u1), p.v_max))
+            blocks.append((_bernstein_weights(h, 3, "a", u0, u1), p.a_max))
+        for s in range(K - 1):
+            idx = [s, K + s, 2 * K + s, s + 1, K + s + 1, 2 * K + s + 1]
+            for W, lim in blocks:
+                for r_ in range(W.shape[0]):
+                    for q in range(6):
+                        if W[r_, q] != 0.0:
+                            hr.append(row), hc.append(idx[q]), hv.append(W[r_, q])
+                    bound.append(lim)
+                    row += 1
+        Hm = _sparse_dm(hr, hc, hv, (row, nseg))
+        hull_bound = np.array(bound)
+
+        x = ca.SX.sym("x", D * 3 * nseg)
+        # (3, M) positions per drone on the eval grid
+        positions = [ca.horzcat(*[ca.mtimes(Wp, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg])
+                                  for j in range(3)]).T for d in range(D)]
+
+        # initial guess and the aux variables' starting values (same traversal, numeric)
+        guess = knot_guess(scn, knot_t, cruise_mps=self.cruise_mps, margin_m=self.guess_margin_m)
+        x0 = guess.reshape(-1).copy()  # (D, 3 axes, 3 comps, K) flattens to the variable layout
+        guess_pos = np.stack([sample_piecewise(knot_t, guess[d, :, 0], guess[d, :, 1], guess[d, :, 2], eval_t)["p"].T
+                              for d in range(D)])
+        epigraph = self.min_encoding == "epigraph"
+        if self.min_encoding not in ("epigraph", "lse"):
+            raise ValueError(f"method.min_encoding must be 'epigraph' or 'lse' (got {self.min_encoding!r})")
+        z0: list[float] = []
+
+        def tree(make):
+            """Split LSE blocks with more than ``fan_in`` leaves into a tree of smaller ones.
+
+            LSE is associative (LSE(x, y, w) = LSE(LSE(x, y), w)), so the value is unchanged,
+            while each constraint row stays short: fewer colours for the Jacobian and Hessian.
+            """
+            def block(kind, leaves):
+                n = int(np.size(leaves)) if isinstance(leaves, np.ndarray) else int(leaves.numel())
+                if (kind == MIN and epigraph) or n <= self.fan_in:
+                    return make(kind, leaves)
+                parts = [block(kind, leaves[i:min(i + self.fan_in, n)]) for i in range(0, n, self.fan_in)]
+                stacked = np.array(parts, float) if isinstance(leaves, np.ndarray) else ca.vertcat(*parts)
+                return block(kind, stacked)
+            return block
+
+        def numeric_block(kind, y):
+            sgn = 1.0 if kind == MAX else -1.0
+            if kind == MIN and epigraph:
+                val = float(y.min())
+            else:
+                m = (sgn * c * y).max()
+                val = sgn * (m + np.log(np.exp(sgn * c * y - m).sum())) / c
+            z0.append(val - 1e-3)
+            return val
+
+        CasadiSemantics(guess_pos, self.eval_dt, c, block=tree(numeric_block),
+                        share_nested_min=epigraph).value(scn.mission, 0)
+
+        zs, gz, lbz, ubz = [], [], [], []
+
+        def symbolic_block(kind, leaves):
+            z = ca.SX.sym(f"z{len(zs)}")
+            zs.append(z)
+            y = leaves - z
+            n = int(leaves.numel())
+            if kind == MAX:
+                # log form: its gradient does not vanish when z overshoots every leaf (the exp
+                # form's does, and IPOPT then stalls at a point of local infeasibility); its
+                # Hessian is dense only over this block's few (<= fan_in) leaves
+                gz.append(ca.log(ca.sum1(ca.exp(c * y))))
+                lbz.append(0.0)
+                ubz.append(np.inf)
+            elif epigraph:
+                # z <= every leaf: the exact min, one sparse (mostly linear) row per leaf
+                gz.append(y)
+                lbz.extend([0.0] * n)
+                ubz.extend([np.inf] * n)
+            else:
+                gz.append(ca.sum1(ca.exp(-c * y)))
+                lbz.append(-np.inf)
+                ubz.append(1.0)
+            return z
+
+        rho = CasadiSemantics(positions, self.eval_dt, c, block=tree(symbolic_block),
+                              share_nested_min=epigraph).value(scn.mission, 0)
+        assert len(zs) == len(z0), "numeric and symbolic traversals disagree"
+
+        g_hull = [ca.mtimes(Hm, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg]) for d in range(D) for j in range(3)]
+        acc_idx = np.concatenate([np.arange((d * 3 + j) * nseg + 2 * K, (d * 3 + j + 1) * nseg)
+                                  for d in range(D) for j in range(3)])
+        reg = self.reg_weight * ca.sumsqr(x[acc_idx.tolist()]) * h
+        w = ca.vertcat(x, *zs)
+        g = ca.vertcat(*g_hull, *gz)
+        lbg = np.concatenate([np.tile(-hull_bound, 3 * D), lbz])
+        ubg = np.concatenate([np.tile(hull_bound, 3 * D), ubz])
+
+        lbx = np.full(x.numel(), -np.inf)
+        ubx = np.full(x.numel(), np.inf)
+        starts = scn.starts
+        for d in range(D):
+            for j in range(3):
+                off = (d * 3 + j) * nseg
+                fix = {off: starts[d, j], off + K: 0.0, off + 2 * K: 0.0}
+                if self.rest_at_end:
+                    fix.update({off + 2 * K - 1: 0.0, off + 3 * K - 1: 0.0})
+                for i, v in fix.items():
+                    lbx[i] = ubx[i] = v
+                    x0[i] = v
+        lbw = np.concatenate([lbx, np.full(len(zs), -np.inf)])
+        ubw = np.concatenate([ubx, np.full(len(zs), np.inf)])
+        w0 = np.concatenate([x0, z0])
+
+        def unpack(wv):
+            return wv[: x.numel()].reshape(D, 3, 3, K)
+
+        return {"nlp": {"x": w, "f": -rho + reg, "g": g}, "x0": w0, "lbx": lbw, "ubx": ubw,
+                "lbg": lbg, "ubg": ubg, "knot_t": knot_t, "unpack": unpack, "n_aux": len(zs), "c": c}
+
+    def trajectory(self, scn: Scenario, knot_t: np.ndarray, knots: np.ndarray) -> Trajectory:
+        """Sample the knot chain (n_drones, 3, 3, K) on the scenario's Ts grid."""
+        t = np.linspace(0.0, scn.params.T, scn.params.n_steps)
+        s = [sample_piecewise(knot_t, knots[d, :, 0], knots[d, :, 1], knots[d, :, 2], t) for d in range(knots.shape[0])]
+        return Trajectory(t, *(np.stack([si[k].T for si in s]) for k in ("p", "v", "a")))

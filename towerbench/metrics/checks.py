@@ -1,0 +1,128 @@
+"""Checks computed by the harness on the dense (Ts-grid) trajectory, never taken from a method.
+
+Every function here reads only the scenario and the sampled trajectory. Missing values are
+NaN, never 0: a run without a usable trajectory gets NaN metrics and ``stl_satisfied`` False.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from towerbench.methods.base import PlanResult, Status, Trajectory
+from towerbench.scenarios import Scenario
+from towerbench.stl import Signal
+
+BOUND_TOL = 1e-6  # m/s or m/s^2: float round-off allowed on the bounds
+
+
+def fcl_clearance(scn: Scenario, p: np.ndarray) -> np.ndarray:
+    """FCL signed distance of each drone (a point) to each obstacle: (n_drones, n_obstacles, n_steps).
+
+    Negative inside an obstacle (penetration depth). ``p`` must be finite: FCL crashes on NaN.
+    """
+    import fcl
+
+    if not np.all(np.isfinite(p)):
+        raise ValueError("fcl_clearance needs finite positions (got NaN or inf)")
+    radius = 1e-3  # FCL needs a volume for the drone; the point sits at the sphere's centre
+    req = fcl.DistanceRequest(enable_signed_distance=True)
+    objs = [o.fcl_object() for o in scn.obstacles]
+    sphere = fcl.Sphere(radius)
+    out = np.empty((p.shape[0], len(objs), p.shape[1]))
+    for d in range(p.shape[0]):
+        for k in range(p.shape[1]):
+            probe = fcl.CollisionObject(sphere, fcl.Transform(p[d, k]))
+            for i, o in enumerate(objs):
+                out[d, i, k] = fcl.distance(o, probe, req, fcl.DistanceResult()) + radius
+    return out
+
+
+def _mission_time(scn: Scenario, p: np.ndarray, t: np.ndarray) -> float:
+    """Time by which every drone has visited its last target and is back inside its home region."""
+    finish = []
+    for d in range(scn.n_drones):
+        route = scn.route(d + 1)
+        start = 0
+        for tg in route:
+            inside = np.nonzero(tg.region.contains(p[d, start:]))[0]
+            if inside.size == 0:
+                return math.nan
+            start += int(inside[0])
+        home = np.nonzero(scn.home_of(d + 1).region.contains(p[d, start:]))[0]
+        if home.size == 0:
+            return math.nan
+        finish.append(t[start + int(home[0])])
+    return float(max(finish))
+
+
+def _nan_metrics(scn: Scenario) -> dict:
+    m = {k: math.nan for k in ("robustness", "min_separation_m", "min_clearance_m", "min_workspace_margin_m",
+                               "energy_proxy_m2ps3", "path_length_m", "mission_time_s")}
+    for ax in "xyz":
+        m[f"max_abs_v{ax}_mps"] = math.nan
+        m[f"max_abs_a{ax}_mps2"] = math.nan
+    for node in scn.mission.walk():
+        if node.name:
+            m[f"robustness_{node.name}"] = math.nan
+    for o in scn.obstacles:
+        m[f"clearance_{o.name}_m"] = math.nan
+    m.update(stl_satisfied=False, collision_free=None, within_bounds=None, in_workspace=None,
+             separated=None, success=False)
+    return m
+
+
+def evaluate_trajectory(scn: Scenario, traj: Trajectory) -> dict:
+    """All metrics of one finite trajectory on the scenario's Ts grid."""
+    p, v, a, t = traj.p, traj.v, traj.a, traj.t
+    prm = scn.params
+    if p.shape[:2] != (scn.n_drones, prm.n_steps) or abs(traj.Ts - prm.Ts) > 1e-9:
+        raise ValueError(f"trajectory shape {p.shape} / Ts {traj.Ts} does not match the scenario "
+                         f"({scn.n_drones} drones, {prm.n_steps} steps, Ts {prm.Ts})")
+    m: dict = {}
+    named = scn.mission.named_robustness(Signal(p, prm.Ts))
+    m["robustness"] = named.pop("mission")
+    m.update({f"robustness_{k}": val for k, val in named.items()})
+    m["stl_satisfied"] = bool(m["robustness"] > 0)
+    sep = math.inf
+    for i in range(scn.n_drones):
+        for j in range(i + 1, scn.n_drones):
+            sep = min(sep, float(np.linalg.norm(p[i] - p[j], axis=1).min()))
+    m["min_separation_m"] = sep if scn.n_drones > 1 else math.nan
+    clear = fcl_clearance(scn, p) if scn.obstacles else np.full((scn.n_drones, 0, p.shape[1]), np.inf)
+    for i, o in enumerate(scn.obstacles):
+        m[f"clearance_{o.name}_m"] = float(clear[:, i].min())
+    m["min_clearance_m"] = float(clear.min()) if scn.obstacles else math.nan
+    ws = min(float(scn.workspace.signed_distance_faces(p[d]).min()) for d in range(scn.n_drones))
+    m["min_workspace_margin_m"] = ws
+    for j, ax in enumerate("xyz"):
+        m[f"max_abs_v{ax}_mps"] = float(np.abs(v[..., j]).max())
+        m[f"max_abs_a{ax}_mps2"] = float(np.abs(a[..., j]).max())
+    m["collision_free"] = bool(not scn.obstacles or m["min_clearance_m"] > 0)
+    m["in_workspace"] = bool(ws >= 0)
+    m["separated"] = bool(scn.n_drones < 2 or sep >= prm.delta_min)
+    m["within_bounds"] = bool(
+        all(m[f"max_abs_v{ax}_mps"] <= prm.v_max + BOUND_TOL for ax in "xyz")
+        and all(m[f"max_abs_a{ax}_mps2"] <= prm.a_max + BOUND_TOL for ax in "xyz"))
+    m["energy_proxy_m2ps3"] = float(np.trapezoid(np.sum(a**2, axis=2), t, axis=1).sum())
+    m["path_length_m"] = float(np.linalg.norm(np.diff(p, axis=1), axis=2).sum())
+    m["mission_time_s"] = _mission_time(scn, p, t)
+    return m
+
+
+def evaluate_plan(scn: Scenario, result: PlanResult) -> tuple[Status, dict]:
+    """(status, metrics) of one plan; the status turns ``invalid_output`` on a non-finite trajectory.
+
+    ``success`` needs the solver to claim a plan *and* every independent check to pass.
+    """
+    status = result.status
+    traj = result.trajectory
+    if traj is None:
+        return status, _nan_metrics(scn)
+    if not traj.is_finite():
+        return Status.INVALID_OUTPUT, _nan_metrics(scn)
+    m = evaluate_trajectory(scn, traj)
+    m["success"] = bool(status.has_plan and m["stl_satisfied"] and m["collision_free"] and m["in_workspace"]
+                        and m["separated"] and m["within_bounds"])
+    return status, m

@@ -1,0 +1,6 @@
+"""Scenarios: geometry, drones and the mission formula."""
+
+from towerbench.scenarios.geometry import GeometryError, Region
+from towerbench.scenarios.scenario import Home, Params, Scenario, ScenarioError, Target, build_scenario
+
+__all__ = ["GeometryError", "Home", "Params", "Region", "Scenario", "ScenarioError", "Target", "build_scenario"]

@@ -1,0 +1,44 @@
+"""Drawing a scenario on a matplotlib 3-D axes (used by the figure scripts)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+CLUSTER_COLOURS = ["tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:cyan", "tab:olive", "tab:brown", "tab:pink"]
+
+
+def drone_colour(drone: int) -> str:
+    return CLUSTER_COLOURS[(drone - 1) % len(CLUSTER_COLOURS)]
+
+
+def _polys(ax, region, colour, alpha, edge="k", lw=0.3):
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    pc = Poly3DCollection(region.hull_faces(), facecolor=colour, edgecolor=edge, linewidths=lw, alpha=alpha)
+    ax.add_collection3d(pc)
+    return pc
+
+
+def draw_scenario(scn, ax, *, alpha: float = 0.25):
+    ws = scn.workspace
+    lo, hi = ws.vertices.min(axis=0), ws.vertices.max(axis=0)
+    for poly in ws.hull_faces():
+        closed = np.vstack([poly, poly[:1]])
+        ax.plot(closed[:, 0], closed[:, 1], closed[:, 2], color="0.6", lw=0.5)
+    for o in scn.obstacles:
+        _polys(ax, o, "tab:red", alpha)
+    for t in scn.targets:
+        _polys(ax, t.region, drone_colour(t.drone), min(1.0, alpha + 0.2))
+        c = t.region.vertices.mean(axis=0)
+        ax.text(c[0], c[1], c[2] + 1.3, t.region.name, fontsize=7, ha="center")
+    for h in scn.homes:
+        _polys(ax, h.region, "magenta", alpha)
+        ax.scatter(*h.start, color="magenta", s=20, depthshade=False)
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
+    ax.set_zlim(lo[2], hi[2])
+    ax.set_box_aspect(hi - lo)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    return ax
