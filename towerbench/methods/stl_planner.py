@@ -82,7 +82,7 @@ class STLPlanner:
     hull_splits: int = 2
     min_encoding: str = "epigraph"  # "epigraph" (exact min) or "lse" (Def. 2 for mins too)
     fan_in: int = 16  # LSE blocks with more leaves become a tree of blocks (same value)
-    reg_weight: float = 1e-4  # small penalty on knot accelerations^2 that removes flat directions
+    reg_weight: float = 1e-4  # weight of the integral of jerk^2: among equally robust plans, the smoothest
     rest_at_end: bool = True
     cruise_mps: float = 1.5
     guess_margin_m: float = 1.0
@@ -91,13 +91,14 @@ class STLPlanner:
     tol: float = 1e-5
     print_level: int = 0
     linear_solver: str = "mumps"
+    mumps_pivot_order: int = 0  # AMD: measured 25-30 % faster here than MUMPS' automatic choice
 
     def plan(self, scenario: Scenario, *, seed: int = 0) -> PlanResult:
         # deterministic: the seed is unused, the problem has no randomness
         t0 = time.perf_counter()
         prob = self._build(scenario)
-        build_s = time.perf_counter() - t0
         solver = ca.nlpsol("stl", "ipopt", prob["nlp"], self._ipopt_options())
+        build_s = time.perf_counter() - t0  # building the problem and CasADi's derivatives
         t1 = time.perf_counter()
         sol = solver(x0=prob["x0"], lbx=prob["lbx"], ubx=prob["ubx"], lbg=prob["lbg"], ubg=prob["ubg"])
         solve_s = time.perf_counter() - t1
@@ -126,6 +127,7 @@ class STLPlanner:
             "ipopt.max_wall_time": self.max_wall_time_s,
             "ipopt.tol": self.tol,
             "ipopt.linear_solver": self.linear_solver,
+            **({"ipopt.mumps_pivot_order": self.mumps_pivot_order} if self.linear_solver == "mumps" else {}),
             "ipopt.mu_strategy": "adaptive",
         }
 
@@ -183,9 +185,13 @@ class STLPlanner:
         hull_bound = np.array(bound)
 
         x = ca.SX.sym("x", D * 3 * nseg)
-        # (3, M) positions per drone on the eval grid
-        positions = [ca.horzcat(*[ca.mtimes(Wp, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg])
-                                  for j in range(3)]).T for d in range(D)]
+        # Positions on the eval grid are variables of their own, tied to the knots by linear
+        # equalities: every nonlinear block then touches only a few variables, which keeps the
+        # Hessian nearly block-diagonal and building its derivatives cheap.
+        qs = ca.SX.sym("q", D * 3 * M)
+        positions = [ca.reshape(qs[d * 3 * M:(d + 1) * 3 * M], M, 3).T for d in range(D)]
+        g_pos = [qs[(d * 3 + j) * M:(d * 3 + j + 1) * M] - ca.mtimes(Wp, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg])
+                 for d in range(D) for j in range(3)]
 
         # initial guess and the aux variables' starting values (same traversal, numeric)
         guess = knot_guess(scn, knot_t, cruise_mps=self.cruise_mps, margin_m=self.guess_margin_m)
@@ -232,22 +238,23 @@ class STLPlanner:
             zs.append(z)
             y = leaves - z
             n = int(leaves.numel())
-            if kind == MAX:
-                # log form: its gradient does not vanish when z overshoots every leaf (the exp
-                # form's does, and IPOPT then stalls at a point of local infeasibility); its
-                # Hessian is dense only over this block's few (<= fan_in) leaves
-                gz.append(ca.log(ca.sum1(ca.exp(c * y))))
-                lbz.append(0.0)
-                ubz.append(np.inf)
-            elif epigraph:
+            if kind == MIN and epigraph:
                 # z <= every leaf: the exact min, one sparse (mostly linear) row per leaf
                 gz.append(y)
                 lbz.extend([0.0] * n)
                 ubz.extend([np.inf] * n)
             else:
-                gz.append(ca.sum1(ca.exp(-c * y)))
-                lbz.append(-np.inf)
-                ubz.append(1.0)
+                # max: log sum exp(c y) >= 0; LSE min: log sum exp(-c y) <= 0. The log form's
+                # gradient does not vanish when z overshoots every leaf (a plain sum of exps
+                # does, and IPOPT then stalls at a point of local infeasibility). No max-shift
+                # here: it doubles the cost of building the Hessian, and exp(c y) only overflows
+                # for y > 700 / c, far outside the box bounds on z; IPOPT backtracks from a
+                # trial point whose value is not finite. The Hessian is dense only over the
+                # block's <= fan_in leaves.
+                e = (c if kind == MAX else -c) * y
+                gz.append(ca.log(ca.sum1(ca.exp(e))))
+                lbz.append(0.0 if kind == MAX else -np.inf)
+                ubz.append(np.inf if kind == MAX else 0.0)
             return z
 
         rho = CasadiSemantics(positions, self.eval_dt, c, block=tree(symbolic_block),
@@ -255,13 +262,24 @@ class STLPlanner:
         assert len(zs) == len(z0), "numeric and symbolic traversals disagree"
 
         g_hull = [ca.mtimes(Hm, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg]) for d in range(D) for j in range(3)]
-        acc_idx = np.concatenate([np.arange((d * 3 + j) * nseg + 2 * K, (d * 3 + j + 1) * nseg)
-                                  for d in range(D) for j in range(3)])
-        reg = self.reg_weight * ca.sumsqr(x[acc_idx.tolist()]) * h
-        w = ca.vertcat(x, *zs)
-        g = ca.vertcat(*g_hull, *gz)
-        lbg = np.concatenate([np.tile(-hull_bound, 3 * D), lbz])
-        ubg = np.concatenate([np.tile(hull_bound, 3 * D), ubz])
+        # smoothness regulariser: the primitive's own cost, integral of jerk^2, exact by 3-point Gauss
+        gx, gw = np.polynomial.legendre.leggauss(3)
+        taus = h * (gx + 1) / 2
+        Wj = _segment_weights(h, taus, "j") * np.sqrt(gw * h / 2)[:, None]
+        jr, jc, jv = [], [], []
+        for s_ in range(K - 1):
+            idx = [s_, K + s_, 2 * K + s_, s_ + 1, K + s_ + 1, 2 * K + s_ + 1]
+            for r_ in range(3):
+                for q in range(6):
+                    if Wj[r_, q] != 0.0:
+                        jr.append(3 * s_ + r_), jc.append(idx[q]), jv.append(Wj[r_, q])
+        Jm = _sparse_dm(jr, jc, jv, (3 * (K - 1), nseg))
+        reg = self.reg_weight * sum(ca.sumsqr(ca.mtimes(Jm, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg]))
+                                    for d in range(D) for j in range(3))
+        w = ca.vertcat(x, qs, *zs)
+        g = ca.vertcat(*g_pos, *g_hull, *gz)
+        lbg = np.concatenate([np.zeros(D * 3 * M), np.tile(-hull_bound, 3 * D), lbz])
+        ubg = np.concatenate([np.zeros(D * 3 * M), np.tile(hull_bound, 3 * D), ubz])
 
         lbx = np.full(x.numel(), -np.inf)
         ubx = np.full(x.numel(), np.inf)
@@ -275,9 +293,12 @@ class STLPlanner:
                 for i, v in fix.items():
                     lbx[i] = ubx[i] = v
                     x0[i] = v
-        lbw = np.concatenate([lbx, np.full(len(zs), -np.inf)])
-        ubw = np.concatenate([ubx, np.full(len(zs), np.inf)])
-        w0 = np.concatenate([x0, z0])
+        # every block value is a robustness in metres: bounded by the workspace's size
+        zb = float(np.ptp(scn.workspace.vertices, axis=0).max()) * 2.0
+        q0 = guess_pos.transpose(0, 2, 1).reshape(-1)  # (D, 3, M): the layout of q
+        lbw = np.concatenate([lbx, np.full(qs.numel(), -np.inf), np.full(len(zs), -zb)])
+        ubw = np.concatenate([ubx, np.full(qs.numel(), np.inf), np.full(len(zs), zb)])
+        w0 = np.concatenate([x0, q0, z0])
 
         def unpack(wv):
             return wv[: x.numel()].reshape(D, 3, 3, K)

@@ -278,3 +278,17 @@ def _positive_finite(key: str, v: float) -> None:
     _finite(key, v)
     if v <= 0:
         raise ScenarioError(f"{key} must be > 0 (got {v})")
+
+
+def scenario_from_json(data: dict) -> Scenario:
+    """Rebuild a Scenario from its scenario.json export (figures use this; nothing is re-planned)."""
+    def spec(r):
+        return {"name": r["name"], "A": r["A"], "b": r["b"]}
+
+    return build_scenario(
+        name=data["name"], description=data.get("description", ""), params=data["params"],
+        workspace=spec(data["workspace"]),
+        obstacles=[spec(o) for o in data["obstacles"]],
+        targets=[dict(spec(t), drone=t["drone"], window_s=t["window_s"]) for t in data["targets"]],
+        homes=[dict(spec(h), drone=h["drone"], window_s=h["window_s"], start=h["start"]) for h in data["homes"]],
+    )

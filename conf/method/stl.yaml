@@ -1,0 +1,20 @@
+# The STL planner of Silano et al. (eq. 3): CasADi + IPOPT maximising smooth robustness
+# over jerk-optimal primitives. See towerbench/methods/stl_planner.py for each knob.
+_target_: towerbench.methods.stl_planner.STLPlanner
+name: stl
+knot_dt: 1.0          # s between knots (position, velocity, acceleration per axis)
+eval_dt: 0.25         # s between the samples on which the optimizer evaluates the mission
+c: null               # LSE scaling; null takes the scenario's (Table I: 5)
+min_encoding: epigraph  # epigraph: exact min (z <= every leaf); lse: Def. 2 for mins too
+fan_in: 16
+hull_splits: 2        # Bernstein sub-intervals per segment for |v|, |a| bounds
+reg_weight: 1.0e-4
+rest_at_end: true
+cruise_mps: 1.5       # initial-guess cruise speed
+guess_margin_m: 1.0   # initial-guess clearance from obstacles
+max_iter: 1000
+max_wall_time_s: 300.0   # IPOPT stops with status timeout
+tol: 1.0e-5
+print_level: 0
+linear_solver: mumps
+mumps_pivot_order: 0  # AMD ordering: faster than MUMPS' automatic choice on this problem

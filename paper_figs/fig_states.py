@@ -1,0 +1,52 @@
+"""Paper Figs. 10/11: position, velocity and acceleration against time, bounds and target windows shaded."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from paper_figs.rundata import RunData  # noqa: E402
+from towerbench.scenarios.draw import drone_colour  # noqa: E402
+
+AXIS_COLOURS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}
+
+
+def make(data: RunData):
+    scn = data.scenario
+    n = data.p.shape[0]
+    fig, axes = plt.subplots(3, n, figsize=(5.2 * n, 7.5), sharex=True, squeeze=False)
+    prm = scn.params
+    for d in range(n):
+        windows = [(tg.region.name, tg.window_s, tg.region) for tg in scn.route(d + 1)]
+        home = scn.home_of(d + 1)
+        windows.append((home.region.name, home.window_s, home.region))
+        for row, (key, unit, bound) in enumerate((("p", "m", None), ("v", "m/s", prm.v_max), ("a", "m/s$^2$", prm.a_max))):
+            ax = axes[row, d]
+            arr = getattr(data, key)[d]
+            for i, (name, (wa, wb), region) in enumerate(windows):
+                ax.axvspan(wa, wb, color=drone_colour(d + 1) if name != home.region.name else "magenta",
+                           alpha=0.08 + 0.06 * (i % 2), lw=0)
+                if row == 0:
+                    inside = region.contains(data.p[d])
+                    ax.fill_between(data.t, 0, 1, where=inside, transform=ax.get_xaxis_transform(),
+                                    color="k", alpha=0.25, lw=0, step="mid")
+                    ax.text((wa + wb) / 2, 0.97, name, transform=ax.get_xaxis_transform(), ha="center",
+                            va="top", fontsize=8)
+            for j, a in enumerate("xyz"):
+                ax.plot(data.t, arr[:, j], color=AXIS_COLOURS[a], lw=1.2, label=a)
+            if bound is not None:
+                for s in (1, -1):
+                    ax.axhline(s * bound, color="k", ls="--", lw=0.8)
+                ax.set_ylim(-1.15 * bound, 1.15 * bound)
+            ax.set_ylabel(f"{key} [{unit}]")
+            if row == 0:
+                ax.set_title(f"drone {d + 1}: windows shaded, time inside a region in grey", fontsize=9)
+                ax.legend(loc="center right", fontsize=7)
+        axes[-1, d].set_xlabel("t [s]")
+        axes[-1, d].set_xlim(data.t[0], data.t[-1])
+    fig.suptitle(f"{data.label}: states against time, bounds dashed", fontsize=10)
+    fig.tight_layout()
+    return fig

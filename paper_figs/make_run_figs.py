@@ -1,0 +1,40 @@
+"""Rebuild the figures of one saved run: ``python -m paper_figs.make_run_figs RUN_DIR [OUT_DIR]``.
+
+Reads result.json, trajectory.csv and scenario.json; never plans. Writes scene.png (Fig. 3)
+and states.png (Figs. 10/11) into OUT_DIR (default RUN_DIR/figures).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+
+from paper_figs import fig_scene, fig_states
+from paper_figs.rundata import MissingRunError, load_run
+from towerbench.io import atomic_save_figure
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if not argv or argv[0] in ("-h", "--help"):
+        print(__doc__.strip())
+        return 0 if argv else 2
+    try:
+        data = load_run(argv[0])
+    except MissingRunError as e:
+        print(f"make_run_figs: error: {e}", file=sys.stderr)
+        return 2
+    out = Path(argv[1]) if len(argv) > 1 else data.path / "figures"
+    for name, mod in (("scene", fig_scene), ("states", fig_states)):
+        fig = mod.make(data)
+        path = out / f"{name}.png"
+        atomic_save_figure(path, fig, dpi=130)
+        plt.close(fig)
+        print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

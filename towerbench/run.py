@@ -1,0 +1,170 @@
+"""One run: build the scenario and method from a composed config, plan, check, write the run directory.
+
+The run directory holds ``config.yaml`` (the composed config), ``result.json`` (one tidy row),
+``trajectory.csv`` and ``scenario.json``. Every file is written atomically, and only after the
+config has been validated, so bad input never touches what is already on disk.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+import time
+import traceback
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from omegaconf import DictConfig, OmegaConf
+
+from towerbench.io import atomic_write_json, atomic_write_text
+from towerbench.methods.base import PlanResult, Status
+from towerbench.metrics.checks import evaluate_plan
+from towerbench.provenance import provenance
+from towerbench.scenarios import Scenario, ScenarioError
+
+TRAJECTORY_COLUMNS = ["t", "drone", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"]
+
+
+class ConfigError(ValueError):
+    """A config value that cannot be used; the message names the key and the value."""
+
+
+def _import(target: str):
+    import importlib
+
+    mod, _, attr = target.rpartition(".")
+    try:
+        return getattr(importlib.import_module(mod), attr)
+    except (ImportError, AttributeError):
+        raise ConfigError(f"_target_ {target!r} cannot be imported") from None
+
+
+def build_scenario_from_cfg(node: DictConfig) -> Scenario:
+    kw = OmegaConf.to_container(node, resolve=True)
+    target = kw.pop("_target_", "towerbench.scenarios.build_scenario")
+    try:
+        return _import(target)(**kw)
+    except TypeError as e:
+        raise ConfigError(f"scenario: {e}") from None
+
+
+def build_method_from_cfg(node: DictConfig):
+    kw = OmegaConf.to_container(node, resolve=True)
+    target = kw.pop("_target_", None)
+    if target is None:
+        raise ConfigError("method._target_ is missing")
+    cls = _import(target)
+    if dataclasses.is_dataclass(cls):
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(kw) - known)
+        if unknown:
+            raise ConfigError(f"method.{unknown[0]} is not an option of {cls.__name__} (got {kw[unknown[0]]!r})")
+    return cls(**kw)
+
+
+def config_hash(cfg: DictConfig) -> str:
+    """Hash of the resolved scenario, method and seed: what makes two runs the same run."""
+    data = {k: OmegaConf.to_container(cfg[k], resolve=True) for k in ("scenario", "method")}
+    data["seed"] = int(cfg.seed)
+    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _params(prefix: str, d: dict) -> dict:
+    return {f"{prefix}{k}": v for k, v in d.items() if k not in ("_target_", "name") and (
+        v is None or isinstance(v, (int, float, str, bool)))}
+
+
+def result_row(cfg: DictConfig, scn: Scenario, result: PlanResult, status: Status, metrics: dict,
+               runtime_s: float) -> dict[str, Any]:
+    """One tidy row: keys, parameters, outcome, metrics, provenance. Missing is NaN (null in JSON)."""
+    sp = dataclasses.asdict(scn.params)
+    sp.update(n_drones=scn.n_drones, n_targets=len(scn.targets), n_obstacles=len(scn.obstacles))
+    nan = math.nan
+    row: dict[str, Any] = {
+        "scenario": scn.name,
+        "method": str(cfg.method.name),
+        "seed": int(cfg.seed),
+        "config_hash": config_hash(cfg),
+        **_params("p_scenario_", sp),
+        **_params("p_method_", OmegaConf.to_container(cfg.method, resolve=True)),
+        "status": status.value,
+        "solver_status": result.solver_status,
+        "message": result.message,
+        "iterations": result.iterations if result.iterations is not None else nan,
+        "runtime_s": runtime_s,
+        "build_time_s": result.build_time_s if result.build_time_s is not None else nan,
+        "solve_time_s": result.solve_time_s if result.solve_time_s is not None else nan,
+    }
+    row.update(metrics)
+    row.update(provenance())
+    return row
+
+
+def trajectory_csv(result: PlanResult) -> str:
+    tr = result.trajectory
+    lines = [",".join(TRAJECTORY_COLUMNS)]
+    for d in range(tr.n_drones):
+        block = np.column_stack([tr.t, np.full(tr.t.size, d + 1), tr.p[d], tr.v[d], tr.a[d]])
+        for r in block:
+            lines.append(f"{r[0]:.4f},{int(r[1])}," + ",".join(f"{x:.9g}" for x in r[2:]))
+    return "\n".join(lines) + "\n"
+
+
+def plan_and_check(scn: Scenario, method, seed: int) -> tuple[PlanResult, Status, dict, float]:
+    """Time ``method.plan`` the same way for every method, then run the harness checks."""
+    t0 = time.perf_counter()
+    try:
+        result = method.plan(scn, seed=seed)
+    except Exception as e:  # a method bug is an ``error`` row, not a lost run
+        result = PlanResult(Status.ERROR, None, "", message=f"{type(e).__name__}: {e}",
+                            info={"traceback": traceback.format_exc()})
+    runtime = time.perf_counter() - t0
+    status, metrics = evaluate_plan(scn, result)
+    return result, status, metrics, runtime
+
+
+def run(cfg: DictConfig, run_dir: str | Path) -> dict[str, Any]:
+    """Validate, plan, check and write one run directory; returns the result row.
+
+    Raises ``ScenarioError`` / ``ConfigError`` before anything is written.
+    """
+    run_dir = Path(run_dir)
+    if not isinstance(cfg.get("seed"), int) or isinstance(cfg.get("seed"), bool):
+        raise ConfigError(f"seed must be an integer (got {cfg.get('seed')!r})")
+    scn = build_scenario_from_cfg(cfg.scenario)
+    method = build_method_from_cfg(cfg.method)
+    result, status, metrics, runtime = plan_and_check(scn, method, int(cfg.seed))
+    row = result_row(cfg, scn, result, status, metrics, runtime)
+    atomic_write_text(run_dir / "config.yaml", OmegaConf.to_yaml(cfg, resolve=True))
+    atomic_write_json(run_dir / "scenario.json", scn.to_json())
+    if result.trajectory is not None and status is not Status.INVALID_OUTPUT:
+        atomic_write_text(run_dir / "trajectory.csv", trajectory_csv(result))
+    else:
+        (run_dir / "trajectory.csv").unlink(missing_ok=True)  # never leave a stale trajectory beside a new row
+    info = {k: v for k, v in result.info.items() if isinstance(v, (int, float, str, bool)) or v is None}
+    atomic_write_json(run_dir / "result.json", {**row, "solver_info": info})
+    return row
+
+
+def summary(row: dict, run_dir: str | Path) -> str:
+    def f(key, fmt="{:.2f}"):
+        v = row.get(key)
+        return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
+
+    vmax = max((row.get(f"max_abs_v{a}_mps") or math.nan) for a in "xyz")
+    amax = max((row.get(f"max_abs_a{a}_mps2") or math.nan) for a in "xyz")
+    ok = "SUCCESS" if row.get("success") else "NOT A SOLUTION"
+    return "\n".join([
+        f"{row['scenario']} / {row['method']} / seed {row['seed']}: {ok}  "
+        f"(status {row['status']}, solver: {row['solver_status'] or '-'}, {f('iterations', '{:.0f}')} iterations)",
+        f"  exact robustness {f('robustness', '{:+.3f}')} (satisfied: {row.get('stl_satisfied')})   "
+        f"min separation {f('min_separation_m')} m (>= {row['p_scenario_delta_min']:g})   "
+        f"min clearance {f('min_clearance_m')} m (collision free: {row.get('collision_free')})",
+        f"  max |v| {vmax:.2f} m/s (<= {row['p_scenario_v_max']:g})   max |a| {amax:.2f} m/s^2 "
+        f"(<= {row['p_scenario_a_max']:g})   energy proxy {f('energy_proxy_m2ps3', '{:.1f}')} m^2/s^3   "
+        f"mission time {f('mission_time_s', '{:.1f}')} s",
+        f"  runtime {f('runtime_s')} s (build {f('build_time_s')} s, solve {f('solve_time_s')} s)   -> {run_dir}",
+    ])
