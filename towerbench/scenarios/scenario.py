@@ -144,11 +144,11 @@ class Scenario:
             s = h.start
             if not ws.contains(s[None])[0]:
                 raise ScenarioError(f"home {h.region.name!r}: start {s.tolist()} is outside the workspace")
-            if not h.region.contains(s[None])[0]:
-                raise ScenarioError(f"home {h.region.name!r}: start {s.tolist()} is outside its own home region")
             for o in self.obstacles:
                 if o.contains(s[None], margin=-1e-9)[0]:
                     raise ScenarioError(f"home {h.region.name!r}: start {s.tolist()} is inside obstacle {o.name!r}")
+            if not h.region.contains(s[None])[0]:
+                raise ScenarioError(f"home {h.region.name!r}: start {s.tolist()} is outside its own home region")
         starts = self.starts
         for i in range(self.n_drones):
             for j in range(i + 1, self.n_drones):

@@ -1,0 +1,40 @@
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+ROOT = Path(__file__).resolve().parents[1]
+CONF = ROOT / "conf"
+
+
+def box(lo, hi):
+    """(A, b) of an axis-aligned box."""
+    return np.vstack([np.eye(3), -np.eye(3)]), np.concatenate([np.asarray(hi, float), -np.asarray(lo, float)])
+
+
+def scenario_cfg(name: str) -> dict:
+    """A scenario config as plain values, with Hydra-style defaults (one level) merged."""
+    raw = OmegaConf.load(CONF / "scenario" / f"{name}.yaml")
+    base = OmegaConf.create()
+    for d in raw.get("defaults", []):
+        if d != "_self_":
+            base = OmegaConf.merge(base, OmegaConf.create(scenario_cfg(d)))
+    raw.pop("defaults", None)
+    return OmegaConf.to_container(OmegaConf.merge(base, raw), resolve=True)
+
+
+def load_scenario(name: str):
+    from towerbench.scenarios import build_scenario
+
+    cfg = scenario_cfg(name)
+    cfg.pop("_target_", None)
+    return build_scenario(**cfg)
+
+
+@pytest.fixture(scope="session")
+def tower():
+    return load_scenario("power_tower_2d4t")

@@ -1,0 +1,159 @@
+"""Geometry validation, FCL objects, scenario validation and the scenario.json round trip."""
+
+import copy
+
+import numpy as np
+import pytest
+
+from conftest import scenario_cfg
+from towerbench.scenarios import GeometryError, Region, ScenarioError, build_scenario, scenario_from_json
+
+CUBE = {"A": [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], "b": [1, 1, 1, 1, 1, 1]}
+
+
+@pytest.mark.parametrize("spec, match", [
+    ({"A": CUBE["A"], "b": [1, -2, 1, 1, 1, 1]}, "is empty"),
+    ({"A": CUBE["A"], "b": [1, -1, 1, 1, 1, 1]}, "is flat"),
+    ({"A": CUBE["A"][:5], "b": [1, 1, 1, 1, 1]}, "unbounded along -z"),
+    ({"A": CUBE["A"], "b": [1, 1, float("nan"), 1, 1, 1]}, "must be finite"),
+    ({"A": CUBE["A"], "b": [1, 1, 1]}, r"A must have shape \(m, 3\) and b shape \(m,\)"),
+    ({"A": [[0, 0, 0]] + CUBE["A"], "b": [1] * 7}, "row 0 of A is zero"),
+    ({"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0.1, 0.1, 0.1]]}, "not convex"),
+    ({"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]}, "flat"),
+    ({"box": {"lo": [0, 0, 0], "hi": [1, 0, 1]}}, "lo < hi"),
+    ({"box": {"lo": [0, 0, 0], "hi": [1, 1, 1]}, "A": CUBE["A"]}, "exactly one of"),
+])
+def test_bad_regions_name_the_region_and_reason(spec, match):
+    with pytest.raises(GeometryError, match=match) as e:
+        Region.from_config("tr9", spec)
+    assert "'tr9'" in str(e.value)
+
+
+def test_prism_and_vertices():
+    r = Region.from_prism("tower", [7, 9], 3.0, 8, [0, 20])
+    assert len(r.vertices) == 16
+    assert r.signed_distance_faces(np.array([[7, 9, 10]]))[0] == pytest.approx(3.0)
+    cube = Region.from_vertices("c", [[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)])
+    assert cube.contains(np.array([[0.5, 0.5, 0.5]]))[0]
+    assert not cube.contains(np.array([[1.5, 0.5, 0.5]]))[0]
+
+
+def _exact_distance(region, p):
+    """Signed distance by a QP (outside) or the nearest face (inside): independent of FCL."""
+    from scipy.optimize import minimize
+
+    face = region.signed_distance_faces(p[None])[0]
+    if face > 0:
+        return -face
+    res = minimize(lambda x: np.sum((x - p) ** 2), region.center, jac=lambda x: 2 * (x - p), method="SLSQP",
+                   constraints=[{"type": "ineq", "fun": lambda x: region.b - region.A @ x, "jac": lambda x: -region.A}],
+                   options={"ftol": 1e-12, "maxiter": 200})
+    return float(np.sqrt(res.fun))
+
+
+@pytest.mark.parametrize("region", [
+    Region.from_box("box", [0, 0, 0], [2, 4, 6]),
+    Region.from_prism("prism", [0, 0], 2.0, 8, [0, 5]),
+])
+def test_fcl_objects_are_volumetric_and_exact(region):
+    """FCL's signed distance is negative deep inside (a solid, not a hollow mesh) and matches a QP outside.
+
+    Generic probes only: on exactly degenerate alignments (a point straight above the centre of
+    a face of a Convex) FCL's GJK can return a vertex distance instead (seen: 17.14 for 17.0).
+    """
+    import fcl
+
+    from towerbench.metrics.checks import fcl_clearance
+
+    obj = region.fcl_object()
+    assert obj.getNodeType() in (fcl.NODE_TYPE.GEOM_BOX, fcl.NODE_TYPE.GEOM_CONVEX)  # not a BVH mesh
+    rng = np.random.default_rng(1)
+    lo, hi = region.vertices.min(axis=0) - 4, region.vertices.max(axis=0) + 4
+    pts = np.vstack([region.center + [0.013, 0.021, 0.017], rng.uniform(lo, hi, size=(60, 3))])
+
+    class Scn:
+        obstacles = [region]
+
+    got = fcl_clearance(Scn, pts[None])[0, 0]
+    want = np.array([_exact_distance(region, p) for p in pts])
+    assert got[0] < -0.5  # deep inside
+    assert np.allclose(got, want, atol=2e-3)
+
+
+def _cfg():
+    cfg = scenario_cfg("power_tower_2d4t")
+    cfg.pop("_target_")
+    return cfg
+
+
+@pytest.mark.parametrize("mutate, match", [
+    (lambda c: c["params"].update(Ts=0.0), r"scenario.params.Ts must be > 0 \(got 0.0\)"),
+    (lambda c: c["params"].update(Ts=-0.1), r"scenario.params.Ts must be > 0 \(got -0.1\)"),
+    (lambda c: c["params"].update(Ts=float("nan")), r"scenario.params.Ts must be finite \(got nan\)"),
+    (lambda c: c["params"].update(Ts="fast"), r"scenario.params.Ts must be a number \(got 'fast'\)"),
+    (lambda c: c["params"].update(T=60.03), r"T must be a whole multiple of Ts \(got T = 60.03, Ts = 0.05\)"),
+    (lambda c: c["params"].update(v_max=float("inf")), r"scenario.params.v_max must be finite"),
+    (lambda c: c["params"].update(a_max=-3), r"scenario.params.a_max must be > 0 \(got -3.0\)"),
+    (lambda c: c["params"].update(delta_min=0), r"scenario.params.delta_min must be > 0"),
+    (lambda c: c["params"].update(c=0), r"scenario.params.c must be > 0"),
+    (lambda c: c["homes"][0].update(start=[7.0, 9.0, 5.0]), r"home 'home1'.*inside obstacle 'tower'"),
+    (lambda c: c["homes"][0].update(start=[-1.0, 2.0, 1.0]), r"home 'home1'.*outside the workspace"),
+    (lambda c: c["targets"][0].update(box={"lo": [6, 8, 10], "hi": [8, 10, 12]}), r"target 'tr1' lies inside obstacle 'tower'"),
+    (lambda c: c["targets"][0].update(box={"lo": [13, 3, 19], "hi": [15, 5, 21]}), r"target 'tr1' lies partly outside the workspace"),
+    (lambda c: c["targets"][0].update(window_s=[20.0, 5.0]), r"tr1.window_s must satisfy 0 <= start <= end"),
+    (lambda c: c["targets"][0].update(window_s=[0.0, 70.0]), r"tr1.window_s must satisfy .* T = 60.0"),
+    (lambda c: c["targets"][0].update(window_s=[0.0, 10.01]), r"not on the Ts = 0.05 s grid"),
+    (lambda c: c["targets"][0].update(drone=3), r"scenario.targets.tr1.drone = 3 has no home"),
+    (lambda c: c["targets"][0].update(drone=1.5), r"scenario.targets.tr1.drone must be a drone id"),
+    (lambda c: c["homes"].pop(), r"scenario.targets.tr2.drone = 2 has no home"),
+    (lambda c: c["homes"][1].update(start=[3.5, 3.0, 1.0], box={"lo": [3, 2.5, 0], "hi": [4, 3.5, 2]}), "less than delta_min"),
+])
+def test_bad_scenario_values(mutate, match):
+    cfg = _cfg()
+    mutate(cfg)
+    with pytest.raises(ScenarioError, match=match):
+        build_scenario(**cfg)
+
+
+def test_float_remainders_on_the_grid_are_accepted():
+    cfg = _cfg()
+    cfg["params"].update(T=2.0, Ts=0.1)
+    for t in cfg["targets"]:
+        t["window_s"] = [0.0, 1.2]
+    for h in cfg["homes"]:
+        h["window_s"] = [1.3, 2.0]
+    scn = build_scenario(**cfg)
+    assert scn.params.n_steps == 21
+
+
+def test_scenario_json_round_trip(tower):
+    data = tower.to_json()
+    for key in ("workspace", "obstacles", "targets", "homes", "params", "mission"):
+        assert key in data
+    assert {t["name"]: (t["drone"], t["window_s"]) for t in data["targets"]}["tr3"] == (1, [20.0, 40.0])
+    again = scenario_from_json(copy.deepcopy(data))
+    assert str(again.mission) == data["mission"]
+    for r in data["obstacles"]:
+        A, b, V = np.array(r["A"]), np.array(r["b"]), np.array(r["vertices"])
+        assert np.all(V @ A.T <= b + 1e-9)  # every vertex satisfies the H-representation
+
+
+def test_mission_reads_as_the_stated_mission(tower):
+    text = str(tower.mission)
+    assert "F[0,19](G[0,1](in(tr1, d1)))" in text and "F[20,39](G[0,1](in(tr3, d1)))" in text
+    assert "F[40,60](in(home2, d2))" in text and "G[0,60](dist(d1, d2) >= 3)" in text
+    assert "out(tower, d1)" in text and "in(workspace, d2)" in text
+
+
+def test_draw(tower):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    tower.draw(ax)
+    # one collection per obstacle, target and home
+    assert len(ax.collections) >= len(tower.obstacles) + len(tower.targets) + len(tower.homes)
+    plt.close(fig)
