@@ -136,6 +136,8 @@ def run(cfg: DictConfig, run_dir: str | Path) -> dict[str, Any]:
         raise ConfigError(f"seed must be an integer (got {cfg.get('seed')!r})")
     scn = build_scenario_from_cfg(cfg.scenario)
     method = build_method_from_cfg(cfg.method)
+    if hasattr(method, "validate"):
+        method.validate(scn)
     result, status, metrics, runtime = plan_and_check(scn, method, int(cfg.seed))
     row = result_row(cfg, scn, result, status, metrics, runtime)
     atomic_write_text(run_dir / "config.yaml", OmegaConf.to_yaml(cfg, resolve=True))

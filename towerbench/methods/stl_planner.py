@@ -93,6 +93,27 @@ class STLPlanner:
     linear_solver: str = "mumps"
     mumps_pivot_order: int = 0  # AMD: measured 25-30 % faster here than MUMPS' automatic choice
 
+    def __post_init__(self):
+        for key in ("knot_dt", "eval_dt", "max_wall_time_s", "tol", "cruise_mps"):
+            v = getattr(self, key)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+                raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
+        for key, lo in (("hull_splits", 1), ("fan_in", 2), ("max_iter", 1)):
+            v = getattr(self, key)
+            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
+                raise ValueError(f"method.{key} must be an integer >= {lo} (got {v!r})")
+        if self.reg_weight < 0 or not math.isfinite(self.reg_weight):
+            raise ValueError(f"method.reg_weight must be >= 0 (got {self.reg_weight})")
+        if self.c is not None and not (math.isfinite(self.c) and self.c > 0):
+            raise ValueError(f"method.c must be > 0 or null (got {self.c})")
+        if self.min_encoding not in ("epigraph", "lse"):
+            raise ValueError(f"method.min_encoding must be 'epigraph' or 'lse' (got {self.min_encoding!r})")
+
+    def validate(self, scenario: Scenario) -> None:
+        """Raise ValueError if this configuration cannot plan ``scenario`` (grids, intervals)."""
+        self._grid(scenario)
+        scenario.mission.check(self.eval_dt, scenario.params.T)
+
     def plan(self, scenario: Scenario, *, seed: int = 0) -> PlanResult:
         # deterministic: the seed is unused, the problem has no randomness
         t0 = time.perf_counter()
@@ -199,8 +220,6 @@ class STLPlanner:
         guess_pos = np.stack([sample_piecewise(knot_t, guess[d, :, 0], guess[d, :, 1], guess[d, :, 2], eval_t)["p"].T
                               for d in range(D)])
         epigraph = self.min_encoding == "epigraph"
-        if self.min_encoding not in ("epigraph", "lse"):
-            raise ValueError(f"method.min_encoding must be 'epigraph' or 'lse' (got {self.min_encoding!r})")
         z0: list[float] = []
 
         def tree(make):

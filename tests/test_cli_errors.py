@@ -1,0 +1,62 @@
+"""Bad input through the public entry points: a clear message, a non-zero exit, nothing lost."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+
+def _app(*args, cwd=ROOT):
+    return subprocess.run([sys.executable, "-m", "towerbench", *args], cwd=cwd, capture_output=True, text=True,
+                          timeout=300)
+
+
+@pytest.fixture()
+def earlier_run(tmp_path):
+    """A previous run directory at the path a bad run would write to."""
+    run = tmp_path / "power_tower_2d4t" / "stl" / "seed0"
+    run.mkdir(parents=True)
+    (run / "result.json").write_text(json.dumps({"robustness": 0.5}))
+    (run / "trajectory.csv").write_text("t,drone\n0,1\n")
+    return tmp_path, {p.name: p.read_bytes() for p in run.iterdir()}
+
+
+@pytest.mark.parametrize("override, message", [
+    ("scenario.params.Ts=-0.1", "scenario.params.Ts must be > 0 (got -0.1)"),
+    ("scenario.params.Ts=0", "scenario.params.Ts must be > 0 (got 0.0)"),
+    ("scenario.params.Ts=nan", "scenario.params.Ts must be finite (got nan)"),
+    ("scenario.params.Ts=abc", "scenario.params.Ts must be a number (got 'abc')"),
+    ("scenario.params.T=60.01", "T must be a whole multiple of Ts (got T = 60.01, Ts = 0.05)"),
+    ("scenario.params.v_max=0", "scenario.params.v_max must be > 0 (got 0.0)"),
+    ("scenario.params.a_max=inf", "scenario.params.a_max must be finite (got inf)"),
+    ("scenario.params.delta_min=-3", "scenario.params.delta_min must be > 0 (got -3.0)"),
+    ("scenario.params.c=0", "scenario.params.c must be > 0 (got 0.0)"),
+    ("method.knot_dt=0.7", "method.knot_dt must divide the horizon T = 60.0 (got 0.7)"),
+    ("+method.bogus=1", "method.bogus is not an option of STLPlanner (got 1)"),
+    ("seed=abc", "seed must be an integer (got 'abc')"),
+])
+def test_bad_value_is_rejected_and_nothing_is_lost(earlier_run, override, message):
+    runs, before = earlier_run
+    proc = _app(override, f"runs_dir={runs}")
+    assert proc.returncode == 2, (proc.stdout, proc.stderr)
+    assert message in proc.stderr
+    assert proc.stderr.strip().count("\n") == 0  # one line
+    run = runs / "power_tower_2d4t" / "stl" / "seed0"
+    assert {p.name: p.read_bytes() for p in run.iterdir()} == before
+
+
+def test_unknown_scenario_is_a_hydra_error(tmp_path):
+    proc = _app("scenario=nope", f"runs_dir={tmp_path}")
+    assert proc.returncode != 0
+    assert "nope" in proc.stderr
+
+
+def test_figure_script_without_a_run_says_what_to_run(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_run_figs", str(tmp_path / "none")], cwd=ROOT,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2
+    assert "run `towerbench` (or `make run`) first" in proc.stderr
+    assert not (tmp_path / "none").exists()

@@ -1,0 +1,36 @@
+"""Every config in every group composes through Hydra and instantiates."""
+
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+
+from conftest import CONF
+from towerbench.run import build_method_from_cfg, build_scenario_from_cfg
+
+
+def _options(group):
+    return sorted(p.stem for p in (CONF / group).glob("*.yaml"))
+
+
+@pytest.mark.parametrize("scenario", _options("scenario"))
+def test_every_scenario_composes_and_validates(scenario):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("config", overrides=[f"scenario={scenario}"])
+    scn = build_scenario_from_cfg(cfg.scenario)
+    assert scn.name == cfg.scenario.name
+    scn.mission.check(scn.params.Ts, scn.params.T)
+
+
+@pytest.mark.parametrize("method", _options("method"))
+def test_every_method_composes_and_instantiates(method):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("config", overrides=[f"method={method}"])
+    m = build_method_from_cfg(cfg.method)
+    assert m.name == cfg.method.name
+    assert callable(m.plan)
+
+
+def test_groups_are_not_empty():
+    assert _options("scenario") and _options("method")
+    assert Path(CONF / "config.yaml").is_file()

@@ -1,0 +1,96 @@
+"""End to end: the STL planner on the reduced-horizon scenario, checked by the harness."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import ROOT, load_scenario
+from towerbench.methods.base import Status
+from towerbench.methods.stl_planner import STLPlanner
+from towerbench.metrics.checks import evaluate_plan
+from towerbench.scenarios import scenario_from_json
+from towerbench.stl import Signal
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.fixture(scope="module")
+def short():
+    return load_scenario("power_tower_2d4t_short")
+
+
+@pytest.fixture(scope="module")
+def planned(short):
+    return STLPlanner().plan(short, seed=0)
+
+
+def test_plan_meets_the_mission_and_every_check(short, planned):
+    assert planned.status is Status.SOLVED, planned.solver_status
+    assert planned.solver_status == "Solve_Succeeded"
+    assert planned.iterations > 0 and planned.solve_time_s > 0
+    status, m = evaluate_plan(short, planned)
+    assert m["robustness"] > 0 and m["stl_satisfied"]
+    assert m["collision_free"] and m["min_clearance_m"] > 0
+    assert m["min_separation_m"] >= short.params.delta_min
+    assert m["in_workspace"] and m["within_bounds"]
+    assert m["success"]
+    for name in ("reach_tr1", "reach_tr3", "reach_tr2", "reach_tr4", "home_d1", "home_d2"):
+        assert m[f"robustness_{name}"] > 0
+
+
+def test_bounds_hold_between_samples(short, planned):
+    """The Bernstein hull bounds |v| and |a| on the whole chain: check 20x denser than Ts."""
+    tr = planned.trajectory
+    t = np.linspace(0, short.params.T, 20 * (short.params.n_steps - 1) + 1)
+    # resample the exported Ts trajectory's underlying chain through its knots (every knot_dt)
+    from towerbench.dynamics import sample_piecewise
+
+    k = np.round(np.arange(0, short.params.T + 1e-9, 1.0) / short.params.Ts).astype(int)
+    for d in range(tr.n_drones):
+        s = sample_piecewise(tr.t[k], tr.p[d].T[:, k], tr.v[d].T[:, k], tr.a[d].T[:, k], t)
+        assert np.abs(s["v"]).max() <= short.params.v_max + 1e-6
+        assert np.abs(s["a"]).max() <= short.params.a_max + 1e-6
+        # the chain through the exported knots reproduces the exported samples
+        assert np.allclose(s["p"][:, ::20].T, tr.p[d], atol=1e-9)
+
+
+def test_smooth_objective_is_not_the_verdict(short, planned):
+    """The exact robustness is recomputed from the trajectory; it differs from the solver's value."""
+    exact = short.mission.robustness(Signal(planned.trajectory.p, short.params.Ts))
+    assert exact != pytest.approx(planned.info["objective_smooth"], abs=1e-6)
+
+
+def test_app_writes_a_consistent_run_directory(tmp_path):
+    proc = subprocess.run(
+        [sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short", "method=stl", "seed=0",
+         f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    run = tmp_path / "power_tower_2d4t_short" / "stl" / "seed0"
+    assert "SUCCESS" in proc.stdout and str(run) in proc.stdout
+    for f in ("config.yaml", "result.json", "trajectory.csv", "scenario.json"):
+        assert (run / f).is_file(), f
+    row = json.loads((run / "result.json").read_text())
+    for key in ("scenario", "method", "seed", "status", "solver_status", "robustness", "git_sha", "v_casadi",
+                "host", "cpu", "p_scenario_T", "p_method_knot_dt", "runtime_s"):
+        assert key in row, key
+    # recompute from the exported files alone: the row must agree with what they show
+    scn = scenario_from_json(json.loads((run / "scenario.json").read_text()))
+    df = pd.read_csv(run / "trajectory.csv")
+    assert list(df.columns) == ["t", "drone", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"]
+    assert len(df) == scn.n_drones * scn.params.n_steps
+    p = np.stack([df[df.drone == d][["x", "y", "z"]].to_numpy() for d in (1, 2)])
+    assert scn.mission.robustness(Signal(p, scn.params.Ts)) == pytest.approx(row["robustness"], abs=1e-6)
+    sep = np.linalg.norm(p[0] - p[1], axis=1).min()
+    assert sep == pytest.approx(row["min_separation_m"], abs=1e-6)
+    assert df[["vx", "vy", "vz"]].abs().to_numpy().max() == pytest.approx(
+        max(row[f"max_abs_v{a}_mps"] for a in "xyz"), abs=1e-6)
+    # the figures rebuild from the saved run without planning
+    figs = subprocess.run([sys.executable, "-m", "paper_figs.make_run_figs", str(run)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=300)
+    assert figs.returncode == 0, figs.stderr
+    for name in ("scene.png", "states.png"):
+        assert (run / "figures" / name).stat().st_size > 10_000
