@@ -94,3 +94,12 @@ def test_app_writes_a_consistent_run_directory(tmp_path):
     assert figs.returncode == 0, figs.stderr
     for name in ("scene.png", "states.png"):
         assert (run / "figures" / name).stat().st_size > 10_000
+
+
+def test_iteration_limit_is_its_own_status_and_not_a_solution(short):
+    res = STLPlanner(max_iter=2).plan(short, seed=0)
+    assert res.status is Status.ITERATION_LIMIT
+    assert res.solver_status == "Maximum_Iterations_Exceeded"
+    status, m = evaluate_plan(short, res)
+    assert status is Status.ITERATION_LIMIT and not m["success"]
+    assert res.info["attempts"] == 1  # limits are not retried

@@ -18,3 +18,4 @@ tol: 1.0e-5
 print_level: 0
 linear_solver: mumps
 mumps_pivot_order: 0  # AMD ordering: faster than MUMPS' automatic choice on this problem
+fallback: true        # retry once from a slower initial route if IPOPT fails (not on limits)

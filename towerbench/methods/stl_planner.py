@@ -20,6 +20,7 @@ and separation predicates), so it is solved jointly, not per axis as eq. (3) sug
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -91,6 +92,7 @@ class STLPlanner:
     tol: float = 1e-5
     print_level: int = 0
     linear_solver: str = "mumps"
+    fallback: bool = True  # retry once from a slower initial route when IPOPT returns no plan
     mumps_pivot_order: int = 0  # AMD: measured 25-30 % faster here than MUMPS' automatic choice
 
     def __post_init__(self):
@@ -115,10 +117,29 @@ class STLPlanner:
         scenario.mission.check(self.eval_dt, scenario.params.T)
 
     def plan(self, scenario: Scenario, *, seed: int = 0) -> PlanResult:
-        # deterministic: the seed is unused, the problem has no randomness
+        """Solve; if IPOPT fails (infeasible, error), try once more from a slower, wider route.
+
+        Iteration and time limits are the user's budget and are not retried. The seed is
+        unused: the problem and the solver are deterministic.
+        """
+        first = self._solve(scenario, self)
+        if not self.fallback or first.status not in (Status.INFEASIBLE, Status.ERROR, Status.INVALID_OUTPUT):
+            return first
+        slower = dataclasses.replace(self, cruise_mps=0.6 * self.cruise_mps, guess_margin_m=1.5 * self.guess_margin_m,
+                                     fallback=False)
+        second = self._solve(scenario, slower)
+        info = dict(second.info, attempts=2, first_solver_status=first.solver_status)
+        return dataclasses.replace(
+            second, info=info,
+            build_time_s=(first.build_time_s or 0.0) + (second.build_time_s or 0.0),
+            solve_time_s=(first.solve_time_s or 0.0) + (second.solve_time_s or 0.0),
+            message=f"first attempt: {first.solver_status}; retried from a slower initial route")
+
+    @staticmethod
+    def _solve(scenario: Scenario, cfg: "STLPlanner") -> PlanResult:
         t0 = time.perf_counter()
-        prob = self._build(scenario)
-        solver = ca.nlpsol("stl", "ipopt", prob["nlp"], self._ipopt_options())
+        prob = cfg._build(scenario)
+        solver = ca.nlpsol("stl", "ipopt", prob["nlp"], cfg._ipopt_options())
         build_s = time.perf_counter() - t0  # building the problem and CasADi's derivatives
         t1 = time.perf_counter()
         sol = solver(x0=prob["x0"], lbx=prob["lbx"], ubx=prob["ubx"], lbg=prob["lbg"], ubg=prob["ubg"])
@@ -126,17 +147,18 @@ class STLPlanner:
         stats = solver.stats()
         raw = str(stats.get("return_status", "unknown"))
         status = _IPOPT_STATUS.get(raw, Status.ERROR)
+        iters = int(stats.get("iter_count", -1))
         x = np.asarray(sol["x"]).ravel()
-        info = {"n_variables": int(x.size), "n_constraints": int(prob["lbg"].size),
-        "n_aux": prob["n_aux"], "c": prob["c"], "objective_smooth": -float(sol["f"])}
+        info = {"n_variables": int(x.size), "n_constraints": int(prob["lbg"].size), "n_aux": prob["n_aux"],
+                "c": prob["c"], "objective_smooth": -float(sol["f"]), "attempts": 1}
         if not np.all(np.isfinite(x)):
-            return PlanResult(Status.INVALID_OUTPUT, None, raw, stats.get("iter_count"), solve_s, build_s,
+            return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
                               "solver returned NaN or inf", info)
-        traj = self.trajectory(scenario, prob["knot_t"], prob["unpack"](x))
+        traj = cfg.trajectory(scenario, prob["knot_t"], prob["unpack"](x))
         if not traj.is_finite():
-            return PlanResult(Status.INVALID_OUTPUT, None, raw, stats.get("iter_count"), solve_s, build_s,
+            return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
                               "trajectory has NaN or inf", info)
-        return PlanResult(status, traj, raw, int(stats.get("iter_count", -1)), solve_s, build_s, "", info)
+        return PlanResult(status, traj, raw, iters, solve_s, build_s, "", info)
 
     # ---------------------------------------------------------------------------------------
     def _ipopt_options(self) -> dict:
