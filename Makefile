@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 RUN_DIR := runs/power_tower_2d4t/stl/seed0
 
-.PHONY: run test bench clean
+.PHONY: run test smoke paper figures bench clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -21,6 +21,21 @@ run: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+# every method on the reduced-horizon scenario, in parallel, then collected and checked
+smoke: $(STAMP)
+	$(BIN)/towerbench experiment=smoke hydra/launcher=joblib hydra.launcher.n_jobs=2
+	$(BIN)/python -m towerbench.collect runs/smoke --out runs/smoke/tables
+	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 2 --all-success
+
+# the paper sweep (one job at a time, so that runtimes are not shared), its tables and figures
+paper: $(STAMP)
+	$(BIN)/towerbench experiment=paper
+	$(BIN)/python -m towerbench.collect results/runs --out results
+	$(BIN)/python -m paper_figs.make_all results
+
+figures: $(STAMP)
+	$(BIN)/python -m paper_figs.make_all results
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_planner.py

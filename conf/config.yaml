@@ -4,18 +4,33 @@ defaults:
   - scenario: power_tower_2d4t
   - method: stl
   - _self_
+  - experiment: null   # experiment=smoke|paper|... sets a sweep (after _self_, so it wins)
   - override hydra/job_logging: stdout
   - override hydra/hydra_logging: none
 
 seed: 0
 # where runs go; one directory per (scenario, method, seed)
 runs_dir: runs
-# write PNG figures of the run next to its results
-figures: false
+# re-run even when runs_dir already holds this run with the same config (hash)
+force: false
+harness:
+  isolate: true       # plan in a child process: a crash or hang becomes a row, not a lost sweep
+  timeout_s: 3600.0   # kill a plan that runs longer (status timeout)
 
+# Run directories: runs_dir/<scenario>/<method>/seed<seed>/[other overrides], so that runs
+# that differ in any other value (a method option, a scenario parameter) never share one.
 hydra:
   run:
-    dir: ${runs_dir}/${scenario.name}/${method.name}/seed${seed}
+    dir: ${runs_dir}/${scenario.name}/${method.name}/seed${seed}/${hydra.job.override_dirname}
+  sweep:
+    dir: ${runs_dir}
+    subdir: ${scenario.name}/${method.name}/seed${seed}/${hydra.job.override_dirname}
   output_subdir: null   # the run writes its own composed config, atomically, after validation
+  callbacks:
+    sweep_progress:
+      _target_: towerbench.sweep.SweepProgress
   job:
     chdir: false
+    config:
+      override_dirname:
+        exclude_keys: [scenario, method, seed, runs_dir, experiment, force, harness.isolate, harness.timeout_s]

@@ -21,7 +21,11 @@ def earlier_run(tmp_path):
     run.mkdir(parents=True)
     (run / "result.json").write_text(json.dumps({"robustness": 0.5}))
     (run / "trajectory.csv").write_text("t,drone\n0,1\n")
-    return tmp_path, {p.name: p.read_bytes() for p in run.iterdir()}
+    return tmp_path, _files(tmp_path)
+
+
+def _files(root):
+    return {str(p.relative_to(root)): p.read_bytes() for p in root.rglob("*") if p.is_file()}
 
 
 @pytest.mark.parametrize("override, message", [
@@ -44,8 +48,7 @@ def test_bad_value_is_rejected_and_nothing_is_lost(earlier_run, override, messag
     assert proc.returncode == 2, (proc.stdout, proc.stderr)
     assert message in proc.stderr
     assert proc.stderr.strip().count("\n") == 0  # one line
-    run = runs / "power_tower_2d4t" / "stl" / "seed0"
-    assert {p.name: p.read_bytes() for p in run.iterdir()} == before
+    assert _files(runs) == before  # nothing written anywhere, earlier results untouched
 
 
 def test_unknown_scenario_is_a_hydra_error(tmp_path):

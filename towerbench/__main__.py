@@ -1,7 +1,10 @@
 """Hydra app: ``towerbench scenario=power_tower_2d4t method=stl seed=0`` (or ``python -m towerbench``).
 
-Exit codes: 0 the plan passed every check; 3 the run completed and wrote its row but the plan
-is not a checked solution; 2 bad input (nothing written).
+A single run exits 0 when the plan passed every check, 3 when the run finished and wrote its
+row but the plan is not a checked solution, and 2 on bad input (nothing written). Inside a
+sweep (``-m`` or an experiment) bad input becomes a row with status ``error`` instead, and
+the sweep goes on. A run already in ``runs_dir`` with the same config hash is not repeated
+(``force=true`` repeats it).
 """
 
 from __future__ import annotations
@@ -11,27 +14,40 @@ import sys
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # MUMPS' threads only add system time on this size
 
-import hydra
-from hydra.core.hydra_config import HydraConfig
-from omegaconf import DictConfig
+import hydra  # noqa: E402
+from hydra.core.hydra_config import HydraConfig  # noqa: E402
+from hydra.types import RunMode  # noqa: E402
+from omegaconf import DictConfig  # noqa: E402
 
-from towerbench.run import ConfigError, run, summary
-from towerbench.scenarios import ScenarioError
+from towerbench.run import ConfigError, cached_row, config_hash, error_row, run, summary  # noqa: E402
+from towerbench.scenarios import ScenarioError  # noqa: E402
 
 CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf")
 
 
 @hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="config")
-def app(cfg: DictConfig) -> None:
-    run_dir = HydraConfig.get().runtime.output_dir
+def app(cfg: DictConfig) -> str:
+    hc = HydraConfig.get()
+    run_dir = hc.runtime.output_dir
+    multirun = hc.mode == RunMode.MULTIRUN
     try:
-        row = run(cfg, run_dir)
+        if not cfg.get("force") and isinstance(cfg.get("seed"), int):
+            row = cached_row(run_dir, config_hash(cfg))
+            if row is not None:
+                print(f"cached (same config, force=true to repeat): {row['status']} -> {run_dir}")
+                return f"cached:{row['status']}"
+        row = run(cfg, run_dir, isolate=bool(cfg.harness.isolate), timeout_s=float(cfg.harness.timeout_s))
     except (ScenarioError, ConfigError, ValueError) as e:
+        if multirun:
+            error_row(cfg, run_dir, str(e))
+            print(f"towerbench: error (row written): {e}", file=sys.stderr)
+            return "error"
         print(f"towerbench: error: {e}", file=sys.stderr)
         sys.exit(2)
-    print(summary(row, run_dir))
-    if not row.get("success"):
+    print(summary(row, run_dir), flush=True)
+    if not multirun and not row.get("success"):
         sys.exit(3)
+    return str(row["status"])
 
 
 def main() -> None:

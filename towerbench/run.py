@@ -11,6 +11,11 @@ import dataclasses
 import hashlib
 import json
 import math
+import pickle
+import signal
+import subprocess
+import sys
+import tempfile
 import time
 import traceback
 from pathlib import Path
@@ -114,31 +119,92 @@ def trajectory_csv(result: PlanResult) -> str:
 
 
 def plan_and_check(scn: Scenario, method, seed: int) -> tuple[PlanResult, Status, dict, float]:
-    """Time ``method.plan`` the same way for every method, then run the harness checks."""
+    """Time ``method.plan`` the same way for every method, then run the harness checks (in-process)."""
+    result, runtime = _timed_plan(scn, method, seed)
+    status, metrics = evaluate_plan(scn, result)
+    return result, status, metrics, runtime
+
+
+def _timed_plan(scn: Scenario, method, seed: int) -> tuple[PlanResult, float]:
     t0 = time.perf_counter()
     try:
         result = method.plan(scn, seed=seed)
     except Exception as e:  # a method bug is an ``error`` row, not a lost run
         result = PlanResult(Status.ERROR, None, "", message=f"{type(e).__name__}: {e}",
-                            info={"traceback": traceback.format_exc()})
-    runtime = time.perf_counter() - t0
-    status, metrics = evaluate_plan(scn, result)
-    return result, status, metrics, runtime
+                            info={"traceback": traceback.format_exc()[-2000:]})
+    return result, time.perf_counter() - t0
 
 
-def run(cfg: DictConfig, run_dir: str | Path) -> dict[str, Any]:
-    """Validate, plan, check and write one run directory; returns the result row.
+def plan_in_child(cfg: DictConfig, seed: int, timeout_s: float) -> tuple[PlanResult, float]:
+    """Plan in a fresh interpreter (``towerbench.worker``): a native crash or a hang becomes a status.
 
-    Raises ``ScenarioError`` / ``ConfigError`` before anything is written.
+    A subprocess rather than multiprocessing, so it works the same under every launcher
+    (joblib's loky workers cannot spawn multiprocessing children), and a fresh process per
+    plan gives methods with process-wide state (OMPL's seed) a clean start.
     """
-    run_dir = Path(run_dir)
-    if not isinstance(cfg.get("seed"), int) or isinstance(cfg.get("seed"), bool):
-        raise ConfigError(f"seed must be an integer (got {cfg.get('seed')!r})")
+    job = {"scenario": OmegaConf.to_container(cfg.scenario, resolve=True),
+           "method": OmegaConf.to_container(cfg.method, resolve=True), "seed": seed}
+    with tempfile.TemporaryDirectory(prefix="towerbench-job-") as tmp:
+        jpath, out = Path(tmp) / "job.json", Path(tmp) / "out.pkl"
+        jpath.write_text(json.dumps(job))
+        t0 = time.perf_counter()
+        try:
+            proc = subprocess.run([sys.executable, "-m", "towerbench.worker", str(jpath), str(out)],
+                                  capture_output=True, text=True, timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            return (PlanResult(Status.TIMEOUT, None, "", message=f"harness timeout after {timeout_s:g} s"),
+                    time.perf_counter() - t0)
+        elapsed = time.perf_counter() - t0
+        if proc.returncode == 0 and out.is_file():
+            return pickle.loads(out.read_bytes())
+    code = proc.returncode
+    why = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
+    tail = " | ".join(proc.stderr.strip().splitlines()[-3:])
+    return PlanResult(Status.CRASHED, None, "", message=f"planner process {why}" + (f": {tail}" if tail else "")), elapsed
+
+
+RETRIED = ("crashed", "error")  # rows that did not complete a plan are run again
+
+
+def cached_row(run_dir: str | Path, chash: str) -> dict | None:
+    """The saved row of ``run_dir`` if it completed with this config hash, else None."""
+    try:
+        row = json.loads((Path(run_dir) / "result.json").read_text())
+    except (OSError, ValueError):
+        return None
+    ok = row.get("config_hash") == chash and row.get("status") and row["status"] not in RETRIED
+    return row if ok else None
+
+
+def validate(cfg: DictConfig):
+    """Build scenario and method from the config and check they fit; raises before any write."""
+    seed = cfg.get("seed")
+    if not isinstance(seed, int) or isinstance(seed, bool):
+        raise ConfigError(f"seed must be an integer (got {seed!r})")
     scn = build_scenario_from_cfg(cfg.scenario)
     method = build_method_from_cfg(cfg.method)
     if hasattr(method, "validate"):
         method.validate(scn)
-    result, status, metrics, runtime = plan_and_check(scn, method, int(cfg.seed))
+    return scn, method
+
+
+def run(cfg: DictConfig, run_dir: str | Path, *, isolate: bool = True, timeout_s: float = 3600.0) -> dict[str, Any]:
+    """Validate, plan, check and write one run directory; returns the result row.
+
+    Raises ``ScenarioError`` / ``ConfigError`` / ``ValueError`` before anything is written.
+    With ``isolate`` the plan runs in a child process (``plan_in_child``).
+    """
+    scn, method = validate(cfg)
+    if isolate:
+        result, runtime = plan_in_child(cfg, int(cfg.seed), timeout_s)
+    else:
+        result, runtime = _timed_plan(scn, method, int(cfg.seed))
+    status, metrics = evaluate_plan(scn, result)
+    return write_run(cfg, Path(run_dir), scn, result, status, metrics, runtime)
+
+
+def write_run(cfg: DictConfig, run_dir: Path, scn: Scenario, result: PlanResult, status: Status, metrics: dict,
+              runtime: float) -> dict[str, Any]:
     row = result_row(cfg, scn, result, status, metrics, runtime)
     atomic_write_text(run_dir / "config.yaml", OmegaConf.to_yaml(cfg, resolve=True))
     atomic_write_json(run_dir / "scenario.json", scn.to_json())
@@ -147,7 +213,23 @@ def run(cfg: DictConfig, run_dir: str | Path) -> dict[str, Any]:
     else:
         (run_dir / "trajectory.csv").unlink(missing_ok=True)  # never leave a stale trajectory beside a new row
     info = {k: v for k, v in result.info.items() if isinstance(v, (int, float, str, bool)) or v is None}
+    # result.json last: its presence marks the run directory complete
     atomic_write_json(run_dir / "result.json", {**row, "solver_info": info})
+    return row
+
+
+def error_row(cfg: DictConfig, run_dir: Path, message: str) -> dict[str, Any]:
+    """Inside a sweep, bad input becomes a row with status ``error`` (the sweep goes on)."""
+    nan = math.nan
+    seed = cfg.get("seed")
+    row = {"scenario": str(OmegaConf.select(cfg, "scenario.name", default="?")),
+           "method": str(OmegaConf.select(cfg, "method.name", default="?")),
+           "seed": seed if isinstance(seed, int) else nan,
+           "config_hash": config_hash(cfg) if isinstance(seed, int) else "",
+           "status": Status.ERROR.value, "solver_status": "", "message": message, "success": False,
+           "stl_satisfied": False, "robustness": nan, "runtime_s": nan, **provenance()}
+    (Path(run_dir) / "trajectory.csv").unlink(missing_ok=True)
+    atomic_write_json(Path(run_dir) / "result.json", row)
     return row
 
 

@@ -1,0 +1,73 @@
+"""Rebuild every paper figure and table from saved results: ``python -m paper_figs.make_all [RESULTS]``.
+
+Reads RESULTS/runs.csv (default ``results``) and the run directories it points to; never
+plans. Writes RESULTS/figures/*.png and RESULTS/summary.{md,tex}. With no results it says
+which commands to run first and exits non-zero.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import pandas as pd
+
+from paper_figs import fig_scene, fig_states
+from paper_figs.rundata import MissingRunError, load_run
+from towerbench.collect import write_tables
+from towerbench.io import atomic_save_figure
+
+FIRST = ("towerbench experiment=paper hydra/launcher=joblib, then "
+         "python -m towerbench.collect results/runs --out results")
+
+# (file name, figure module, scenario, method): paper figures that the saved runs can show
+FIGURES = [
+    ("fig03_scene_stl.png", fig_scene, "power_tower_2d4t", "stl"),
+    ("fig10_states_stl.png", fig_states, "power_tower_2d4t", "stl"),
+]
+
+
+def pick_run(df: pd.DataFrame, scenario: str, method: str) -> pd.Series | None:
+    """The lowest-seed successful run of (scenario, method), else None."""
+    g = df[(df["scenario"] == scenario) & (df["method"] == method)]
+    ok = g[g["success"].astype(str).str.lower() == "true"] if "success" in g else g.iloc[0:0]
+    return ok.sort_values("seed").iloc[0] if len(ok) else None
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    root = Path(argv[0]) if argv else Path("results")
+    csv = root / "runs.csv"
+    if not csv.is_file():
+        print(f"make_all: error: {csv} not found; run first: {FIRST}", file=sys.stderr)
+        return 2
+    df = pd.read_csv(csv)
+    if df.empty:
+        print(f"make_all: error: {csv} has no rows; run first: {FIRST}", file=sys.stderr)
+        return 2
+    made, missing = [], []
+    for name, mod, scenario, method in FIGURES:
+        row = pick_run(df, scenario, method)
+        if row is None:
+            missing.append(f"{name} (no successful {scenario}/{method} run)")
+            continue
+        try:
+            data = load_run(root / row["run_dir"])
+        except MissingRunError as e:
+            missing.append(f"{name} ({e})")
+            continue
+        fig = mod.make(data)
+        atomic_save_figure(root / "figures" / name, fig, dpi=130)
+        plt.close(fig)
+        made.append(root / "figures" / name)
+    made += write_tables(df, root)
+    for m in made:
+        print(f"wrote {m}")
+    for m in missing:
+        print(f"make_all: warning: skipped {m}", file=sys.stderr)
+    return 0 if len(made) > 2 else 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,148 @@
+"""The harness for real: Hydra sweeps with joblib and submitit_local, caching, crashes, interruption."""
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import pandas as pd
+import pytest
+
+from conftest import ROOT
+from towerbench.schema import readme_text, spec_of
+
+pytestmark = pytest.mark.slow
+
+
+def _app(*args, env_extra=None, timeout=600):
+    env = dict(os.environ, **(env_extra or {}))
+    return subprocess.run([sys.executable, "-m", "towerbench", *args], cwd=ROOT, capture_output=True, text=True,
+                          timeout=timeout, env=env)
+
+
+def _rows(runs):
+    out = subprocess.run([sys.executable, "-m", "towerbench.collect", str(runs), "--out", str(runs / "tables")],
+                         cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    return pd.read_csv(runs / "tables" / "runs.csv")
+
+
+def test_joblib_sweep_then_cached_then_changed(tmp_path):
+    runs = tmp_path / "runs"
+    first = _app("experiment=smoke", f"runs_dir={runs}", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2")
+    assert first.returncode == 0, first.stderr
+    assert "2 runs: 0 cached, 2 to run" in first.stdout
+    assert "sweep finished: 2 runs: 2 solved" in first.stdout
+    df = _rows(runs)
+    assert sorted(df["seed"]) == [0, 1] and set(df["status"]) == {"solved"} and df["success"].all()
+    again = _app("experiment=smoke", f"runs_dir={runs}", "hydra/launcher=joblib")
+    assert "2 runs: 2 cached, 0 to run" in again.stdout, again.stdout
+    assert "SUCCESS" not in again.stdout  # nothing planned
+    changed = _app("experiment=smoke", f"runs_dir={runs}", "seed=0", "method.reg_weight=2e-4")
+    assert "1 runs: 0 cached, 1 to run" in changed.stdout, changed.stdout
+    df2 = _rows(runs)
+    assert len(df2) == 3  # the changed run has a directory of its own; the others are kept
+    changed_row = df2[df2["run_dir"].str.contains("reg_weight")].iloc[0]
+    assert float(changed_row["p_method_reg_weight"]) == pytest.approx(2e-4) and changed_row["seed"] == 0
+
+
+def test_submitit_local_sweep(tmp_path):
+    runs = tmp_path / "runs"
+    proc = _app("experiment=smoke", "seed=0", f"runs_dir={runs}", "hydra/launcher=submitit_local")
+    assert proc.returncode == 0, proc.stderr
+    df = _rows(runs)
+    assert len(df) == 1 and df["status"].iloc[0] == "solved" and bool(df["success"].iloc[0])
+
+
+def test_a_native_crash_is_a_row_and_the_rest_completes(tmp_path):
+    runs = tmp_path / "runs"
+    proc = _app("-m", "--config-dir", str(ROOT / "tests" / "conf"), "scenario=power_tower_2d4t_short",
+                "method=stl,crash", "seed=0", f"runs_dir={runs}", env_extra={"PYTHONPATH": str(ROOT / "tests")})
+    assert proc.returncode == 0, proc.stderr
+    df = _rows(runs).set_index("method")
+    assert df.loc["crash", "status"] == "crashed"
+    assert "SIGSEGV" in df.loc["crash", "message"]
+    assert pd.isna(df.loc["crash", "robustness"]) and not df.loc["crash", "success"]
+    assert df.loc["stl", "status"] == "solved"
+    assert "1 crashed" in proc.stdout and "1 solved" in proc.stdout
+
+
+def test_bad_value_in_a_sweep_is_an_error_row(tmp_path):
+    runs = tmp_path / "runs"
+    proc = _app("-m", "scenario=power_tower_2d4t_short", "seed=0", "method.knot_dt=0.7,1.0", f"runs_dir={runs}")
+    assert proc.returncode == 0, proc.stderr
+    assert "sweep finished: 2 runs: 1 error, 1 solved" in proc.stdout
+    assert "method.knot_dt must divide the horizon T = 36.0 (got 0.7)" in proc.stderr
+    # the two jobs differ only in a method option: each has its own directory and row
+    rows = _rows(runs)
+    assert sorted(rows["status"]) == ["error", "solved"]
+    err = rows[rows.status == "error"].iloc[0]
+    assert "knot_dt" in err["run_dir"] and "must divide the horizon" in err["message"]
+    # an error row is not a completed run: a re-run tries it again
+    again = _app("-m", "scenario=power_tower_2d4t_short", "seed=0", "method.knot_dt=0.7,1.0", f"runs_dir={runs}")
+    assert "2 runs: 1 cached, 1 to run" in again.stdout
+
+
+def test_interrupted_sweep_resumes_without_repeating(tmp_path):
+    runs = tmp_path / "runs"
+    cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "seed=0,1,2", f"runs_dir={runs}"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    first = runs / "power_tower_2d4t_short" / "stl" / "seed0" / "result.json"
+    deadline = time.time() + 300
+    while not first.exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.2)
+    assert first.exists()
+    os.killpg(proc.pid, signal.SIGINT)
+    proc.communicate(timeout=120)
+    leftovers = [p for p in runs.rglob("*.tmp")]
+    assert leftovers == []
+    done_before = {p.parent.name for p in runs.rglob("result.json")}
+    assert "seed0" in done_before
+    again = _app("experiment=smoke", "seed=0,1,2", f"runs_dir={runs}")
+    assert again.returncode == 0, again.stderr
+    assert f"3 runs: {len(done_before)} cached, {3 - len(done_before)} to run" in again.stdout
+    assert len(_rows(runs)) == 3
+
+
+def test_results_readme_matches_the_schema():
+    assert (ROOT / "results" / "README.md").read_text() == readme_text()
+
+
+def test_committed_results_follow_the_schema_and_rebuild_the_figures(tmp_path):
+    df = pd.read_csv(ROOT / "results" / "runs.csv")
+    assert len(df) > 0
+    assert [c for c in df.columns if spec_of(c) is None] == []
+    copy = tmp_path / "results"
+    shutil.copytree(ROOT / "results", copy)
+    shutil.rmtree(copy / "figures")
+    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(copy)], cwd=ROOT, capture_output=True,
+                          text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert (copy / "figures" / "fig03_scene_stl.png").stat().st_size > 10_000
+    assert (copy / "figures" / "fig10_states_stl.png").stat().st_size > 10_000
+
+
+def test_collect_warns_on_corrupt_and_partial_and_fails_when_empty(tmp_path):
+    bad = tmp_path / "runs" / "a" / "stl" / "seed0"
+    bad.mkdir(parents=True)
+    (bad / "result.json").write_text("{not json")
+    part = tmp_path / "runs" / "b" / "stl" / "seed0"
+    part.mkdir(parents=True)
+    (part / "trajectory.csv").write_text("t\n")
+    proc = subprocess.run([sys.executable, "-m", "towerbench.collect", str(tmp_path / "runs"), "--out",
+                           str(tmp_path / "out")], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert proc.returncode != 0
+    assert f"{bad}: corrupt result.json" in proc.stderr
+    assert f"{part}: no result.json" in proc.stderr
+    assert not (tmp_path / "out" / "runs.csv").exists()
+
+
+def test_make_all_without_results_says_what_to_run(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(tmp_path)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2
+    assert "towerbench experiment=paper" in proc.stderr
+    assert not (tmp_path / "figures").exists()

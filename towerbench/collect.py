@@ -1,0 +1,137 @@
+"""Gather run directories into ``runs.csv`` and per-(scenario, method) summary tables.
+
+    python -m towerbench.collect [RUNS_DIR ...] [--out results]
+
+Every ``result.json`` under RUNS_DIR becomes one row. A directory with run files but no
+readable ``result.json`` (partial, interrupted, corrupt) is skipped with a warning naming
+it. Exits non-zero when no row was found.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from towerbench.io import atomic_write_text
+from towerbench.schema import order, spec_of
+
+RUN_FILES = ("result.json", "config.yaml", "trajectory.csv", "scenario.json")
+
+
+def gather(roots: list[Path], out: Path) -> tuple[pd.DataFrame, list[str]]:
+    rows, warnings = [], []
+    dirs = set()
+    for root in roots:
+        if not root.is_dir():
+            warnings.append(f"{root}: not a directory, skipped")
+            continue
+        for f in RUN_FILES:
+            dirs.update(p.parent for p in root.rglob(f) if ".submitit" not in p.parts and ".sweep" not in p.parts)
+    for d in sorted(dirs):
+        path = d / "result.json"
+        if not path.is_file():
+            warnings.append(f"{d}: no result.json (partial or interrupted run), skipped")
+            continue
+        try:
+            row = json.loads(path.read_text())
+            if not isinstance(row, dict) or not {"scenario", "method", "seed", "status"} <= set(row):
+                raise ValueError("missing keys scenario/method/seed/status")
+        except (OSError, ValueError) as e:
+            warnings.append(f"{d}: corrupt result.json ({e}), skipped")
+            continue
+        row.pop("solver_info", None)
+        row["run_dir"] = os.path.relpath(d, out)
+        unknown = sorted(c for c in row if spec_of(c) is None)
+        if unknown:
+            warnings.append(f"{d}: columns not in the schema dropped: {', '.join(unknown)}")
+            for c in unknown:
+                row.pop(c)
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    if len(df):
+        df = df[order(df.columns)].sort_values(["scenario", "method", "seed"], kind="stable")
+    return df, warnings
+
+
+def _num(df, col):
+    return pd.to_numeric(df[col], errors="coerce") if col in df else pd.Series(np.nan, index=df.index)
+
+
+def summarize(df: pd.DataFrame) -> pd.DataFrame:
+    """Per scenario and method: success rate, runtime median and IQR, robustness, energy, distances."""
+    out = []
+    for (scn, meth), g in df.groupby(["scenario", "method"], sort=True):
+        succ = g["success"].fillna(False).astype(bool) if "success" in g else pd.Series(False, index=g.index)
+        rt = _num(g, "runtime_s")
+        statuses = ", ".join(f"{k} {v}" for k, v in g["status"].value_counts().sort_index().items())
+        out.append({
+            "scenario": scn, "method": meth, "runs": len(g), "success_rate": succ.mean(),
+            "runtime_median_s": rt.median(), "runtime_iqr_s": rt.quantile(0.75) - rt.quantile(0.25),
+            "robustness_median": _num(g, "robustness").median(), "robustness_min": _num(g, "robustness").min(),
+            "energy_proxy_median": _num(g, "energy_proxy_m2ps3").median(),
+            "min_separation_m": _num(g, "min_separation_m").min(),
+            "min_clearance_m": _num(g, "min_clearance_m").min(), "statuses": statuses,
+        })
+    return pd.DataFrame(out)
+
+
+def _cell(v, latex=False) -> str:
+    if isinstance(v, float):
+        return "--" if math.isnan(v) else f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
+    s = str(v)
+    return s.replace("_", r"\_") if latex else s
+
+
+def to_markdown(t: pd.DataFrame) -> str:
+    cols = list(t.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    lines += ["| " + " | ".join(_cell(v) for v in r) + " |" for r in t.itertuples(index=False)]
+    return "\n".join(lines) + "\n"
+
+
+def to_latex(t: pd.DataFrame) -> str:
+    cols = list(t.columns)
+    lines = [r"\begin{tabular}{" + "l" * 2 + "r" * (len(cols) - 2) + "}", r"\hline",
+             " & ".join(_cell(c, True) for c in cols) + r" \\", r"\hline"]
+    lines += [" & ".join(_cell(v, True) for v in r) + r" \\" for r in t.itertuples(index=False)]
+    lines += [r"\hline", r"\end{tabular}"]
+    return "\n".join(lines) + "\n"
+
+
+def write_tables(df: pd.DataFrame, out: Path) -> list[Path]:
+    t = summarize(df)
+    md = "# Summary per scenario and method\n\nFrom `runs.csv`; runtime is the wall time of plan().\n\n" + to_markdown(t)
+    atomic_write_text(out / "summary.md", md)
+    atomic_write_text(out / "summary.tex", to_latex(t))
+    return [out / "summary.md", out / "summary.tex"]
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="gather run directories into runs.csv and summary tables")
+    ap.add_argument("runs", nargs="*", default=["runs"], help="run directories to search (default: runs)")
+    ap.add_argument("--out", default="results", help="where runs.csv and the tables go (default: results)")
+    args = ap.parse_args(argv)
+    out = Path(args.out)
+    df, warnings = gather([Path(r) for r in args.runs], out)
+    for w in warnings:
+        print(f"collect: warning: {w}", file=sys.stderr)
+    if df.empty:
+        print(f"collect: error: no run found under {', '.join(args.runs)}; run `towerbench experiment=smoke` "
+              f"(or another sweep) first", file=sys.stderr)
+        return 1
+    atomic_write_text(out / "runs.csv", df.to_csv(index=False))
+    written = [out / "runs.csv", *write_tables(df, out)]
+    counts = ", ".join(f"{n} {s}" for s, n in df["status"].value_counts().sort_index().items())
+    print(f"collect: {len(df)} runs ({counts}) -> {', '.join(map(str, written))}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

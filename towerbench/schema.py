@@ -1,0 +1,101 @@
+"""The schema of a result row: one module owns every column, its type and its meaning.
+
+``results/README.md`` is generated from here (``python -m towerbench.schema``) and a test
+checks that the committed file matches. Missing values are NaN (empty in CSV, null in JSON).
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+
+# (name or pattern, type, description). Patterns use <...> for the variable part.
+COLUMNS: list[tuple[str, str, str]] = [
+    # keys
+    ("scenario", "str", "scenario name (conf/scenario/<name>.yaml)"),
+    ("method", "str", "method name (conf/method/<name>.yaml)"),
+    ("seed", "int", "seed passed to plan()"),
+    ("config_hash", "str", "hash of the resolved scenario, method and seed; equal hashes are the same run"),
+    ("run_dir", "str", "run directory, relative to the folder holding runs.csv (added by collect)"),
+    # parameters
+    ("p_scenario_<key>", "float", "scenario parameter <key>: Ts, T (s), v_max (m/s), a_max (m/s^2), delta_min (m), "
+                                  "c, dwell_s (s), n_drones, n_targets, n_obstacles"),
+    ("p_method_<key>", "any", "method option <key>, as configured"),
+    # outcome
+    ("status", "str", "the run's status: solved, acceptable, iteration_limit, timeout, infeasible, invalid_output, "
+                      "error, crashed"),
+    ("solver_status", "str", "the solver's own words, as returned (IPOPT return_status)"),
+    ("message", "str", "what went wrong, when something did"),
+    ("success", "bool", "status solved/acceptable and every check below passed"),
+    ("stl_satisfied", "bool", "exact mission robustness > 0"),
+    ("collision_free", "bool", "FCL signed distance to every obstacle > 0 at every sample"),
+    ("in_workspace", "bool", "every sample inside the workspace"),
+    ("separated", "bool", "every pair of drones at least delta_min apart at every sample"),
+    ("within_bounds", "bool", "|v| <= v_max and |a| <= a_max per axis at every sample"),
+    # metrics
+    ("robustness", "float", "exact STL robustness of the mission at t = 0 (m), from the trajectory"),
+    ("robustness_<name>", "float", "exact robustness of the named sub-formula <name> (m)"),
+    ("min_separation_m", "float", "smallest distance between two drones (m)"),
+    ("clearance_<obstacle>_m", "float", "smallest FCL signed distance to <obstacle> (m, negative inside)"),
+    ("min_clearance_m", "float", "smallest FCL signed distance to any obstacle (m)"),
+    ("min_workspace_margin_m", "float", "smallest distance inside the workspace faces (m, negative outside)"),
+    ("max_abs_v<axis>_mps", "float", "largest |v| along <axis> in x, y, z (m/s)"),
+    ("max_abs_a<axis>_mps2", "float", "largest |a| along <axis> in x, y, z (m/s^2)"),
+    ("energy_proxy_m2ps3", "float", "sum over drones of the integral of ||a||^2 dt (m^2/s^3)"),
+    ("path_length_m", "float", "sum over drones of the path length (m)"),
+    ("mission_time_s", "float", "time by which every drone has visited its targets and is home (s)"),
+    # effort
+    ("iterations", "int", "solver iterations"),
+    ("runtime_s", "float", "wall time of plan(), measured by the harness (s)"),
+    ("build_time_s", "float", "time the method spent building its problem (s)"),
+    ("solve_time_s", "float", "time the method spent in its solver (s)"),
+    # provenance
+    ("git_sha", "str", "commit of the code that ran"),
+    ("git_dirty", "bool", "tracked files had uncommitted changes"),
+    ("host", "str", "machine name"),
+    ("cpu", "str", "CPU model"),
+    ("n_cpus", "int", "CPUs seen by the process"),
+    ("python", "str", "Python version"),
+    ("timestamp_utc", "str", "when the row was written"),
+    ("v_<package>", "str", "version of <package> (numpy, scipy, casadi, python_fcl, hydra_core, pandas, "
+                           "matplotlib, ompl)"),
+]
+
+_PATTERNS = [(re.compile("^" + re.escape(n).replace(re.escape("<"), "<").replace(re.escape(">"), ">")
+                         .replace("<key>", ".+").replace("<name>", ".+").replace("<obstacle>", ".+")
+                         .replace("<axis>", "[xyz]").replace("<package>", ".+") + "$"), n)
+             for n, _, _ in COLUMNS]
+
+
+def spec_of(column: str) -> str | None:
+    """The schema entry (name or pattern) a column belongs to, or None if it is unknown."""
+    for rx, name in _PATTERNS:
+        if rx.match(column):
+            return name
+    return None
+
+
+def order(columns) -> list[str]:
+    """Columns sorted by their schema entry, then by name."""
+    rank = {name: i for i, (name, _, _) in enumerate(COLUMNS)}
+    return sorted(columns, key=lambda c: (rank.get(spec_of(c), len(rank)), c))
+
+
+def readme_text() -> str:
+    lines = [
+        "# Result tables",
+        "",
+        "`runs.csv` holds one row per run, gathered by `python -m towerbench.collect` from the run",
+        "directories (`result.json`). `summary.md` and `summary.tex` aggregate it per scenario and",
+        "method. This file is generated from `towerbench/schema.py` (`python -m towerbench.schema`).",
+        "Missing values are empty (NaN), never 0.",
+        "",
+        "| column | type | meaning |",
+        "|---|---|---|",
+    ]
+    lines += [f"| `{n}` | {t} | {d} |" for n, t, d in COLUMNS]
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    sys.stdout.write(readme_text())

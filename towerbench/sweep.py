@@ -1,0 +1,110 @@
+"""Hydra callbacks for sweeps: what is cached before the sweep, progress as jobs end, statuses after.
+
+Jobs may run in other processes (joblib, submitit), so progress goes through an append-only
+file in the sweep directory: each job appends one JSON line when it ends.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+from hydra.experimental.callback import Callback
+from omegaconf import DictConfig, OmegaConf
+
+PROGRESS = ".sweep/progress.jsonl"
+START = ".sweep/start.json"
+
+
+def _fmt(s: float) -> str:
+    s = max(0.0, s)
+    return f"{s:.0f} s" if s < 120 else f"{s / 60:.1f} min"
+
+
+def expand_jobs(config: DictConfig) -> list[list[str]]:
+    """The override lists of every job of this multirun (basic-sweeper semantics)."""
+    from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    node = config.hydra.sweeper.get("params")
+    params = OmegaConf.to_container(node, resolve=False) if node is not None else {}
+    task = list(config.hydra.overrides.task)
+    given = {o.split("=", 1)[0].lstrip("+~") for o in task}
+    ovr = [f"{k}={v}" for k, v in params.items() if k not in given] + task
+    parsed = OverridesParser.create().parse_overrides(ovr)
+    return [job for batch in BasicSweeper.split_arguments(parsed, None) for job in batch]
+
+
+def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
+    from hydra import compose
+
+    from towerbench.run import cached_row, config_hash
+
+    cached = 0
+    for job in jobs:
+        try:
+            cfg = compose(config_name="config", overrides=job, return_hydra_config=True)
+            run_dir = Path(cfg.hydra.sweep.dir) / str(cfg.hydra.sweep.subdir)
+            if not cfg.get("force") and cached_row(run_dir, config_hash(cfg)):
+                cached += 1
+        except Exception:  # a job whose config does not compose will say why when it runs
+            pass
+    return cached, len(jobs) - cached
+
+
+class SweepProgress(Callback):
+    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        root = Path(config.hydra.sweep.dir)
+        try:
+            jobs = expand_jobs(config)
+            cached, to_run = count_cached(config, jobs)
+            print(f"sweep: {len(jobs)} runs: {cached} cached, {to_run} to run -> {root}", flush=True)
+        except Exception as e:  # progress is a courtesy; never stop a sweep for it
+            jobs, cached, to_run = [], 0, 0
+            print(f"sweep: could not pre-count the jobs ({type(e).__name__}: {e})", flush=True)
+        (root / ".sweep").mkdir(parents=True, exist_ok=True)
+        (root / PROGRESS).write_text("")
+        (root / START).write_text(json.dumps({"t0": time.time(), "total": len(jobs), "cached": cached}))
+
+    def on_job_end(self, config: DictConfig, job_return: Any, **kwargs: Any) -> None:
+        from hydra.core.hydra_config import HydraConfig
+        from hydra.types import RunMode
+
+        try:
+            if HydraConfig.get().mode != RunMode.MULTIRUN:
+                return
+            root = Path(HydraConfig.get().sweep.dir)
+            try:
+                value = job_return.return_value
+            except Exception as e:  # the job raised: Hydra keeps the exception
+                value = f"crashed:{type(e).__name__}"
+            line = json.dumps({"status": str(value), "t": time.time()}) + "\n"
+            fd = os.open(root / PROGRESS, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+            try:
+                os.write(fd, line.encode())
+            finally:
+                os.close(fd)
+            start = json.loads((root / START).read_text())
+            done = [json.loads(x) for x in (root / PROGRESS).read_text().splitlines() if x.strip()]
+            ran = [d for d in done if not d["status"].startswith("cached")]
+            elapsed = time.time() - start["t0"]
+            total, to_run = start["total"], start["total"] - start["cached"]
+            eta = elapsed / len(ran) * max(0, to_run - len(ran)) if ran else float("nan")
+            eta_s = _fmt(eta) if ran else "n/a"
+            print(f"[{len(done)}/{total or '?'}] elapsed {_fmt(elapsed)}, ETA {eta_s}", flush=True)
+        except Exception:
+            pass
+
+    def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
+        root = Path(config.hydra.sweep.dir)
+        try:
+            done = [json.loads(x) for x in (root / PROGRESS).read_text().splitlines() if x.strip()]
+        except OSError:
+            done = []
+        counts = Counter(d["status"] for d in done)
+        parts = ", ".join(f"{n} {k}" for k, n in sorted(counts.items()))
+        print(f"sweep finished: {len(done)} runs: {parts or 'none'}", flush=True)
