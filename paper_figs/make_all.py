@@ -13,7 +13,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from paper_figs import fig_scene, fig_states
+from paper_figs import fig_power, fig_scene, fig_states, fig_tradeoff
 from paper_figs.rundata import MissingRunError, load_run
 from towerbench.collect import write_tables
 from towerbench.io import atomic_save_figure
@@ -21,16 +21,27 @@ from towerbench.io import atomic_save_figure
 FIRST = ("towerbench experiment=paper hydra/launcher=joblib, then "
          "python -m towerbench.collect results/runs --out results")
 
-# (file name, figure module, scenario, method): paper figures that the saved runs can show
+# (file name, figure module, scenario, method): paper figures of one saved run each
 FIGURES = [
     ("fig03_scene_stl.png", fig_scene, "power_tower_2d4t", "stl"),
     ("fig10_states_stl.png", fig_states, "power_tower_2d4t", "stl"),
+    ("fig05_scene_stl_energy.png", fig_scene, "power_tower_2d4t_ea", "stl_energy"),
+    ("fig11_states_stl_energy.png", fig_states, "power_tower_2d4t_ea", "stl_energy"),
 ]
+# Fig. 7 compares the two planners on the energy-aware scenario
+POWER = ("fig07_power.png", "power_tower_2d4t_ea", {"basic (eq. 3)": "stl", "energy-aware (eq. 4)": "stl_energy"})
+TRADEOFF = ("fig_energy_tradeoff.png", "power_tower_2d4t_ea")
+
+
+def _default_options(g: pd.DataFrame) -> pd.DataFrame:
+    """Runs made with the method's configured options (no extra overrides in the run directory)."""
+    parts = g["run_dir"].astype(str).str.rstrip("/").str.split("/")
+    return g[parts.str[-1].str.startswith("seed")]
 
 
 def pick_run(df: pd.DataFrame, scenario: str, method: str) -> pd.Series | None:
-    """The lowest-seed successful run of (scenario, method), else None."""
-    g = df[(df["scenario"] == scenario) & (df["method"] == method)]
+    """The lowest-seed successful run of (scenario, method) with default options, else None."""
+    g = _default_options(df[(df["scenario"] == scenario) & (df["method"] == method)])
     ok = g[g["success"].astype(str).str.lower() == "true"] if "success" in g else g.iloc[0:0]
     return ok.sort_values("seed").iloc[0] if len(ok) else None
 
@@ -61,6 +72,29 @@ def main(argv: list[str] | None = None) -> int:
         atomic_save_figure(root / "figures" / name, fig, dpi=130)
         plt.close(fig)
         made.append(root / "figures" / name)
+    name, scenario, labels = POWER
+    runs = {}
+    for label, method in labels.items():
+        row = pick_run(df, scenario, method)
+        if row is not None:
+            runs[label] = load_run(root / row["run_dir"])
+    if len(runs) == len(labels):
+        fig = fig_power.make(runs)
+        atomic_save_figure(root / "figures" / name, fig, dpi=130)
+        plt.close(fig)
+        made.append(root / "figures" / name)
+    else:
+        missing.append(f"{name} (needs successful {scenario} runs of {', '.join(labels.values())})")
+    name, scenario = TRADEOFF
+    sweep = df[(df["scenario"] == scenario) & (df["method"] == "stl_energy")
+               & df["run_dir"].astype(str).str.contains("energy_weight")]
+    if len(sweep) >= 2:
+        fig = fig_tradeoff.make(sweep, pick_run(df, scenario, "stl"))
+        atomic_save_figure(root / "figures" / name, fig, dpi=130)
+        plt.close(fig)
+        made.append(root / "figures" / name)
+    else:
+        missing.append(f"{name} (needs the energy_tradeoff sweep)")
     made += write_tables(df, root)
     for m in made:
         print(f"wrote {m}")

@@ -42,6 +42,10 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("max_abs_v<axis>_mps", "float", "largest |v| along <axis> in x, y, z (m/s)"),
     ("max_abs_a<axis>_mps2", "float", "largest |a| along <axis> in x, y, z (m/s^2)"),
     ("energy_proxy_m2ps3", "float", "sum over drones of the integral of ||a||^2 dt (m^2/s^3)"),
+    ("energy_J", "float", "rotor energy of all drones (J): momentum-theory model of a DJI F450-class quadrotor "
+                          "(towerbench/metrics/energy.py)"),
+    ("energy_J_d<k>", "float", "rotor energy of drone <k> (J)"),
+    ("peak_power_W", "float", "largest rotor power of any drone at any sample (W)"),
     ("path_length_m", "float", "sum over drones of the path length (m)"),
     ("mission_time_s", "float", "time by which every drone has visited its targets and is home (s)"),
     # effort
@@ -63,7 +67,7 @@ COLUMNS: list[tuple[str, str, str]] = [
 
 _PATTERNS = [(re.compile("^" + re.escape(n).replace(re.escape("<"), "<").replace(re.escape(">"), ">")
                          .replace("<key>", ".+").replace("<name>", ".+").replace("<obstacle>", ".+")
-                         .replace("<axis>", "[xyz]").replace("<package>", ".+") + "$"), n)
+                         .replace("<axis>", "[xyz]").replace("<k>", "[0-9]+").replace("<package>", ".+") + "$"), n)
              for n, _, _ in COLUMNS]
 
 

@@ -8,6 +8,7 @@ c: null               # LSE scaling; null takes the scenario's (Table I: 5)
 min_encoding: epigraph  # epigraph: exact min (z <= every leaf); lse: Def. 2 for mins too
 fan_in: 16
 hull_splits: 2        # Bernstein sub-intervals per segment for |v|, |a| bounds
+energy_weight: 0.0     # > 0 turns on the energy-aware objective of eq. (4) (method=stl_energy)
 reg_weight: 1.0e-4
 rest_at_end: true
 cruise_mps: 1.5       # initial-guess cruise speed

@@ -83,6 +83,7 @@ class STLPlanner:
     hull_splits: int = 2
     min_encoding: str = "epigraph"  # "epigraph" (exact min) or "lse" (Def. 2 for mins too)
     fan_in: int = 16  # LSE blocks with more leaves become a tree of blocks (same value)
+    energy_weight: float = 0.0  # eq. (4): weight of eps' eps with eps >= a^2 on the eval grid; 0 is eq. (3)
     reg_weight: float = 1e-4  # weight of the integral of jerk^2: among equally robust plans, the smoothest
     rest_at_end: bool = True
     cruise_mps: float = 1.5
@@ -104,8 +105,10 @@ class STLPlanner:
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, int) or v < lo:
                 raise ValueError(f"method.{key} must be an integer >= {lo} (got {v!r})")
-        if self.reg_weight < 0 or not math.isfinite(self.reg_weight):
-            raise ValueError(f"method.reg_weight must be >= 0 (got {self.reg_weight})")
+        for key in ("reg_weight", "energy_weight"):
+            v = getattr(self, key)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise ValueError(f"method.{key} must be a finite number >= 0 (got {v!r})")
         if self.c is not None and not (math.isfinite(self.c) and self.c > 0):
             raise ValueError(f"method.c must be > 0 or null (got {self.c})")
         if self.min_encoding not in ("epigraph", "lse"):
@@ -317,10 +320,30 @@ class STLPlanner:
         Jm = _sparse_dm(jr, jc, jv, (3 * (K - 1), nseg))
         reg = self.reg_weight * sum(ca.sumsqr(ca.mtimes(Jm, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg]))
                                     for d in range(D) for j in range(3))
-        w = ca.vertcat(x, qs, *zs)
-        g = ca.vertcat(*g_pos, *g_hull, *gz)
-        lbg = np.concatenate([np.zeros(D * 3 * M), np.tile(-hull_bound, 3 * D), lbz])
-        ubg = np.concatenate([np.zeros(D * 3 * M), np.tile(hull_bound, 3 * D), ubz])
+        # energy-aware variant (eq. 4): slacks eps >= a_k^2 on the eval grid, per drone and axis,
+        # penalised by eps' Q eps with Q = energy_weight * eval_dt * I (positive semi-definite).
+        # On the eval grid, not only at knots: with knots alone the optimizer zeroes a at the
+        # knots and lets it swing in between.
+        if self.energy_weight > 0:
+            ar, ac, av = [], [], []
+            for m in range(M):
+                wa = _segment_weights(h, tau[m:m + 1], "a")[0]
+                s_ = seg[m]
+                for q, col in enumerate([s_, K + s_, 2 * K + s_, s_ + 1, K + s_ + 1, 2 * K + s_ + 1]):
+                    if wa[q] != 0.0:
+                        ar.append(m), ac.append(col), av.append(wa[q])
+            Wa = _sparse_dm(ar, ac, av, (M, nseg))
+            acc = ca.vertcat(*[ca.mtimes(Wa, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg])
+                               for d in range(D) for j in range(3)])
+            eps = ca.SX.sym("eps", acc.numel())
+            energy = self.energy_weight * self.eval_dt * ca.sumsqr(eps)
+            g_energy, lbe, ube = [acc**2 - eps], np.full(acc.numel(), -np.inf), np.zeros(acc.numel())
+        else:
+            eps, energy, g_energy, lbe, ube = ca.SX(0, 1), 0.0, [], np.zeros(0), np.zeros(0)
+        w = ca.vertcat(x, qs, *zs, eps)
+        g = ca.vertcat(*g_pos, *g_hull, *gz, *g_energy)
+        lbg = np.concatenate([np.zeros(D * 3 * M), np.tile(-hull_bound, 3 * D), lbz, lbe])
+        ubg = np.concatenate([np.zeros(D * 3 * M), np.tile(hull_bound, 3 * D), ubz, ube])
 
         lbx = np.full(x.numel(), -np.inf)
         ubx = np.full(x.numel(), np.inf)
@@ -337,14 +360,20 @@ class STLPlanner:
         # every block value is a robustness in metres: bounded by the workspace's size
         zb = float(np.ptp(scn.workspace.vertices, axis=0).max()) * 2.0
         q0 = guess_pos.transpose(0, 2, 1).reshape(-1)  # (D, 3, M): the layout of q
-        lbw = np.concatenate([lbx, np.full(qs.numel(), -np.inf), np.full(len(zs), -zb)])
-        ubw = np.concatenate([ubx, np.full(qs.numel(), np.inf), np.full(len(zs), zb)])
-        w0 = np.concatenate([x0, q0, z0])
+        if self.energy_weight > 0:
+            acc0 = np.stack([sample_piecewise(knot_t, guess[d, :, 0], guess[d, :, 1], guess[d, :, 2], eval_t)["a"]
+                             for d in range(D)])  # (D, 3, M): the layout of acc
+            eps0 = acc0.reshape(-1) ** 2 + 1e-3
+        else:
+            eps0 = np.zeros(0)
+        lbw = np.concatenate([lbx, np.full(qs.numel(), -np.inf), np.full(len(zs), -zb), np.zeros(eps.numel())])
+        ubw = np.concatenate([ubx, np.full(qs.numel(), np.inf), np.full(len(zs), zb), np.full(eps.numel(), np.inf)])
+        w0 = np.concatenate([x0, q0, z0, eps0])
 
         def unpack(wv):
             return wv[: x.numel()].reshape(D, 3, 3, K)
 
-        return {"nlp": {"x": w, "f": -rho + reg, "g": g}, "x0": w0, "lbx": lbw, "ubx": ubw,
+        return {"nlp": {"x": w, "f": -rho + reg + energy, "g": g}, "x0": w0, "lbx": lbw, "ubx": ubw,
                 "lbg": lbg, "ubg": ubg, "knot_t": knot_t, "unpack": unpack, "n_aux": len(zs), "c": c}
 
     def trajectory(self, scn: Scenario, knot_t: np.ndarray, knots: np.ndarray) -> Trajectory:

@@ -11,6 +11,7 @@ import math
 import numpy as np
 
 from towerbench.methods.base import PlanResult, Status, Trajectory
+from towerbench.metrics.energy import energy_profile
 from towerbench.scenarios import Scenario
 from towerbench.stl import Signal
 
@@ -59,7 +60,10 @@ def _mission_time(scn: Scenario, p: np.ndarray, t: np.ndarray) -> float:
 
 def _nan_metrics(scn: Scenario) -> dict:
     m = {k: math.nan for k in ("robustness", "min_separation_m", "min_clearance_m", "min_workspace_margin_m",
-                               "energy_proxy_m2ps3", "path_length_m", "mission_time_s")}
+                               "energy_proxy_m2ps3", "energy_J", "peak_power_W", "path_length_m",
+                               "mission_time_s")}
+    for d in range(scn.n_drones):
+        m[f"energy_J_d{d + 1}"] = math.nan
     for ax in "xyz":
         m[f"max_abs_v{ax}_mps"] = math.nan
         m[f"max_abs_a{ax}_mps2"] = math.nan
@@ -106,6 +110,11 @@ def evaluate_trajectory(scn: Scenario, traj: Trajectory) -> dict:
         all(m[f"max_abs_v{ax}_mps"] <= prm.v_max + BOUND_TOL for ax in "xyz")
         and all(m[f"max_abs_a{ax}_mps2"] <= prm.a_max + BOUND_TOL for ax in "xyz"))
     m["energy_proxy_m2ps3"] = float(np.trapezoid(np.sum(a**2, axis=2), t, axis=1).sum())
+    power, energy = energy_profile(t, v, a)
+    for d in range(scn.n_drones):
+        m[f"energy_J_d{d + 1}"] = float(energy[d])
+    m["energy_J"] = float(energy.sum())
+    m["peak_power_W"] = float(power.max())
     m["path_length_m"] = float(np.linalg.norm(np.diff(p, axis=1), axis=2).sum())
     m["mission_time_s"] = _mission_time(scn, p, t)
     return m
