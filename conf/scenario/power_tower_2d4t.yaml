@@ -47,3 +47,16 @@ targets:
 homes:
   - {name: home1, drone: 1, start: [2.0, 2.0, 1.0], window_s: [40.0, 60.0], box: {lo: [1.0, 1.0, 0.0], hi: [3.0, 3.0, 2.0]}}
   - {name: home2, drone: 2, start: [12.0, 16.0, 1.0], window_s: [40.0, 60.0], box: {lo: [11.0, 15.0, 0.0], hi: [13.0, 17.0, 2.0]}}
+# The mission in the mission language (towerbench/stl/parse.py): named conjuncts. safe(dK) is
+# in(workspace, dK) & out(every obstacle, dK); in(tr1) means tr1's cluster drone. The windows
+# above (window_s) seed the initial guess and the figures; this text is what is planned and judged.
+mission:
+  safe_d1: "G[0,60](safe(d1))"
+  reach_tr1: "F[0,19](G[0,1](in(tr1)))"
+  reach_tr3: "F[20,39](G[0,1](in(tr3)))"
+  home_d1: "F[40,60](in(home1))"
+  safe_d2: "G[0,60](safe(d2))"
+  reach_tr2: "F[0,19](G[0,1](in(tr2)))"
+  reach_tr4: "F[20,39](G[0,1](in(tr4)))"
+  home_d2: "F[40,60](in(home2))"
+  sep_d1_d2: "G[0,60](dist(d1, d2) >= 3)"

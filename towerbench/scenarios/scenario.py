@@ -9,8 +9,9 @@ from typing import Any
 import numpy as np
 
 from towerbench.scenarios.geometry import GeometryError, Region
-from towerbench.stl import F, G, Formula, conjunction, inside, outside, separated
+from towerbench.stl import Formula, conjunction
 from towerbench.stl.formula import to_steps
+from towerbench.stl.parse import Names, parse_parts
 
 
 class ScenarioError(ValueError):
@@ -71,12 +72,31 @@ class Scenario:
     targets: tuple[Target, ...]
     homes: tuple[Home, ...]
     description: str = ""
+    mission_text: dict | None = None  # {name: text} conjuncts; None states the mission of Sec. V-A
     mission: Formula = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
         self._validate()
-        object.__setattr__(self, "mission", self._build_mission())
-        self.mission.check(self.params.Ts, self.params.T)
+        if self.mission_text is None:
+            object.__setattr__(self, "mission_text", self.stated_mission_text())
+        if not isinstance(self.mission_text, dict) or not self.mission_text:
+            raise ScenarioError(f"scenario.mission must be a mapping of names to formulas (got {self.mission_text!r})")
+        parts = parse_parts(self.mission_text, self.names(),
+                            lambda name, msg: ScenarioError(f"scenario.mission.{name}: {msg}"))
+        object.__setattr__(self, "mission", conjunction(parts))
+        try:
+            self.mission.check(self.params.Ts, self.params.T)
+        except ValueError as e:
+            raise ScenarioError(f"scenario.mission: {e}") from None
+
+    def names(self) -> Names:
+        """What the mission language's names resolve to in this scenario."""
+        regions = {"workspace": (self.workspace.A, self.workspace.b, None)}
+        regions.update({o.name: (o.A, o.b, None) for o in self.obstacles})
+        regions.update({t.region.name: (t.region.A, t.region.b, t.drone) for t in self.targets})
+        regions.update({h.region.name: (h.region.A, h.region.b, h.drone) for h in self.homes})
+        return Names(regions, self.n_drones, [o.name for o in self.obstacles], "workspace",
+                     self.params.Ts, self.params.T)
 
     # ---------------------------------------------------------------------------------------
     @property
@@ -157,33 +177,31 @@ class Scenario:
                     raise ScenarioError(
                         f"homes of drones {i + 1} and {j + 1} are {d:.2f} m apart, less than delta_min = {p.delta_min}")
 
-    def _build_mission(self) -> Formula:
-        """The stated mission of Sec. V-A (not eq. 5 as printed, which is unsatisfiable).
+    def stated_mission_text(self) -> dict[str, str]:
+        """The stated mission of Sec. V-A, in the mission language (not eq. 5, which is unsatisfiable).
 
         For every drone: always inside the workspace and outside every obstacle; each target of
         its cluster reached and held for ``dwell_s`` inside that target's window (windows in
         navigation order); its home reached inside the home window. For every pair: always at
         least ``delta_min`` apart.
         """
-        p, ws = self.params, self.workspace
-        parts: list[Formula] = []
+        p = self.params
+        n = lambda x: format(float(x), ".10g")  # noqa: E731
+        out: dict[str, str] = {}
         for d in range(1, self.n_drones + 1):
-            i = d - 1
-            safe = [inside(ws.name, ws.A, ws.b, i)] + [outside(o.name, o.A, o.b, i) for o in self.obstacles]
-            parts.append(G(conjunction(safe), 0, p.T).named(f"safe_d{d}"))
+            out[f"safe_d{d}"] = f"G[0,{n(p.T)}](safe(d{d}))"
             for t in self.route(d):
-                r = t.region
                 a, b = t.window_s
-                reach = inside(r.name, r.A, r.b, i)
+                reach = f"in({t.region.name})"
                 if p.dwell_s > 0:
-                    reach = G(reach, 0, p.dwell_s)
-                parts.append(F(reach, a, b - p.dwell_s).named(f"reach_{r.name}"))
+                    reach = f"G[0,{n(p.dwell_s)}]({reach})"
+                out[f"reach_{t.region.name}"] = f"F[{n(a)},{n(b - p.dwell_s)}]({reach})"
             h = self.home_of(d)
-            parts.append(F(inside(h.region.name, h.region.A, h.region.b, i), *h.window_s).named(f"home_d{d}"))
-        for i in range(self.n_drones):
-            for j in range(i + 1, self.n_drones):
-                parts.append(G(separated(i, j, p.delta_min), 0, p.T).named(f"sep_d{i + 1}_d{j + 1}"))
-        return conjunction(parts)
+            out[f"home_d{d}"] = f"F[{n(h.window_s[0])},{n(h.window_s[1])}](in({h.region.name}))"
+        for i in range(1, self.n_drones + 1):
+            for j in range(i + 1, self.n_drones + 1):
+                out[f"sep_d{i}_d{j}"] = f"G[0,{n(p.T)}](dist(d{i}, d{j}) >= {n(p.delta_min)})"
+        return out
 
     # ---------------------------------------------------------------------------------------
     def to_json(self) -> dict[str, Any]:
@@ -198,6 +216,7 @@ class Scenario:
                       for h in self.homes],
             "params": {k: getattr(self.params, k) for k in ("Ts", "T", "v_max", "a_max", "delta_min", "c", "dwell_s")},
             "mission": str(self.mission),
+            "mission_parts": dict(self.mission_text),
         }
 
     def draw(self, ax, *, alpha: float = 0.25):
@@ -208,8 +227,16 @@ class Scenario:
 
 
 def build_scenario(name: str, params: dict, workspace: dict, obstacles: list, targets: list, homes: list,
-                   description: str = "") -> Scenario:
-    """Build a validated Scenario from plain config values (the Hydra ``_target_``)."""
+                   description: str = "", mission: dict | None = None, allocation: str | None = None,
+                   window_grid_s: float = 0.25) -> Scenario:
+    """Build a validated Scenario from plain config values (the Hydra ``_target_``).
+
+    With ``allocation`` (``paper`` or ``balanced``, see ``allocation.py``) the targets carry no
+    ``drone`` or ``window_s``: both are computed, on a ``window_grid_s`` grid, together with each
+    home's window, and the mission is the stated one for that allocation.
+    """
+    if allocation is not None:
+        targets, homes = _allocated(params, targets, homes, str(allocation), float(window_grid_s))
     try:
         prm = Params(**{k: _number(f"scenario.params.{k}", v) for k, v in dict(params).items()})
     except TypeError as e:
@@ -232,7 +259,43 @@ def build_scenario(name: str, params: dict, workspace: dict, obstacles: list, ta
                             _drone(f"scenario.homes.{nm}.drone", h), start, (float(win[0]), float(win[1]))))
     except GeometryError as e:
         raise ScenarioError(str(e)) from None
-    return Scenario(name, prm, ws, obs, tgs, tuple(hms), description)
+    return Scenario(name, prm, ws, obs, tgs, tuple(hms), description, dict(mission) if mission else None)
+
+
+def _allocated(params: dict, targets: list, homes: list, method: str, grid: float):
+    from towerbench.scenarios.allocation import allocate, windows
+
+    for i, t in enumerate(targets):
+        for key in ("drone", "window_s"):
+            if key in t:
+                raise ScenarioError(f"scenario.targets.{_name('targets', i, t)}.{key} is set, but "
+                                    f"scenario.allocation = {method!r} computes it: remove one of them")
+    try:
+        centers = np.array([Region.from_config(_name("targets", i, t), _strip(t)).center
+                            for i, t in enumerate(targets)])
+    except GeometryError as e:
+        raise ScenarioError(str(e)) from None
+    starts = []
+    for i, h in enumerate(homes):
+        start = np.asarray(h.get("start", [np.nan] * 3), dtype=float)
+        if start.shape != (3,) or not np.all(np.isfinite(start)):
+            raise ScenarioError(f"scenario.homes.{_name('homes', i, h)}.start must be a finite 3-vector "
+                                f"(got {h.get('start')})")
+        starts.append(start)
+    order_ids = {int(h["drone"]): i for i, h in enumerate(homes) if "drone" in h}
+    try:
+        routes = allocate(np.array(starts)[[order_ids.get(d + 1, d) for d in range(len(homes))]], centers, method)
+    except ValueError as e:
+        raise ScenarioError(str(e)) from None
+    T = _number("scenario.params.T", params.get("T", Params.T))
+    out_t = [dict(t) for t in targets]
+    out_h = [dict(h) for h in homes]
+    for d, route in enumerate(routes):
+        wins, home_win = windows(len(route), T, grid)
+        for idx, w in zip(route, wins):
+            out_t[idx].update(drone=d + 1, window_s=list(w))
+        out_h[order_ids.get(d + 1, d)].update(drone=d + 1, window_s=list(home_win))
+    return out_t, out_h
 
 
 def _name(group: str, i: int, spec) -> str:
@@ -291,4 +354,5 @@ def scenario_from_json(data: dict) -> Scenario:
         obstacles=[spec(o) for o in data["obstacles"]],
         targets=[dict(spec(t), drone=t["drone"], window_s=t["window_s"]) for t in data["targets"]],
         homes=[dict(spec(h), drone=h["drone"], window_s=h["window_s"], start=h["start"]) for h in data["homes"]],
+        mission=data.get("mission_parts"),
     )
