@@ -18,5 +18,5 @@ max_wall_time_s: 300.0   # IPOPT stops with status timeout
 tol: 1.0e-5
 print_level: 0
 linear_solver: mumps
-mumps_pivot_order: 0  # AMD ordering: faster than MUMPS' automatic choice on this problem
+mumps_pivot_order: 6  # QAMD ordering (quasi-dense rows): measured fastest here on 2d4t and 4d8t
 fallback: true        # retry once from a slower initial route if IPOPT fails (not on limits)

@@ -94,7 +94,7 @@ class STLPlanner:
     print_level: int = 0
     linear_solver: str = "mumps"
     fallback: bool = True  # retry once from a slower initial route when IPOPT returns no plan
-    mumps_pivot_order: int = 0  # AMD: measured 25-30 % faster here than MUMPS' automatic choice
+    mumps_pivot_order: int = 6  # QAMD: handles the quasi-dense rows; 4d8t solve 29 s against 45 s with AMD
 
     def __post_init__(self):
         for key in ("knot_dt", "eval_dt", "max_wall_time_s", "tol", "cruise_mps"):

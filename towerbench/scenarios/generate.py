@@ -1,0 +1,74 @@
+"""A seeded family of tower scenarios with n drones and m targets, for scaling studies.
+
+The scene is the power-tower one (14 x 18 x 23 m workspace, 20 m octagonal tower of radius
+3 m with a camera on top). Targets are 2 m boxes on a ring around the tower (centres 5 m from
+its axis, heights 8 to 20 m), drawn with ``numpy.random.default_rng(seed)`` and kept at least
+4 m apart, so that drones inspecting neighbours at the same time can keep 3 m. Homes sit on
+the ground, spread evenly along a rectangle 2 m inside the walls. Allocation is ``balanced``
+by default. Every instance goes through the same validation as the paper scenarios.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from towerbench.scenarios.scenario import Scenario, ScenarioError, build_scenario
+
+W, L, H = 14.0, 18.0, 23.0
+CX, CY = 7.0, 9.0
+
+
+def _homes(n: int) -> list[list[float]]:
+    lo, hi = np.array([2.0, 2.0]), np.array([W - 2.0, L - 2.0])
+    perim = 2 * ((hi - lo).sum())
+    pts = []
+    for k in range(n):
+        s = (k + 0.5) * perim / n
+        x, y = lo
+        for dx, dy, seg in ((1, 0, hi[0] - lo[0]), (0, 1, hi[1] - lo[1]), (-1, 0, hi[0] - lo[0]), (0, -1, hi[1] - lo[1])):
+            step = min(s, seg)
+            x, y = x + dx * step, y + dy * step
+            s -= step
+            if s <= 0:
+                break
+        pts.append([round(float(x), 3), round(float(y), 3), 1.0])
+    return pts
+
+
+def _targets(m: int, rng: np.random.Generator, min_gap: float = 4.0) -> list[list[float]]:
+    pts: list[np.ndarray] = []
+    for _ in range(20000):
+        if len(pts) == m:
+            break
+        ang = rng.uniform(0, 2 * np.pi)
+        c = np.array([CX + 5.0 * np.cos(ang), CY + 5.0 * np.sin(ang), rng.uniform(8.0, 20.0)])
+        if all(np.linalg.norm(c - p) >= min_gap for p in pts):
+            pts.append(c)
+    if len(pts) < m:
+        raise ScenarioError(f"tower_family: cannot place {m} targets {min_gap} m apart around the tower")
+    return [list(map(float, np.round(p, 3))) for p in pts]
+
+
+def tower_family(n_drones: int, n_targets: int, seed: int = 0, T: float = 60.0, name: str | None = None,
+                 allocation: str = "balanced", params: dict | None = None) -> Scenario:
+    for key, v in (("n_drones", n_drones), ("n_targets", n_targets)):
+        if isinstance(v, bool) or not isinstance(v, int) or v < 1:
+            raise ScenarioError(f"scenario.{key} must be an integer >= 1 (got {v!r})")
+    if n_targets < n_drones:
+        raise ScenarioError(f"scenario.n_targets = {n_targets} is fewer than n_drones = {n_drones}")
+    rng = np.random.default_rng(seed)
+    prm = {"Ts": 0.05, "T": T, "v_max": 3.0, "a_max": 3.0, "delta_min": 3.0, "c": 5.0, "dwell_s": 1.0}
+    prm.update(params or {})
+    targets = [{"name": f"tr{i + 1}", "box": {"lo": [c[0] - 1, c[1] - 1, c[2] - 1], "hi": [c[0] + 1, c[1] + 1, c[2] + 1]}}
+               for i, c in enumerate(_targets(n_targets, rng))]
+    homes = [{"name": f"home{k + 1}", "start": s, "box": {"lo": [s[0] - 0.75, s[1] - 0.75, 0.0],
+                                                          "hi": [s[0] + 0.75, s[1] + 0.75, 2.0]}}
+             for k, s in enumerate(_homes(n_drones))]
+    return build_scenario(
+        name=name or f"tower_{n_drones}d{n_targets}t_s{seed}",
+        description=f"generated: {n_drones} drones, {n_targets} targets around the tower, seed {seed}",
+        params=prm,
+        workspace={"box": {"lo": [0.0, 0.0, 0.0], "hi": [W, L, H]}},
+        obstacles=[{"name": "tower", "prism": {"center": [CX, CY], "apothem": 3.0, "sides": 8, "z": [0.0, 20.0]}},
+                   {"name": "camera", "box": {"lo": [CX - 1, CY - 1, 20.0], "hi": [CX + 1, CY + 1, 21.5]}}],
+        targets=targets, homes=homes, allocation=allocation)
