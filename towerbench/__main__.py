@@ -10,6 +10,7 @@ the sweep goes on. A run already in ``runs_dir`` with the same config hash is no
 from __future__ import annotations
 
 import os
+import signal
 import sys
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")  # MUMPS' threads only add system time on this size
@@ -50,8 +51,18 @@ def app(cfg: DictConfig) -> str:
     return str(row["status"])
 
 
+def _terminate(signum, frame):  # SIGTERM: unwind like Ctrl-C, so children are killed and temp files removed
+    raise SystemExit(128 + signum)
+
+
 def main() -> None:
-    app()
+    """Entry point: Ctrl-C exits 130 and SIGTERM 143; files on disk are whole (atomic writes)."""
+    signal.signal(signal.SIGTERM, _terminate)
+    try:
+        app()
+    except KeyboardInterrupt:
+        print("towerbench: interrupted; finished runs are kept, re-run to resume", file=sys.stderr)
+        sys.exit(130)
 
 
 if __name__ == "__main__":

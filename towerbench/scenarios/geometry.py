@@ -64,7 +64,10 @@ class Region:
 
     @classmethod
     def from_box(cls, name: str, lo, hi) -> "Region":
-        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        try:
+            lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        except (TypeError, ValueError):
+            raise GeometryError(f"region {name!r}: box lo and hi must be numbers (got lo {lo!r}, hi {hi!r})") from None
         if lo.shape != (3,) or hi.shape != (3,):
             raise GeometryError(f"region {name!r}: box lo and hi must be 3-vectors (got {lo.tolist()}, {hi.tolist()})")
         if not np.all(np.isfinite(lo)) or not np.all(np.isfinite(hi)):
@@ -79,10 +82,16 @@ class Region:
         """Right prism with a regular ``sides``-gon section circumscribing a circle of radius ``apothem``."""
         if int(sides) != sides or sides < 3:
             raise GeometryError(f"region {name!r}: prism sides must be an integer >= 3 (got {sides})")
-        if not apothem > 0:
+        if not (isinstance(apothem, (int, float)) and np.isfinite(apothem) and apothem > 0):
             raise GeometryError(f"region {name!r}: prism apothem must be > 0 (got {apothem})")
-        cx, cy = map(float, center)
-        z0, z1 = map(float, z)
+        try:
+            cx, cy = map(float, center)
+            z0, z1 = map(float, z)
+        except (TypeError, ValueError):
+            raise GeometryError(f"region {name!r}: prism center must be [x, y] and z [z0, z1] numbers "
+                                f"(got center {center!r}, z {z!r})") from None
+        if not (np.isfinite([cx, cy, z0, z1]).all() and z1 > z0):
+            raise GeometryError(f"region {name!r}: prism needs a finite center and z0 < z1 (got {center!r}, {z!r})")
         ang = 2 * np.pi * np.arange(int(sides)) / sides
         A = np.vstack([np.c_[np.cos(ang), np.sin(ang), np.zeros(int(sides))], [0, 0, 1], [0, 0, -1]])
         b = np.concatenate([np.cos(ang) * cx + np.sin(ang) * cy + apothem, [z1, -z0]])
@@ -90,7 +99,10 @@ class Region:
 
     @classmethod
     def from_vertices(cls, name: str, vertices) -> "Region":
-        V = np.asarray(vertices, dtype=float)
+        try:
+            V = np.asarray(vertices, dtype=float)
+        except (TypeError, ValueError):
+            raise GeometryError(f"region {name!r}: vertices must be numbers (got {vertices!r})") from None
         if V.ndim != 2 or V.shape[1] != 3 or V.shape[0] < 4 or not np.all(np.isfinite(V)):
             raise GeometryError(f"region {name!r}: vertices must be a finite (n >= 4, 3) list (got shape {V.shape})")
         try:

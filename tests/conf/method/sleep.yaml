@@ -1,0 +1,3 @@
+# test-only method (tests/bad_methods.py): hangs
+_target_: bad_methods.SleepMethod
+name: sleep

@@ -1,0 +1,120 @@
+"""Faults through the public entry point: every failure a status, nothing lost, clear exits."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from conftest import ROOT
+
+TEST_CONF = ROOT / "tests" / "conf"
+ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
+
+
+def _app(*args, timeout=600):
+    return subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF), *args], cwd=ROOT,
+                          capture_output=True, text=True, timeout=timeout, env=ENV)
+
+
+def _row(runs, scenario, method):
+    return json.loads(next((runs / scenario / method).rglob("result.json")).read_text())
+
+
+def test_nan_output_is_invalid_output_with_nan_metrics(tmp_path):
+    proc = _app("scenario=power_tower_2d4t_short", "method=nan_output", f"runs_dir={tmp_path}")
+    assert proc.returncode == 3, proc.stderr
+    row = _row(tmp_path, "power_tower_2d4t_short", "nan_output")
+    assert row["status"] == "invalid_output" and row["solver_status"] == "Solve_Succeeded"
+    for key in ("robustness", "min_separation_m", "min_clearance_m", "energy_J", "max_abs_vx_mps"):
+        assert row[key] is None, key  # NaN (null), never 0
+    assert row["success"] is False and row["stl_satisfied"] is False
+    assert not (tmp_path / "power_tower_2d4t_short" / "nan_output" / "seed0" / "trajectory.csv").exists()
+
+
+def test_harness_timeout_kills_a_hanging_plan(tmp_path):
+    t0 = time.time()
+    proc = _app("scenario=power_tower_2d4t_short", "method=sleep", "harness.timeout_s=5", f"runs_dir={tmp_path}")
+    assert time.time() - t0 < 60
+    assert proc.returncode == 3
+    row = _row(tmp_path, "power_tower_2d4t_short", "sleep")
+    assert row["status"] == "timeout" and "harness timeout after 5 s" in row["message"]
+
+
+@pytest.mark.slow
+def test_solver_limits_are_their_own_status(tmp_path):
+    proc = _app("scenario=power_tower_2d4t_short", "method.max_wall_time_s=0.3", f"runs_dir={tmp_path}")
+    assert proc.returncode == 3
+    row = _row(tmp_path, "power_tower_2d4t_short", "stl")
+    assert row["status"] == "timeout" and row["solver_status"] == "Maximum_WallTime_Exceeded"
+    assert row["success"] is False
+    proc = _app("scenario=power_tower_2d4t_short", "method.max_iter=3", f"runs_dir={tmp_path}")
+    row = _row(tmp_path / "power_tower_2d4t_short" / "stl" / "seed0", "method.max_iter=3", "")
+    assert row["status"] == "iteration_limit" and row["success"] is False
+
+
+@pytest.mark.slow
+def test_a_mission_that_cannot_be_met_is_never_a_success(tmp_path):
+    # 0.3 m/s per axis cannot reach a target 20 m up within its window
+    proc = _app("scenario=power_tower_2d4t_short", "scenario.params.v_max=0.3", "method.max_iter=300",
+                f"runs_dir={tmp_path}")
+    assert proc.returncode == 3, proc.stdout + proc.stderr
+    row = _row(tmp_path, "power_tower_2d4t_short", "stl")
+    assert row["success"] is False and row["stl_satisfied"] is False
+    assert row["robustness"] is not None and row["robustness"] <= 0  # metrics on what exists
+
+
+@pytest.mark.parametrize("override, message", [
+    ("scenario.obstacles.0.prism.apothem=-1", "region 'tower': prism apothem must be > 0 (got -1)"),
+    ("scenario.obstacles.1.box.hi=[8.0,10.0,20.0]", "region 'camera': box needs lo < hi on every axis"),
+    ("scenario.obstacles.1.box.lo=[6.0,8.0,nan]", "region 'camera': box corners must be finite"),
+    ("scenario.homes.0.start=[7.0,9.0,5.0]", "home 'home1': start [7.0, 9.0, 5.0] is inside obstacle 'tower'"),
+    ("scenario.homes.0.start=[20.0,2.0,1.0]", "home 'home1': start [20.0, 2.0, 1.0] is outside the workspace"),
+    ("scenario.targets.0.box={lo:[6.0,8.0,10.0],hi:[8.0,10.0,12.0]}", "target 'tr1' lies inside obstacle 'tower'"),
+    ("scenario.targets.0.drone=3", "scenario.targets.tr1.drone = 3 has no home"),
+    ("scenario.mission.reach_tr1='F[0,19](G[0,1](in(tr9)))'", "scenario.mission.reach_tr1: 1:19: unknown region 'tr9'"),
+    ("scenario.mission.reach_tr1='F[0,19](G[0,1](in(tr1))'", "scenario.mission.reach_tr1: 1:24: expected ')'"),
+    ("scenario.mission.home_d1='F[36,24](in(home1))'", "scenario.mission.home_d1: 1:1: interval [36, 24] is reversed"),
+    ("scenario.mission.home_d1='F[24,40](in(home1))'", "interval [24, 40] goes past the horizon T = 36 s"),
+    ("scenario.mission.home_d1='F[24,35.01](in(home1))'", "interval [24, 35.01] is off the Ts = 0.05 s grid"),
+    ("scenario.mission.home_d1=''", "scenario.mission.home_d1: 1:1: empty mission"),
+])
+def test_bad_geometry_and_mission_through_the_cli(tmp_path, override, message):
+    proc = _app("scenario=power_tower_2d4t_short", override, f"runs_dir={tmp_path}")
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert message in proc.stderr
+    assert not any(p.is_file() for p in tmp_path.rglob("*"))
+
+
+@pytest.mark.parametrize("override, message", [
+    ("scenario.n_drones=0", "scenario.n_drones must be an integer >= 1 (got 0)"),
+    ("scenario.n_drones=1.5", "scenario.n_drones must be an integer >= 1 (got 1.5)"),
+    ("scenario.n_targets=1", "scenario.n_targets = 1 is fewer than n_drones = 2"),
+])
+def test_bad_fleet_sizes_through_the_cli(tmp_path, override, message):
+    proc = _app("scenario=tower_family", override, f"runs_dir={tmp_path}")
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert message in proc.stderr
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code):
+    runs = tmp_path / "runs"
+    cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "seed=0,1", f"runs_dir={runs}"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    first = runs / "power_tower_2d4t_short" / "stl" / "seed0" / "result.json"
+    deadline = time.time() + 300
+    while not first.exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.2)
+    time.sleep(1.0)  # into the second job's planning
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == code, (out, err)
+    assert [p for p in runs.rglob("*.tmp")] == []
+    json.loads(first.read_text())  # whole, parseable
+    again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600, env=ENV)
+    assert "2 runs: 1 cached, 1 to run" in again.stdout, again.stdout
