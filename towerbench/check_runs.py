@@ -14,7 +14,7 @@ import pandas as pd
 
 from towerbench.schema import spec_of
 
-STATUSES = {"solved", "acceptable", "iteration_limit", "timeout", "infeasible", "invalid_output", "error", "crashed"}
+STATUSES = {"solved", "acceptable", "approximate", "iteration_limit", "timeout", "infeasible", "invalid_output", "error", "crashed"}
 
 
 def problems(df: pd.DataFrame, expect: int | None, all_success: bool) -> list[str]:

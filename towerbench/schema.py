@@ -22,7 +22,7 @@ COLUMNS: list[tuple[str, str, str]] = [
                                   "c, dwell_s (s), n_drones, n_targets, n_obstacles"),
     ("p_method_<key>", "any", "method option <key>, as configured"),
     # outcome
-    ("status", "str", "the run's status: solved, acceptable, iteration_limit, timeout, infeasible, invalid_output, "
+    ("status", "str", "the run's status: solved, acceptable, approximate (OMPL), iteration_limit, timeout, infeasible, invalid_output, "
                       "error, crashed"),
     ("solver_status", "str", "the solver's own words, as returned (IPOPT return_status)"),
     ("message", "str", "what went wrong, when something did"),

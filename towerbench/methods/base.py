@@ -14,6 +14,7 @@ class Status(str, enum.Enum):
 
     SOLVED = "solved"  # the solver says it converged; our checks decide whether it is a solution
     ACCEPTABLE = "acceptable"  # IPOPT's Solved_To_Acceptable_Level
+    APPROXIMATE = "approximate"  # OMPL's approximate solution: not a solution
     ITERATION_LIMIT = "iteration_limit"
     TIMEOUT = "timeout"
     INFEASIBLE = "infeasible"
