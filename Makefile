@@ -26,7 +26,7 @@ test: $(STAMP)
 smoke: $(STAMP)
 	$(BIN)/towerbench experiment=smoke hydra/launcher=joblib hydra.launcher.n_jobs=2
 	$(BIN)/python -m towerbench.collect runs/smoke --out runs/smoke/tables
-	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 2 --all-success
+	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 6 --must-succeed stl,stl_energy
 
 # the paper sweep (one job at a time, so that runtimes are not shared), its tables and figures
 paper: $(STAMP)

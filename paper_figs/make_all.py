@@ -27,6 +27,9 @@ FIGURES = [
     ("fig10_states_stl.png", fig_states, "power_tower_2d4t", "stl"),
     ("fig05_scene_stl_energy.png", fig_scene, "power_tower_2d4t_ea", "stl_energy"),
     ("fig11_states_stl_energy.png", fig_states, "power_tower_2d4t_ea", "stl_energy"),
+    ("fig04_scene_stl_4d8t.png", fig_scene, "power_tower_4d8t", "stl"),
+    ("fig08_scene_rrtstar.png", fig_scene, "power_tower_2d4t", "rrtstar"),
+    ("fig08b_states_rrtstar.png", fig_states, "power_tower_2d4t", "rrtstar"),
 ]
 # Fig. 7 compares the two planners on the energy-aware scenario
 POWER = ("fig07_power.png", "power_tower_2d4t_ea", {"basic (eq. 3)": "stl", "energy-aware (eq. 4)": "stl_energy"})
@@ -40,7 +43,10 @@ def _default_options(g: pd.DataFrame) -> pd.DataFrame:
 
 
 def pick_run(df: pd.DataFrame, scenario: str, method: str) -> pd.Series | None:
-    """The lowest-seed successful run of (scenario, method) with default options, else None."""
+    """The lowest-seed successful run of (scenario, method) with default options, else None.
+
+    A run that is not a checked success is never drawn as a plan.
+    """
     g = _default_options(df[(df["scenario"] == scenario) & (df["method"] == method)])
     ok = g[g["success"].astype(str).str.lower() == "true"] if "success" in g else g.iloc[0:0]
     return ok.sort_values("seed").iloc[0] if len(ok) else None

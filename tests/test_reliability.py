@@ -93,6 +93,7 @@ def test_bad_geometry_and_mission_through_the_cli(tmp_path, override, message):
     ("scenario.n_drones=0", "scenario.n_drones must be an integer >= 1 (got 0)"),
     ("scenario.n_drones=1.5", "scenario.n_drones must be an integer >= 1 (got 1.5)"),
     ("scenario.n_targets=1", "scenario.n_targets = 1 is fewer than n_drones = 2"),
+    ("scenario.n_drones=2.0", "scenario.n_drones must be an integer >= 1 (got 2.0)"),
 ])
 def test_bad_fleet_sizes_through_the_cli(tmp_path, override, message):
     proc = _app("scenario=tower_family", override, f"runs_dir={tmp_path}")
@@ -104,7 +105,7 @@ def test_bad_fleet_sizes_through_the_cli(tmp_path, override, message):
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code):
     runs = tmp_path / "runs"
-    cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "seed=0,1", f"runs_dir={runs}"]
+    cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "method=stl", "seed=0,1", f"runs_dir={runs}"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
     first = runs / "power_tower_2d4t_short" / "stl" / "seed0" / "result.json"
     deadline = time.time() + 300

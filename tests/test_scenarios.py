@@ -118,6 +118,7 @@ def test_bad_scenario_values(mutate, match):
 def test_float_remainders_on_the_grid_are_accepted():
     cfg = _cfg()
     cfg["params"].update(T=2.0, Ts=0.1)
+    cfg["mission"] = None  # the stated mission, from these windows
     for t in cfg["targets"]:
         t["window_s"] = [0.0, 1.2]
     for h in cfg["homes"]:

@@ -33,24 +33,25 @@ def test_joblib_sweep_then_cached_then_changed(tmp_path):
     runs = tmp_path / "runs"
     first = _app("experiment=smoke", f"runs_dir={runs}", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2")
     assert first.returncode == 0, first.stderr
-    assert "2 runs: 0 cached, 2 to run" in first.stdout
-    assert "sweep finished: 2 runs: 2 solved" in first.stdout
+    assert "6 runs: 0 cached, 6 to run" in first.stdout
+    assert "sweep finished: 6 runs:" in first.stdout
     df = _rows(runs)
-    assert sorted(df["seed"]) == [0, 1] and set(df["status"]) == {"solved"} and df["success"].all()
+    stl = df[df.method != "rrtstar"]
+    assert len(df) == 6 and sorted(stl["seed"]) == [0, 0, 1, 1] and set(stl["status"]) == {"solved"} and stl["success"].all()
     again = _app("experiment=smoke", f"runs_dir={runs}", "hydra/launcher=joblib")
-    assert "2 runs: 2 cached, 0 to run" in again.stdout, again.stdout
+    assert "6 runs: 6 cached, 0 to run" in again.stdout, again.stdout
     assert "SUCCESS" not in again.stdout  # nothing planned
-    changed = _app("experiment=smoke", f"runs_dir={runs}", "seed=0", "method.reg_weight=2e-4")
+    changed = _app("experiment=smoke", f"runs_dir={runs}", "method=stl", "seed=0", "method.reg_weight=2e-4")
     assert "1 runs: 0 cached, 1 to run" in changed.stdout, changed.stdout
     df2 = _rows(runs)
-    assert len(df2) == 3  # the changed run has a directory of its own; the others are kept
+    assert len(df2) == 7  # the changed run has a directory of its own; the others are kept
     changed_row = df2[df2["run_dir"].str.contains("reg_weight")].iloc[0]
     assert float(changed_row["p_method_reg_weight"]) == pytest.approx(2e-4) and changed_row["seed"] == 0
 
 
 def test_submitit_local_sweep(tmp_path):
     runs = tmp_path / "runs"
-    proc = _app("experiment=smoke", "seed=0", f"runs_dir={runs}", "hydra/launcher=submitit_local")
+    proc = _app("experiment=smoke", "method=stl", "seed=0", f"runs_dir={runs}", "hydra/launcher=submitit_local")
     assert proc.returncode == 0, proc.stderr
     df = _rows(runs)
     assert len(df) == 1 and df["status"].iloc[0] == "solved" and bool(df["success"].iloc[0])
@@ -87,7 +88,7 @@ def test_bad_value_in_a_sweep_is_an_error_row(tmp_path):
 
 def test_interrupted_sweep_resumes_without_repeating(tmp_path):
     runs = tmp_path / "runs"
-    cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "seed=0,1,2", f"runs_dir={runs}"]
+    cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "method=stl", "seed=0,1,2", f"runs_dir={runs}"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
     first = runs / "power_tower_2d4t_short" / "stl" / "seed0" / "result.json"
@@ -101,7 +102,7 @@ def test_interrupted_sweep_resumes_without_repeating(tmp_path):
     assert leftovers == []
     done_before = {p.parent.name for p in runs.rglob("result.json")}
     assert "seed0" in done_before
-    again = _app("experiment=smoke", "seed=0,1,2", f"runs_dir={runs}")
+    again = _app("experiment=smoke", "method=stl", "seed=0,1,2", f"runs_dir={runs}")
     assert again.returncode == 0, again.stderr
     assert f"3 runs: {len(done_before)} cached, {3 - len(done_before)} to run" in again.stdout
     assert len(_rows(runs)) == 3

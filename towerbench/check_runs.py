@@ -1,8 +1,9 @@
 """Check a collected runs.csv: ``python -m towerbench.check_runs RUNS_CSV --expect N [--all-success]``.
 
 Fails (exit 1, one line per problem) if the row count differs, a column is not in the
-schema, a key is missing, or a status is ``crashed``/``error`` (or, with --all-success, any
-row is not a checked success). Used by CI on the smoke sweep.
+schema, a key is missing, or a status is ``crashed``/``error``; with --all-success any row,
+with --must-succeed M1,M2 any row of those methods, that is not a checked success. Used by
+CI on the smoke sweep.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from towerbench.schema import spec_of
 STATUSES = {"solved", "acceptable", "approximate", "iteration_limit", "timeout", "infeasible", "invalid_output", "error", "crashed"}
 
 
-def problems(df: pd.DataFrame, expect: int | None, all_success: bool) -> list[str]:
+def problems(df: pd.DataFrame, expect: int | None, all_success: bool, must_succeed=()) -> list[str]:
     out = []
     if expect is not None and len(df) != expect:
         out.append(f"expected {expect} rows, found {len(df)}")
@@ -32,8 +33,11 @@ def problems(df: pd.DataFrame, expect: int | None, all_success: bool) -> list[st
             out.append(f"unknown status {s!r}")
         for _, r in df[df["status"].isin(["crashed", "error"])].iterrows():
             out.append(f"{r['scenario']}/{r['method']}/seed{r['seed']}: status {r['status']}: {r.get('message', '')}")
-    if all_success and "success" in df:
-        for _, r in df[df["success"].astype(str).str.lower() != "true"].iterrows():
+    if (all_success or must_succeed) and "success" in df:
+        bad = df[df["success"].astype(str).str.lower() != "true"]
+        if not all_success:
+            bad = bad[bad["method"].isin(must_succeed)]
+        for _, r in bad.iterrows():
             out.append(f"{r['scenario']}/{r['method']}/seed{r['seed']}: not a checked success (status {r['status']})")
     return out
 
@@ -43,9 +47,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("csv")
     ap.add_argument("--expect", type=int, default=None)
     ap.add_argument("--all-success", action="store_true")
+    ap.add_argument("--must-succeed", default="", help="comma-separated methods whose rows must all succeed")
     a = ap.parse_args(argv)
     df = pd.read_csv(a.csv)
-    found = problems(df, a.expect, a.all_success)
+    found = problems(df, a.expect, a.all_success, tuple(m for m in a.must_succeed.split(",") if m))
     for p in found:
         print(f"check_runs: {p}", file=sys.stderr)
     if not found:

@@ -9,5 +9,5 @@ hydra:
   sweeper:
     params:
       scenario: power_tower_2d4t_short
-      method: stl
+      method: stl,stl_energy,rrtstar
       seed: 0,1

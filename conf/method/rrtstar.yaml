@@ -4,7 +4,7 @@
 _target_: towerbench.methods.rrtstar.KinodynamicRRTStar
 name: rrtstar
 effort_weight: 1.0          # rho: steering cost = time + rho * integral |a|^2
-motion_checks_per_leg: 4000 # the budget, in motion checks (deterministic per seed)
+motion_checks_per_leg: 1500 # the budget, in motion checks (deterministic per seed): about 8 s for 2d4t here
 goal_threshold: 0.6         # 6-D distance to the goal state (target centre at rest)
 clearance_m: 0.3
 separation_margin_m: 0.3

@@ -91,7 +91,7 @@ class _Checker:
 class KinodynamicRRTStar:
     name: str = "rrtstar"
     effort_weight: float = 1.0  # rho in J = tau + rho * integral ||a||^2 dt
-    motion_checks_per_leg: int = 4000  # deterministic budget per leg
+    motion_checks_per_leg: int = 1500  # deterministic budget per leg
     goal_threshold: float = 0.6  # 6-D Euclidean distance to the goal state
     clearance_m: float = 0.3  # margin kept from obstacles and workspace faces
     separation_margin_m: float = 0.3  # added to delta_min for the corridors
@@ -148,7 +148,7 @@ class KinodynamicRRTStar:
         elapsed = time.perf_counter() - t0
         status = Status.APPROXIMATE if approx else Status.SOLVED
         msg = ("approximate: " + ", ".join(approx)) if approx else ""
-        return PlanResult(status, traj, "; ".join(outcomes), None, elapsed, 0.0, msg,
+        return PlanResult(status, traj, "; ".join(outcomes), None, elapsed, None, msg,
                           {"motion_checks": chk.checks, "legs": len(outcomes)})
 
     # ---------------------------------------------------------------------------------------

@@ -49,8 +49,11 @@ def _targets(m: int, rng: np.random.Generator, min_gap: float = 4.0) -> list[lis
     return [list(map(float, np.round(p, 3))) for p in pts]
 
 
-def tower_family(n_drones: int, n_targets: int, seed: int = 0, T: float = 60.0, name: str | None = None,
-                 allocation: str = "balanced", params: dict | None = None) -> Scenario:
+def tower_family(n_drones: int, n_targets: int | None = None, seed: int = 0, T: float = 60.0,
+                 name: str | None = None, allocation: str = "balanced", params: dict | None = None) -> Scenario:
+    """n drones and m targets (default m = 2 n), validated like the paper scenarios."""
+    if n_targets is None and isinstance(n_drones, int) and not isinstance(n_drones, bool):
+        n_targets = 2 * n_drones
     for key, v in (("n_drones", n_drones), ("n_targets", n_targets)):
         if isinstance(v, bool) or not isinstance(v, int) or v < 1:
             raise ScenarioError(f"scenario.{key} must be an integer >= 1 (got {v!r})")
