@@ -89,6 +89,30 @@ def test_bad_geometry_and_mission_through_the_cli(tmp_path, override, message):
     assert not any(p.is_file() for p in tmp_path.rglob("*"))
 
 
+@pytest.mark.parametrize("spec, message", [
+    ("vertices: [[0,0,0],[1,0,0],[0,1,0],[0,0,1],[0.1,0.1,0.1]]",
+     "region 'pole': vertex list is not convex (vertices [4] lie inside the hull)"),
+    ("{A: [[1,0,0],[-1,0,0]], b: [1,2,3]}", "region 'pole': A must have shape (m, 3) and b shape (m,) (got A (2, 3), b (3,))"),
+    ("{A: [[1,0,0],[-1,0,0],[0,1,0],[0,-1,0],[0,0,1]], b: [1,1,1,1,1]}", "region 'pole' is unbounded along -z"),
+    ("{A: [[1,0,0],[-1,0,0],[0,1,0],[0,-1,0],[0,0,1],[0,0,-1]], b: [1,-1,1,1,1,1]}", "region 'pole' is flat"),
+    ("{A: [[1,0,0],[-1,0,0],[0,1,0],[0,-1,0],[0,0,1],[0,0,-1]], b: [1,-2,1,1,1,1]}", "region 'pole' is empty"),
+    ("{A: [[1,0,0],[-1,0,0],[0,1,0],[0,-1,0],[0,0,1],[0,0,-1]], b: [1,1,.nan,1,1,1]}", "region 'pole': A and b must be finite"),
+])
+def test_bad_polytopes_in_a_scenario_file(tmp_path, spec, message):
+    conf = tmp_path / "conf" / "scenario"
+    conf.mkdir(parents=True)
+    body = spec if spec.startswith("vertices") else spec.strip("{}")
+    (conf / "bad.yaml").write_text(
+        "defaults:\n  - power_tower_2d4t_short\n  - _self_\nname: bad\nobstacles:\n"
+        "  - {name: tower, prism: {center: [7.0, 9.0], apothem: 3.0, sides: 8, z: [0.0, 20.0]}}\n"
+        f"  - {{name: pole, {body}}}\n")
+    proc = subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(tmp_path / "conf"), "scenario=bad",
+                           f"runs_dir={tmp_path / 'runs'}"], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert message in proc.stderr
+    assert not (tmp_path / "runs").exists() or not any(p.is_file() for p in (tmp_path / "runs").rglob("*"))
+
+
 @pytest.mark.parametrize("override, message", [
     ("scenario.n_drones=0", "scenario.n_drones must be an integer >= 1 (got 0)"),
     ("scenario.n_drones=1.5", "scenario.n_drones must be an integer >= 1 (got 1.5)"),

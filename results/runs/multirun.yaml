@@ -5,26 +5,14 @@ hydra:
     dir: ${runs_dir}
     subdir: ${scenario.name}/${method.name}/seed${seed}/${hydra.job.override_dirname}
   launcher:
-    _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
-    n_jobs: 2
-    backend: null
-    prefer: processes
-    require: null
-    verbose: 0
-    timeout: null
-    pre_dispatch: 2*n_jobs
-    batch_size: auto
-    temp_folder: null
-    max_nbytes: null
-    mmap_mode: r
+    _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
   sweeper:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      scenario: power_tower_2d4t_ea
-      method: stl_energy
-      seed: '0'
-      method.energy_weight: 0.001,0.01,0.1,1.0,10.0
+      scenario: power_tower_2d4t,power_tower_4d8t
+      method: stl,stl_energy,rrtstar
+      seed: 0,1,2
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -107,11 +95,9 @@ hydra:
       _target_: towerbench.sweep.SweepProgress
   output_subdir: null
   overrides:
-    hydra:
-    - hydra/launcher=joblib
-    - hydra.launcher.n_jobs=2
+    hydra: []
     task:
-    - experiment=energy_tradeoff
+    - experiment=paper
   job:
     name: __main__
     chdir: false
@@ -150,7 +136,7 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      experiment: energy_tradeoff
+      experiment: paper
       method: stl
       scenario: power_tower_2d4t
       hydra/env: default
@@ -160,7 +146,7 @@ hydra:
       hydra/hydra_help: default
       hydra/help: default
       hydra/sweeper: basic
-      hydra/launcher: joblib
+      hydra/launcher: basic
       hydra/output: default
   verbose: false
 scenario:
@@ -340,6 +326,16 @@ scenario:
       - 13.0
       - 17.0
       - 2.0
+  mission:
+    safe_d1: G[0,60](safe(d1))
+    reach_tr1: F[0,19](G[0,1](in(tr1)))
+    reach_tr3: F[20,39](G[0,1](in(tr3)))
+    home_d1: F[40,60](in(home1))
+    safe_d2: G[0,60](safe(d2))
+    reach_tr2: F[0,19](G[0,1](in(tr2)))
+    reach_tr4: F[20,39](G[0,1](in(tr4)))
+    home_d2: F[40,60](in(home2))
+    sep_d1_d2: G[0,60](dist(d1, d2) >= 3)
 method:
   _target_: towerbench.methods.stl_planner.STLPlanner
   name: stl
@@ -359,7 +355,7 @@ method:
   tol: 1.0e-05
   print_level: 0
   linear_solver: mumps
-  mumps_pivot_order: 0
+  mumps_pivot_order: 6
   fallback: true
 seed: 0
 runs_dir: results/runs

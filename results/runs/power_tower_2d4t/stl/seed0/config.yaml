@@ -175,6 +175,16 @@ scenario:
       - 13.0
       - 17.0
       - 2.0
+  mission:
+    safe_d1: G[0,60](safe(d1))
+    reach_tr1: F[0,19](G[0,1](in(tr1)))
+    reach_tr3: F[20,39](G[0,1](in(tr3)))
+    home_d1: F[40,60](in(home1))
+    safe_d2: G[0,60](safe(d2))
+    reach_tr2: F[0,19](G[0,1](in(tr2)))
+    reach_tr4: F[20,39](G[0,1](in(tr4)))
+    home_d2: F[40,60](in(home2))
+    sep_d1_d2: G[0,60](dist(d1, d2) >= 3)
 method:
   _target_: towerbench.methods.stl_planner.STLPlanner
   name: stl
@@ -194,7 +204,7 @@ method:
   tol: 1.0e-05
   print_level: 0
   linear_solver: mumps
-  mumps_pivot_order: 0
+  mumps_pivot_order: 6
   fallback: true
 seed: 0
 runs_dir: results/runs
