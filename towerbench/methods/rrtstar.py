@@ -112,7 +112,7 @@ class KinodynamicRRTStar:
     def plan(self, scenario: Scenario, *, seed: int) -> PlanResult:
         from ompl import util as ou
 
-        ou.setLogLevel(ou.LogLevel.LOG_WARN) if hasattr(ou, "setLogLevel") else None
+        ou.setLogLevel(ou.LogLevel.LOG_WARN)  # OMPL informs about every solve otherwise
         ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects 0; once per process (the harness forks one per run)
         t0 = time.perf_counter()
         scn, prm = scenario, scenario.params
