@@ -10,9 +10,10 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      scenario: power_tower_2d4t,power_tower_4d8t
-      method: stl,stl_energy,rrtstar
-      seed: 0,1,2
+      scenario: power_tower_4d8t
+      method: stl
+      seed: '0'
+      scenario.allocation: paper,balanced
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -97,7 +98,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - experiment=paper
+    - experiment=allocation
   job:
     name: __main__
     chdir: false
@@ -136,7 +137,7 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      experiment: paper
+      experiment: allocation
       method: stl
       scenario: power_tower_2d4t
       hydra/env: default
