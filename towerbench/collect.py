@@ -64,18 +64,26 @@ def _num(df, col):
     return pd.to_numeric(df[col], errors="coerce") if col in df else pd.Series(np.nan, index=df.index)
 
 
+def variant(run_dir: str) -> str:
+    """The overrides a run was made with beyond scenario, method and seed ("" for none)."""
+    last = str(run_dir).rstrip("/").split("/")[-1]
+    return "" if last.startswith("seed") else last
+
+
 def summarize(df: pd.DataFrame) -> pd.DataFrame:
-    """Per scenario and method: success rate, runtime median and IQR, robustness, energy, distances."""
+    """Per scenario, method and variant: success rate, runtime median and IQR, robustness, energy, distances."""
     out = []
-    for (scn, meth), g in df.groupby(["scenario", "method"], sort=True):
+    df = df.assign(variant=df["run_dir"].map(variant) if "run_dir" in df else "")
+    for (scn, meth, var), g in df.groupby(["scenario", "method", "variant"], sort=True):
         succ = g["success"].fillna(False).astype(bool) if "success" in g else pd.Series(False, index=g.index)
         rt = _num(g, "runtime_s")
         statuses = ", ".join(f"{k} {v}" for k, v in g["status"].value_counts().sort_index().items())
         out.append({
-            "scenario": scn, "method": meth, "runs": len(g), "success_rate": succ.mean(),
+            "scenario": scn, "method": meth, "variant": var or "-", "runs": len(g), "success_rate": succ.mean(),
             "runtime_median_s": rt.median(), "runtime_iqr_s": rt.quantile(0.75) - rt.quantile(0.25),
             "robustness_median": _num(g, "robustness").median(), "robustness_min": _num(g, "robustness").min(),
             "energy_proxy_median": _num(g, "energy_proxy_m2ps3").median(),
+            "energy_J_median": _num(g, "energy_J").median(),
             "min_separation_m": _num(g, "min_separation_m").min(),
             "min_clearance_m": _num(g, "min_clearance_m").min(), "statuses": statuses,
         })
@@ -98,7 +106,7 @@ def to_markdown(t: pd.DataFrame) -> str:
 
 def to_latex(t: pd.DataFrame) -> str:
     cols = list(t.columns)
-    lines = [r"\begin{tabular}{" + "l" * 2 + "r" * (len(cols) - 2) + "}", r"\hline",
+    lines = [r"\begin{tabular}{" + "l" * 3 + "r" * (len(cols) - 3) + "}", r"\hline",
              " & ".join(_cell(c, True) for c in cols) + r" \\", r"\hline"]
     lines += [" & ".join(_cell(v, True) for v in r) + r" \\" for r in t.itertuples(index=False)]
     lines += [r"\hline", r"\end{tabular}"]
@@ -107,7 +115,8 @@ def to_latex(t: pd.DataFrame) -> str:
 
 def write_tables(df: pd.DataFrame, out: Path) -> list[Path]:
     t = summarize(df)
-    md = "# Summary per scenario and method\n\nFrom `runs.csv`; runtime is the wall time of plan().\n\n" + to_markdown(t)
+    md = ("# Summary per scenario, method and variant\n\nFrom `runs.csv`; runtime is the wall time of plan(); "
+          "variant is the extra overrides of the runs (- for none).\n\n" + to_markdown(t))
     atomic_write_text(out / "summary.md", md)
     atomic_write_text(out / "summary.tex", to_latex(t))
     return [out / "summary.md", out / "summary.tex"]
