@@ -6,7 +6,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
 from paper_figs.rundata import RunData  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402

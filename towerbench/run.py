@@ -28,7 +28,7 @@ from towerbench.io import atomic_write_json, atomic_write_text
 from towerbench.methods.base import PlanResult, Status
 from towerbench.metrics.checks import evaluate_plan
 from towerbench.provenance import provenance
-from towerbench.scenarios import Scenario, ScenarioError
+from towerbench.scenarios import Scenario
 
 TRAJECTORY_COLUMNS = ["t", "drone", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"]
 

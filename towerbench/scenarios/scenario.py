@@ -33,7 +33,7 @@ class Params:
     def __post_init__(self):
         for key in ("Ts", "T", "v_max", "a_max", "delta_min", "c"):
             _positive_finite(f"scenario.params.{key}", getattr(self, key))
-        _finite(f"scenario.params.dwell_s", self.dwell_s)
+        _finite("scenario.params.dwell_s", self.dwell_s)
         if self.dwell_s < 0:
             raise ScenarioError(f"scenario.params.dwell_s must be >= 0 (got {self.dwell_s})")
         steps = self.T / self.Ts
