@@ -238,8 +238,12 @@ def summary(row: dict, run_dir: str | Path) -> str:
         v = row.get(key)
         return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
 
-    vmax = max((row.get(f"max_abs_v{a}_mps") or math.nan) for a in "xyz")
-    amax = max((row.get(f"max_abs_a{a}_mps2") or math.nan) for a in "xyz")
+    def worst(prefix, unit):
+        vals = [row.get(f"{prefix}{a}_{unit}") for a in "xyz"]
+        vals = [v for v in vals if isinstance(v, (int, float)) and math.isfinite(v)]
+        return f"{max(vals):.2f}" if vals else "n/a"
+
+    vmax, amax = worst("max_abs_v", "mps"), worst("max_abs_a", "mps2")
     ok = "SUCCESS" if row.get("success") else "NOT A SOLUTION"
     return "\n".join([
         f"{row['scenario']} / {row['method']} / seed {row['seed']}: {ok}  "
@@ -247,7 +251,7 @@ def summary(row: dict, run_dir: str | Path) -> str:
         f"  exact robustness {f('robustness', '{:+.3f}')} (satisfied: {row.get('stl_satisfied')})   "
         f"min separation {f('min_separation_m')} m (>= {row['p_scenario_delta_min']:g})   "
         f"min clearance {f('min_clearance_m')} m (collision free: {row.get('collision_free')})",
-        f"  max |v| {vmax:.2f} m/s (<= {row['p_scenario_v_max']:g})   max |a| {amax:.2f} m/s^2 "
+        f"  max |v| {vmax} m/s (<= {row['p_scenario_v_max']:g})   max |a| {amax} m/s^2 "
         f"(<= {row['p_scenario_a_max']:g})   energy proxy {f('energy_proxy_m2ps3', '{:.1f}')} m^2/s^3   "
         f"mission time {f('mission_time_s', '{:.1f}')} s",
         f"  runtime {f('runtime_s')} s (build {f('build_time_s')} s, solve {f('solve_time_s')} s)   -> {run_dir}",
