@@ -64,6 +64,22 @@ def _bernstein_weights(h: float, degree: int, what: str, u0: float, u1: float) -
     return W
 
 
+def _seg_cols(s: int, K: int) -> list[int]:
+    """Columns of (p_s, v_s, a_s, p_s+1, v_s+1, a_s+1) in one drone-axis block [p(K), v(K), a(K)]."""
+    return [s, K + s, 2 * K + s, s + 1, K + s + 1, 2 * K + s + 1]
+
+
+def _sample_map(h: float, tau: np.ndarray, seg: np.ndarray, K: int, what: str) -> ca.DM:
+    """Sparse (M, 3K) map from one drone-axis block of knots to ``what`` at the M samples."""
+    W = _segment_weights(h, tau, what)
+    rows, cols, vals = [], [], []
+    for m in range(len(tau)):
+        for q, col in enumerate(_seg_cols(int(seg[m]), K)):
+            if W[m, q] != 0.0:
+                rows.append(m), cols.append(col), vals.append(W[m, q])
+    return _sparse_dm(rows, cols, vals, (len(tau), 3 * K))
+
+
 def _sparse_dm(rows, cols, vals, shape) -> ca.DM:
     """A CasADi sparse matrix from triplets (duplicates summed), via SciPy's CSC layout."""
     m = scipy.sparse.csc_matrix((vals, (rows, cols)), shape=shape)
@@ -201,14 +217,7 @@ class STLPlanner:
         # positions on the eval grid: linear in the knots of each sample's segment
         seg = np.minimum((eval_t / h + 1e-9).astype(int), K - 2)
         tau = eval_t - knot_t[seg]
-        rows, cols, vals = [], [], []
-        for m in range(M):
-            w = _segment_weights(h, tau[m:m + 1], "p")[0]
-            s = seg[m]
-            for q, col in enumerate([s, K + s, 2 * K + s, s + 1, K + s + 1, 2 * K + s + 1]):
-                if w[q] != 0.0:
-                    rows.append(m), cols.append(col), vals.append(w[q])
-        Wp = _sparse_dm(rows, cols, vals, (M, nseg))
+        Wp = _sample_map(h, tau, seg, K, "p")
 
         # Bernstein hull rows for |v| and |a| on every segment and sub-interval
         hr, hc, hv, bound = [], [], [], []
@@ -219,7 +228,7 @@ class STLPlanner:
             blocks.append((_bernstein_weights(h, 4, "v", u0, u1), p.v_max))
             blocks.append((_bernstein_weights(h, 3, "a", u0, u1), p.a_max))
         for s in range(K - 1):
-            idx = [s, K + s, 2 * K + s, s + 1, K + s + 1, 2 * K + s + 1]
+            idx = _seg_cols(s, K)
             for W, lim in blocks:
                 for r_ in range(W.shape[0]):
                     for q in range(6):
@@ -312,7 +321,7 @@ class STLPlanner:
         Wj = _segment_weights(h, taus, "j") * np.sqrt(gw * h / 2)[:, None]
         jr, jc, jv = [], [], []
         for s_ in range(K - 1):
-            idx = [s_, K + s_, 2 * K + s_, s_ + 1, K + s_ + 1, 2 * K + s_ + 1]
+            idx = _seg_cols(s_, K)
             for r_ in range(3):
                 for q in range(6):
                     if Wj[r_, q] != 0.0:
@@ -325,14 +334,7 @@ class STLPlanner:
         # On the eval grid, not only at knots: with knots alone the optimizer zeroes a at the
         # knots and lets it swing in between.
         if self.energy_weight > 0:
-            ar, ac, av = [], [], []
-            for m in range(M):
-                wa = _segment_weights(h, tau[m:m + 1], "a")[0]
-                s_ = seg[m]
-                for q, col in enumerate([s_, K + s_, 2 * K + s_, s_ + 1, K + s_ + 1, 2 * K + s_ + 1]):
-                    if wa[q] != 0.0:
-                        ar.append(m), ac.append(col), av.append(wa[q])
-            Wa = _sparse_dm(ar, ac, av, (M, nseg))
+            Wa = _sample_map(h, tau, seg, K, "a")
             acc = ca.vertcat(*[ca.mtimes(Wa, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg])
                                for d in range(D) for j in range(3)])
             eps = ca.SX.sym("eps", acc.numel())
