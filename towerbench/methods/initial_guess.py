@@ -22,19 +22,21 @@ def _too_close(scn: Scenario, pts: np.ndarray, margin: float):
     return None
 
 
-def _clear(scn, a, b, margin) -> bool:
-    n = max(2, int(np.ceil(np.linalg.norm(b - a) / 0.1)) + 1)
-    pts = a + np.linspace(0, 1, n)[:, None] * (b - a)
-    return _too_close(scn, pts, margin) is None
+def _leg_points(a: np.ndarray, b: np.ndarray, step: float = 0.1) -> np.ndarray:
+    """Points every ``step`` metres along the straight leg from a to b, both ends included."""
+    n = max(2, int(np.ceil(np.linalg.norm(b - a) / step)) + 1)
+    return a + np.linspace(0, 1, n)[:, None] * (b - a)
 
 
 def detour(scn: Scenario, a: np.ndarray, b: np.ndarray, margin: float, depth: int = 4) -> list[np.ndarray]:
     """Points from a to b (both included) whose straight legs keep ``margin`` from every obstacle, if found."""
-    if depth == 0 or _clear(scn, a, b, margin):
+    if depth == 0:
         return [a, b]
-    n = max(2, int(np.ceil(np.linalg.norm(b - a) / 0.1)) + 1)
-    pts = a + np.linspace(0, 1, n)[:, None] * (b - a)
-    k, obs = _too_close(scn, pts, margin)
+    pts = _leg_points(a, b)
+    hit = _too_close(scn, pts, margin)
+    if hit is None:
+        return [a, b]
+    k, obs = hit
     q, c = pts[k], obs.center
     lo, hi = scn.workspace.vertices.min(axis=0), scn.workspace.vertices.max(axis=0)
     side = np.array([q[0] - c[0], q[1] - c[1], 0.0])
