@@ -3,6 +3,7 @@
 defaults:
   - scenario: power_tower_2d4t
   - method: stl
+  - flight: none       # flight=nominal|gusts|paper_disturbances flies the plan (towerbench/sim)
   - _self_
   - experiment: null   # experiment=smoke|paper|... sets a sweep (after _self_, so it wins)
   - override hydra/job_logging: stdout

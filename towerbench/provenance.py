@@ -9,7 +9,7 @@ import subprocess
 from importlib import metadata
 from pathlib import Path
 
-PACKAGES = ("numpy", "scipy", "casadi", "python-fcl", "hydra-core", "pandas", "matplotlib", "ompl")
+PACKAGES = ("numpy", "scipy", "casadi", "python-fcl", "hydra-core", "pandas", "matplotlib", "ompl", "rotorpy")
 
 
 def _git(*args: str) -> str | None:

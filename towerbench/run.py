@@ -74,6 +74,9 @@ def config_hash(cfg: DictConfig) -> str:
     """Hash of the resolved scenario, method and seed: what makes two runs the same run."""
     data = {k: OmegaConf.to_container(cfg[k], resolve=True) for k in ("scenario", "method")}
     data["seed"] = int(cfg.seed)
+    flight = cfg.get("flight")
+    if flight is not None and flight.get("enabled"):  # unflown runs keep the hash they always had
+        data["flight"] = OmegaConf.to_container(flight, resolve=True)
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
 
 
@@ -108,6 +111,47 @@ def result_row(cfg: DictConfig, scn: Scenario, result: PlanResult, status: Statu
     return row
 
 
+def flight_of(cfg: DictConfig, scn: Scenario):
+    """The run's FlightConfig (validated against the scenario), or None when the run is not flown."""
+    from towerbench.sim import FlightConfig
+
+    node = cfg.get("flight")
+    spec = OmegaConf.to_container(node, resolve=True) if node is not None else None
+    fc = FlightConfig.from_config(spec, scn, int(cfg.seed))
+    return fc if fc.enabled else None
+
+
+def _flat(prefix: str, d: dict) -> dict:
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(_flat(f"{prefix}{k}_", v))
+        elif k != "name" and (v is None or isinstance(v, (int, float, str, bool))):
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def fly_and_check(cfg: DictConfig, scn: Scenario, fc, result: PlanResult, status: Status):
+    """Fly the plan (when there is one) and measure the flight: (row columns, FlightResult or None)."""
+    from towerbench.sim import fly, flight_metrics
+    from towerbench.sim.flight import nan_flight_metrics
+
+    node = OmegaConf.to_container(cfg.flight, resolve=True)
+    cols = {"flight": fc.name, **_flat("p_flight_", {k: v for k, v in node.items() if k != "disturbances"}),
+            "p_flight_disturbances": json.dumps(fc.disturbances.to_json(), sort_keys=True)}
+    traj = result.trajectory
+    if traj is None or status is Status.INVALID_OUTPUT:
+        return {**cols, "flight_status": "not_flown", "flight_message": "no trajectory to fly",
+                **nan_flight_metrics(scn)}, None
+    try:
+        res = fly(scn, traj, fc)
+        metrics = flight_metrics(scn, traj, res)
+    except Exception as e:  # a failed flight is a row with its status, never a lost run
+        return {**cols, "flight_status": "error", "flight_message": f"{type(e).__name__}: {e}",
+                **nan_flight_metrics(scn)}, None
+    return {**cols, "flight_status": "flown", "flight_message": "", **metrics}, res
+
+
 def trajectory_csv(result: PlanResult) -> str:
     tr = result.trajectory
     lines = [",".join(TRAJECTORY_COLUMNS)]
@@ -116,6 +160,29 @@ def trajectory_csv(result: PlanResult) -> str:
         for r in block:
             lines.append(f"{r[0]:.4f},{int(r[1])}," + ",".join(f"{x:.9g}" for x in r[2:]))
     return "\n".join(lines) + "\n"
+
+
+FLOWN_COLUMNS = ["t", "drone", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az", "ref_x", "ref_y", "ref_z"]
+
+
+def flown_csv(flight) -> str:
+    """Flown states on the Ts grid beside the reference tracked (plan with replanned segments)."""
+    fl, rf = flight.flown, flight.reference
+    lines = [",".join(FLOWN_COLUMNS)]
+    for d in range(fl.n_drones):
+        block = np.column_stack([fl.p[d], fl.v[d], fl.a[d], rf.p[d]])
+        for t, r in zip(fl.t, block):
+            lines.append(f"{t:.4f},{d + 1}," + ",".join(f"{x:.9g}" for x in r))
+    return "\n".join(lines) + "\n"
+
+
+def flight_json(flight, row: dict) -> dict:
+    """Disturbances, triggers and the replanned segments (knots), for the figures."""
+    ref = flight.reference_ref
+    segs = [{"drone": d + 1, "knot_t": s.knot_t.tolist(), "knots": s.knots.tolist()}
+            for d in range(len(ref.segments)) for s in ref.segments[d] if s.knots is not None]
+    return {"flight": row.get("flight"), "disturbances": json.loads(row["p_flight_disturbances"]),
+            "triggers": [tr.to_json() for tr in flight.triggers], "segments": segs}
 
 
 def plan_and_check(scn: Scenario, method, seed: int) -> tuple[PlanResult, Status, dict, float]:
@@ -185,6 +252,7 @@ def validate(cfg: DictConfig):
     method = build_method_from_cfg(cfg.method)
     if hasattr(method, "validate"):
         method.validate(scn)
+    flight_of(cfg, scn)  # bad flight options fail here, before anything is written
     return scn, method
 
 
@@ -200,11 +268,16 @@ def run(cfg: DictConfig, run_dir: str | Path, *, isolate: bool = True, timeout_s
     else:
         result, runtime = _timed_plan(scn, method, int(cfg.seed))
     status, metrics = evaluate_plan(scn, result)
-    return write_run(cfg, Path(run_dir), scn, result, status, metrics, runtime)
+    fc = flight_of(cfg, scn)
+    flight = None
+    if fc is not None:
+        cols, flight = fly_and_check(cfg, scn, fc, result, status)
+        metrics = {**metrics, **cols}
+    return write_run(cfg, Path(run_dir), scn, result, status, metrics, runtime, flight)
 
 
 def write_run(cfg: DictConfig, run_dir: Path, scn: Scenario, result: PlanResult, status: Status, metrics: dict,
-              runtime: float) -> dict[str, Any]:
+              runtime: float, flight=None) -> dict[str, Any]:
     row = result_row(cfg, scn, result, status, metrics, runtime)
     atomic_write_text(run_dir / "config.yaml", OmegaConf.to_yaml(cfg, resolve=True))
     atomic_write_json(run_dir / "scenario.json", scn.to_json())
@@ -212,6 +285,12 @@ def write_run(cfg: DictConfig, run_dir: Path, scn: Scenario, result: PlanResult,
         atomic_write_text(run_dir / "trajectory.csv", trajectory_csv(result))
     else:
         (run_dir / "trajectory.csv").unlink(missing_ok=True)  # never leave a stale trajectory beside a new row
+    if flight is not None:
+        atomic_write_text(run_dir / "flown.csv", flown_csv(flight))
+        atomic_write_json(run_dir / "flight.json", flight_json(flight, row))
+    else:
+        for f in ("flown.csv", "flight.json"):
+            (run_dir / f).unlink(missing_ok=True)
     info = {k: v for k, v in result.info.items() if isinstance(v, (int, float, str, bool)) or v is None}
     # result.json last: its presence marks the run directory complete
     atomic_write_json(run_dir / "result.json", {**row, "solver_info": info})

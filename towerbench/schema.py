@@ -53,6 +53,28 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("runtime_s", "float", "wall time of plan(), measured by the harness (s)"),
     ("build_time_s", "float", "time the method spent building its problem (s)"),
     ("solve_time_s", "float", "time the method spent in its solver (s)"),
+    # flight (towerbench/sim; only in rows of flown runs, flight=... other than none)
+    ("flight", "str", "flight config name (conf/flight/<name>.yaml)"),
+    ("p_flight_<key>", "any", "flight option <key> (rate_hz, replanner_<option>; disturbances as JSON)"),
+    ("flight_status", "str", "flown, not_flown (the run has no trajectory to fly) or error"),
+    ("flight_message", "str", "why the flight failed, when it did"),
+    ("track_rms_m", "float", "RMS over drones and Ts samples of |p_flown - p_planned| (m)"),
+    ("track_rms_m_d<k>", "float", "RMS tracking error of drone <k> (m)"),
+    ("track_max_m", "float", "largest |p_flown - p_planned| (m)"),
+    ("track_ref_rms_m", "float", "RMS of |p_flown - p_reference|, the reference including replanned segments (m)"),
+    ("flown_success", "bool", "the flown path satisfies the mission (exact robustness > 0), is collision free, "
+                              "in the workspace and separated"),
+    ("flown_rotor_energy_J", "float", "shaft energy of the simulated rotors, integral of sum k_m omega^3 (J)"),
+    ("flown_max_tilt_deg", "float", "largest tilt of a drone's thrust axis from vertical (deg)"),
+    ("flown_max_rotor_speed_frac", "float", "largest commanded rotor speed over the rotor limit (> 1: saturated)"),
+    ("flown_<metric>", "any", "the plan check or metric <metric> above, computed on the flown path"),
+    ("n_triggers", "int", "event-triggered replanner: triggers (|p_flown - p_reference| > eta at a check)"),
+    ("n_replanned", "int", "triggers that gave the drone a checked replanned segment"),
+    ("n_rejoined", "int", "replanned segments after which the drone was within eta of the plan at the rejoin time"),
+    ("replan_latency_max_ms", "float", "largest wall time from a trigger to its replanned segment (ms)"),
+    ("replan_latency_median_ms", "float", "median wall time from a trigger to its replanned segment (ms)"),
+    ("replan_prepare_s", "float", "time to build the replanner's NLPs before the flight (s)"),
+    ("flight_wall_s", "float", "wall time of the flight simulation (s)"),
     # provenance
     ("git_sha", "str", "commit of the code that ran"),
     ("git_dirty", "bool", "tracked files had uncommitted changes"),
@@ -62,12 +84,12 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("python", "str", "Python version"),
     ("timestamp_utc", "str", "when the row was written"),
     ("v_<package>", "str", "version of <package> (numpy, scipy, casadi, python_fcl, hydra_core, pandas, "
-                           "matplotlib, ompl)"),
+                           "matplotlib, ompl, rotorpy)"),
 ]
 
 _PATTERNS = [(re.compile("^" + re.escape(n).replace(re.escape("<"), "<").replace(re.escape(">"), ">")
                          .replace("<key>", ".+").replace("<name>", ".+").replace("<obstacle>", ".+")
-                         .replace("<axis>", "[xyz]").replace("<k>", "[0-9]+").replace("<package>", ".+") + "$"), n)
+                         .replace("<axis>", "[xyz]").replace("<metric>", ".+").replace("<k>", "[0-9]+").replace("<package>", ".+") + "$"), n)
              for n, _, _ in COLUMNS]
 
 

@@ -58,7 +58,7 @@ def _mission_time(scn: Scenario, p: np.ndarray, t: np.ndarray) -> float:
     return float(max(finish))
 
 
-def _nan_metrics(scn: Scenario) -> dict:
+def nan_metrics(scn: Scenario) -> dict:
     m = {k: math.nan for k in ("robustness", "min_separation_m", "min_clearance_m", "min_workspace_margin_m",
                                "energy_proxy_m2ps3", "energy_J", "peak_power_W", "path_length_m",
                                "mission_time_s")}
@@ -128,9 +128,9 @@ def evaluate_plan(scn: Scenario, result: PlanResult) -> tuple[Status, dict]:
     status = result.status
     traj = result.trajectory
     if traj is None:
-        return status, _nan_metrics(scn)
+        return status, nan_metrics(scn)
     if not traj.is_finite():
-        return Status.INVALID_OUTPUT, _nan_metrics(scn)
+        return Status.INVALID_OUTPUT, nan_metrics(scn)
     m = evaluate_trajectory(scn, traj)
     m["success"] = bool(status.has_plan and m["stl_satisfied"] and m["collision_free"] and m["in_workspace"]
                         and m["separated"] and m["within_bounds"])

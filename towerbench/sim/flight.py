@@ -1,0 +1,232 @@
+"""Fly a plan: RotorPy's rigid-body quadrotor and SE(3) controller tracking each drone's reference.
+
+Every drone is a ``rotorpy.vehicles.multirotor.Multirotor`` (rigid body, motor lag, frame
+drag, rotor drag and translational lift) with the F450 parameters of ``towerbench.sim.vehicle``,
+commanded at ``rate_hz`` by RotorPy's geometric tracking controller ``SE3Control`` (Lee, Leok
+and McClamroch, CDC 2010) from position, velocity and acceleration of the reference (yaw 0).
+The drones start hovering at their plan's first position. Wind enters through RotorPy's
+airspeed (state ``wind``); pushes are world-frame forces added to the rigid body's dynamics.
+The flown states are kept on the scenario's Ts grid, so the harness judges the flown path with
+the same checks as the plan.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from towerbench.methods.base import Trajectory
+from towerbench.scenarios import Scenario
+from towerbench.sim.disturbance import DisturbanceError, Disturbances
+from towerbench.sim.reference import Reference
+from towerbench.sim.replanner import Replanner, ReplannerConfig, ReplannerError, Trigger
+from towerbench.sim.vehicle import F450, hover_rotor_speed
+
+
+class FlightError(ValueError):
+    """A flight option that cannot be used; the message names the key and the value."""
+
+
+@dataclass(frozen=True)
+class FlightConfig:
+    name: str = "none"
+    enabled: bool = False
+    rate_hz: float = 100.0
+    disturbances: Disturbances = field(default_factory=Disturbances)
+    replanner: ReplannerConfig = field(default_factory=lambda: ReplannerConfig(enabled=False))
+
+    @classmethod
+    def from_config(cls, spec: dict | None, scn: Scenario, seed: int) -> "FlightConfig":
+        """Validate ``flight.*`` against the scenario (rates, times, drone numbers)."""
+        spec = dict(spec or {})
+        known = {"name", "enabled", "rate_hz", "disturbances", "replanner"}
+        for k in spec:
+            if k not in known:
+                raise FlightError(f"flight.{k} is not an option (options: {', '.join(sorted(known))})")
+        enabled = spec.get("enabled", False)
+        if not isinstance(enabled, bool):
+            raise FlightError(f"flight.enabled must be true or false (got {enabled!r})")
+        rate = spec.get("rate_hz", 100.0)
+        if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not math.isfinite(rate) or rate < 100:
+            raise FlightError(f"flight.rate_hz must be a number >= 100 (got {rate!r})")
+        Ts = scn.params.Ts
+        per = Ts * rate
+        if abs(per - round(per)) > 1e-6:
+            raise FlightError(f"flight.rate_hz must make Ts = {Ts:g} s a whole number of control steps (got {rate!r})")
+        try:
+            dist = Disturbances.from_config(spec.get("disturbances"), n_drones=scn.n_drones, T=scn.params.T, seed=seed)
+            rp = ReplannerConfig.from_config(spec.get("replanner") or {"enabled": False}, Ts)
+        except (DisturbanceError, ReplannerError) as e:
+            raise FlightError(str(e)) from None
+        return cls(str(spec.get("name", "flight")), enabled, float(rate), dist, rp)
+
+
+@dataclass
+class FlightResult:
+    flown: Trajectory  # measured states on the Ts grid
+    reference: Trajectory  # the reference actually tracked (plan with replanned segments) on the Ts grid
+    triggers: list[Trigger]
+    rotor_energy_J: np.ndarray  # shaft energy per drone, integral of sum k_m omega^3 (J)
+    max_tilt_deg: float
+    max_rotor_speed_frac: float  # largest commanded rotor speed / limit
+    wall_s: float
+    prepare_s: float  # building the replanner's NLPs before the flight
+    replanner_enabled: bool
+    reference_ref: Reference = field(repr=False)
+
+
+class _PushedMultirotor:
+    """Factory for RotorPy's Multirotor with an external world-frame force added to its dynamics."""
+
+    @staticmethod
+    def make(params: dict, state: dict):
+        from rotorpy.vehicles.multirotor import Multirotor
+
+        class Pushed(Multirotor):
+            f_ext = np.zeros(3)
+
+            def _s_dot_fn(self, t, s, cmd_rotor_speeds):
+                s_dot = super()._s_dot_fn(t, s, cmd_rotor_speeds)
+                s_dot[3:6] += self.f_ext / self.mass
+                return s_dot
+
+        return Pushed(params, initial_state=state, control_abstraction="cmd_motor_speeds", aero=True)
+
+
+def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
+    """Simulate every drone tracking ``plan`` under ``cfg``'s disturbances, with the replanner if enabled."""
+    from rotorpy.controllers.quadrotor_control import SE3Control
+
+    wall0 = time.perf_counter()
+    prm = scn.params
+    dt = 1.0 / cfg.rate_hz
+    stride = int(round(prm.Ts / dt))
+    n_grid = prm.n_steps
+    n = (n_grid - 1) * stride
+    D = plan.n_drones
+    ref = Reference(plan)
+    replanner = None
+    prepare_s = 0.0
+    if cfg.replanner.enabled:
+        replanner = Replanner(scn, ref, cfg.replanner)
+        if cfg.replanner.prebuild:
+            replanner.prepare()
+            prepare_s = replanner.prepare_s
+        check_every = int(round(cfg.replanner.T_e / dt))
+    w_hover = hover_rotor_speed(F450)
+    vehicles, states = [], []
+    for d in range(D):
+        st = {"x": plan.p[d, 0].copy(), "v": plan.v[d, 0].copy(), "q": np.array([0.0, 0.0, 0.0, 1.0]),
+              "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.full(4, w_hover)}
+        vehicles.append(_PushedMultirotor.make(F450, st))
+        states.append({k: np.array(v, float) for k, v in st.items()})
+    controllers = [SE3Control(F450) for _ in range(D)]
+    P = np.empty((D, n_grid, 3))
+    V = np.empty((D, n_grid, 3))
+    R = np.empty((D, n_grid, 3))
+    v_prev = [s["v"].copy() for s in states]
+    a_meas = [np.zeros(3) for _ in range(D)]
+    A_fine = np.empty((D, n + 1, 3))
+    energy = np.zeros(D)
+    tilt = 0.0
+    w_frac = 0.0
+    triggers: list[Trigger] = []
+    pending: list[Trigger] = []  # replans whose rejoin time has not come yet
+    k_m, w_max = F450["k_m"], F450["rotor_speed_max"]
+    for k in range(n + 1):
+        t = k * dt
+        if k % stride == 0:
+            i = k // stride
+            for d in range(D):
+                P[d, i], V[d, i] = states[d]["x"], states[d]["v"]
+                R[d, i] = ref.at(d, t)["p"][0]
+            for tr in [tr for tr in pending if tr.rejoin_t <= t + 1e-9]:
+                err = float(np.linalg.norm(states[tr.drone - 1]["x"] - ref.planned(tr.drone - 1, [t])["p"][0]))
+                tr.rejoin_error_m = err
+                tr.rejoined = bool(err <= cfg.replanner.eta)
+                pending.remove(tr)
+        for d in range(D):
+            A_fine[d, k] = a_meas[d]
+        if k == n:
+            break
+        if replanner is not None and k > 0 and k % check_every == 0:
+            for d in range(D):
+                dev = float(np.linalg.norm(states[d]["x"] - ref.at(d, t)["p"][0]))
+                if dev > cfg.replanner.eta:
+                    tr = replanner.replan(d, t, states[d]["x"], states[d]["v"], a_meas[d], dev)
+                    triggers.append(tr)
+                    if tr.replanned:
+                        pending = [p for p in pending if p.drone != tr.drone]  # superseded
+                        pending.append(tr)
+        for d in range(D):
+            s = states[d]
+            s["wind"] = cfg.disturbances.wind(d + 1, t)
+            vehicles[d].f_ext = cfg.disturbances.force(d + 1, t)
+            u = controllers[d].update(t, s, ref.flat_output(d, t))
+            s = vehicles[d].step(s, u, dt)
+            states[d] = s
+            a_meas[d] = (s["v"] - v_prev[d]) / dt
+            v_prev[d] = s["v"].copy()
+            w = s["rotor_speeds"]
+            energy[d] += float(np.sum(k_m * np.abs(w) ** 3)) * dt
+            w_frac = max(w_frac, float(np.max(np.clip(u["cmd_motor_speeds"], 0, None))) / w_max)
+            b3z = 1.0 - 2.0 * (s["q"][0] ** 2 + s["q"][1] ** 2)  # R[2, 2] of the unit quaternion [i, j, k, w]
+            tilt = max(tilt, math.degrees(math.acos(max(-1.0, min(1.0, b3z)))))
+    for tr in pending:  # a rejoin time past the end of the flight
+        tr.rejoined = None
+    Acc = A_fine[:, ::stride]
+    t_grid = np.linspace(0.0, prm.T, n_grid)
+    ref_traj = Trajectory(t_grid, R, *(np.stack([ref.at(d, t_grid)[key] for d in range(D)]) for key in ("v", "a")))
+    return FlightResult(Trajectory(t_grid, P, V, Acc), ref_traj, triggers, energy, tilt, w_frac,
+                        time.perf_counter() - wall0, prepare_s, cfg.replanner.enabled, ref)
+
+
+# flight metrics that are not harness checks of the flown path; each is NaN when a run is not flown
+FLIGHT_KEYS = ("track_rms_m", "track_max_m", "track_ref_rms_m", "flown_success", "flown_rotor_energy_J",
+               "flown_max_tilt_deg", "flown_max_rotor_speed_frac", "n_triggers", "n_replanned", "n_rejoined",
+               "replan_latency_max_ms", "replan_latency_median_ms", "replan_prepare_s", "flight_wall_s")
+
+
+def nan_flight_metrics(scn: Scenario) -> dict:
+    """The metrics of a run that was not flown (no plan to fly, or the flight failed): NaN / None."""
+    from towerbench.metrics.checks import nan_metrics
+
+    m = {k: math.nan for k in FLIGHT_KEYS}
+    m.update({f"track_rms_m_d{d + 1}": math.nan for d in range(scn.n_drones)})
+    m.update({f"flown_{k}": (None if isinstance(v, bool) or v is None else v) for k, v in nan_metrics(scn).items()})
+    m["flown_success"] = False
+    return m
+
+
+def flight_metrics(scn: Scenario, plan: Trajectory, res: FlightResult) -> dict:
+    """Tracking error against the original plan and the harness checks of the flown path (``flown_*``)."""
+    from towerbench.metrics.checks import evaluate_trajectory
+
+    err = np.linalg.norm(res.flown.p - plan.p, axis=2)  # (D, n)
+    ref_err = np.linalg.norm(res.flown.p - res.reference.p, axis=2)
+    flown = evaluate_trajectory(scn, res.flown)
+    lat = [tr.latency_ms for tr in res.triggers]
+    m: dict = {
+        "track_rms_m": float(np.sqrt(np.mean(err**2))),
+        "track_max_m": float(err.max()),
+        "track_ref_rms_m": float(np.sqrt(np.mean(ref_err**2))),
+        "flown_success": bool(flown["stl_satisfied"] and flown["collision_free"] and flown["in_workspace"]
+                              and flown["separated"]),
+        "flown_rotor_energy_J": float(res.rotor_energy_J.sum()),
+        "flown_max_tilt_deg": res.max_tilt_deg,
+        "flown_max_rotor_speed_frac": res.max_rotor_speed_frac,
+        "n_triggers": len(res.triggers),
+        "n_replanned": sum(tr.replanned for tr in res.triggers),
+        "n_rejoined": sum(bool(tr.rejoined) for tr in res.triggers),
+        "replan_latency_max_ms": float(max(lat)) if lat else math.nan,
+        "replan_latency_median_ms": float(np.median(lat)) if lat else math.nan,
+        "replan_prepare_s": res.prepare_s if res.replanner_enabled else math.nan,
+        "flight_wall_s": res.wall_s,
+    }
+    assert set(m) == set(FLIGHT_KEYS), "flight_metrics and FLIGHT_KEYS disagree"
+    m.update({f"track_rms_m_d{d + 1}": float(np.sqrt(np.mean(err[d] ** 2))) for d in range(plan.n_drones)})
+    m.update({f"flown_{k}": v for k, v in flown.items() if k != "success"})
+    return m

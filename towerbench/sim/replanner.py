@@ -1,0 +1,308 @@
+"""Event-triggered replanner (Silano et al., Sec. IV-B).
+
+Every ``T_e`` seconds the ground station compares each drone's measured position with the
+reference it is tracking; when they are more than ``eta`` apart it replans that drone from its
+measured state to the next "topic" waypoint of the original plan (the plan subsampled every
+``T_g`` seconds), and the drone rejoins the original plan there. If the next topic waypoint
+is closer than ``min_lead_s``, or no feasible path reaches it, the following ones are tried
+(up to ``lookahead``). When none can be reached, the drone goes back to tracking the original
+plan (which satisfied the mission), and its controller pulls it back.
+
+The replanning problem is the planner's problem reshaped to the window (a CasADi/IPOPT NLP):
+knot states every ``knot_dt`` (at most) joined by jerk-optimal primitives, the first knot the
+measured state and the last the plan's state at the rejoin time (position, velocity and
+acceleration, so the original plan continues smoothly); |v| <= v_max and |a| <= a_max on the
+Bernstein hull of every segment (the whole segment, not only samples); every obstacle kept out
+of on a grid of period ``sample_dt`` through a log-sum-exp over its faces (scaling ``c``), the
+workspace kept in, and delta_min kept from the other drones' current references. The objective
+is the integral of jerk^2 plus ``track_weight`` times the squared distance to the original
+plan, so the new segment stays close to a path that satisfies the mission. One NLP per window
+length is built (CasADi derivatives included) before the flight, so a trigger pays only the
+solve. Every solution is then checked exactly (obstacle face distances, workspace, separation
+on the Ts grid, bounds from the segment extrema) before the drone is given it.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass
+
+import casadi as ca
+import numpy as np
+
+from towerbench.dynamics import Primitive, segment_extrema
+from towerbench.methods.stl_planner import _bernstein_weights, _sample_map, _seg_cols, _segment_weights, _sparse_dm
+from towerbench.scenarios import Scenario
+from towerbench.stl import Signal
+from towerbench.sim.reference import Reference, Segment
+
+
+SEGMENT_LADDER = (1, 2, 3, 4, 6, 8, 12, 16, 24)  # chain lengths built (one NLP each)
+
+
+class ReplannerError(ValueError):
+    """A replanner option that cannot be used; the message names the key and the value."""
+
+
+@dataclass(frozen=True)
+class ReplannerConfig:
+    enabled: bool = True
+    T_e: float = 0.25  # event-check period (s), a multiple of Ts
+    T_g: float = 2.0  # topic waypoint period (s), a multiple of T_e
+    eta: float = 0.5  # trigger threshold on |p_measured - p_reference| (m)
+    min_lead_s: float = 1.5  # a rejoin at least this long after the trigger
+    lookahead: int = 3  # topic waypoints tried after the first
+    knot_dt: float = 0.5  # longest segment of the replanned chain (s)
+    sample_dt: float = 0.1  # grid of the obstacle and separation constraints (s)
+    c: float = 20.0  # LSE scaling of the keep-out constraints
+    margin_m: float = 0.2  # keep-out and separation margin of the constraints (m)
+    track_weight: float = 1.0  # weight of the squared distance to the original plan
+    robustness_weight: float = 10.0  # weight of the keep-out margin reached (per m and s of window)
+    max_iter: int = 60  # a reconnection needs 10 to 30; more is spent proving infeasibility
+    prebuild: bool = True  # build every window's NLP before the flight
+
+    @classmethod
+    def from_config(cls, spec: dict | None, Ts: float) -> "ReplannerConfig":
+        spec = dict(spec or {})
+        known = set(cls.__dataclass_fields__)
+        for k in spec:
+            if k not in known:
+                raise ReplannerError(f"flight.replanner.{k} is not an option (options: {', '.join(sorted(known))})")
+        cfg = cls(**spec)
+        for k in ("T_e", "T_g", "eta", "knot_dt", "sample_dt", "c"):
+            v = getattr(cfg, k)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+                raise ReplannerError(f"flight.replanner.{k} must be a finite number > 0 (got {v!r})")
+        for k in ("min_lead_s", "margin_m", "track_weight", "robustness_weight"):
+            v = getattr(cfg, k)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise ReplannerError(f"flight.replanner.{k} must be a finite number >= 0 (got {v!r})")
+        for k, lo in (("lookahead", 0), ("max_iter", 1)):
+            v = getattr(cfg, k)
+            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
+                raise ReplannerError(f"flight.replanner.{k} must be an integer >= {lo} (got {v!r})")
+        if not _multiple(cfg.T_e, Ts):
+            raise ReplannerError(f"flight.replanner.T_e must be a multiple of Ts = {Ts:g} s (got {cfg.T_e!r})")
+        if not _multiple(cfg.T_g, cfg.T_e):
+            raise ReplannerError(f"flight.replanner.T_g must be a multiple of T_e = {cfg.T_e:g} s (got {cfg.T_g!r})")
+        return cfg
+
+
+def _multiple(x: float, unit: float) -> bool:
+    r = x / unit
+    return abs(r - round(r)) < 1e-6 and round(r) >= 1
+
+
+@dataclass
+class Trigger:
+    """One event: who, when, how far off, what the replanner did and how long it took."""
+
+    drone: int  # 1-based
+    t: float  # trigger time (s)
+    deviation_m: float  # |p_measured - p_reference| at t
+    rejoin_t: float  # time of the topic waypoint rejoined (NaN when no replan was accepted)
+    replanned: bool  # a checked segment was handed to the drone
+    action: str  # "replanned", "back_to_plan" (no feasible reconnection: track the original plan again)
+    latency_ms: float  # wall time from the trigger to the decision (solve and exact checks)
+    solve_ms: float  # time inside IPOPT (sum over the tried waypoints)
+    tried: int  # topic waypoints tried
+    solver_status: str
+    rejoin_error_m: float = math.nan  # |p_flown - p_plan| when the drone reaches rejoin_t
+    rejoined: bool | None = None  # rejoin_error_m <= eta
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+class Replanner:
+    def __init__(self, scn: Scenario, ref: Reference, cfg: ReplannerConfig):
+        self.scn, self.ref, self.cfg = scn, ref, cfg
+        self.plan = ref.plan
+        self._nlps: dict[int, dict] = {}
+        self.prepare_s = 0.0
+        # the margin the replanner aims for: no more than the plan's own exact robustness
+        self.r_cap = float(scn.mission.robustness(Signal(ref.plan.p, scn.params.Ts)))
+
+    # windows -------------------------------------------------------------------------------
+    def _steps(self, window: float) -> int:
+        return int(round(window / self.cfg.T_e))
+
+    def rejoin_times(self, t: float) -> list[float]:
+        """Topic waypoint times tried for a trigger at t: the next ones at least min_lead_s ahead."""
+        T, Tg = self.scn.params.T, self.cfg.T_g
+        g = math.floor((t + self.cfg.min_lead_s) / Tg + 1e-9) + 1
+        return [k * Tg for k in range(g, g + 1 + self.cfg.lookahead) if k * Tg <= T + 1e-9]
+
+    def n_segments(self, window: float) -> int:
+        """Segments of the chain for a window: the smallest of SEGMENT_LADDER with h <= knot_dt."""
+        need = window / self.cfg.knot_dt - 1e-9
+        return next((n for n in SEGMENT_LADDER if n >= need), math.ceil(need))
+
+    def prepare(self) -> None:
+        """Build the NLP of every chain length a trigger can need (before the flight)."""
+        t0 = time.perf_counter()
+        hi = self.cfg.min_lead_s + (1 + self.cfg.lookahead) * self.cfg.T_g
+        for n in sorted({self.n_segments(k * self.cfg.T_e) for k in range(1, self._steps(hi) + 1)}):
+            self._nlp(n)
+        self.prepare_s = time.perf_counter() - t0
+
+    def _nlp(self, n_seg: int) -> dict:
+        """The replanning NLP for a chain of ``n_seg`` equal segments, in normalised time.
+
+        With s = (t - t0) / h on each segment and the knot states scaled to (p, h v, h^2 a), the
+        jerk-optimal primitive's samples are fixed linear maps of the knots for any h, so one
+        NLP serves every window length: the window enters only through the bounds (v_max h,
+        a_max h^2), the cost weights and the parameters.
+        """
+        if n_seg in self._nlps:
+            return self._nlps[n_seg]
+        cfg, scn = self.cfg, self.scn
+        K = n_seg + 1
+        per = max(1, int(round(cfg.knot_dt / cfg.sample_dt)))  # constraint samples per segment
+        M = n_seg * per + 1
+        s_all = np.linspace(0.0, n_seg, M)
+        seg = np.minimum((s_all + 1e-9).astype(int), K - 2)
+        Wp = _sample_map(1.0, s_all - seg, seg, K, "p")
+        nb = 3 * K
+        x = ca.SX.sym("x", 3 * nb)
+        r = ca.SX.sym("r")  # robustness margin reached on the window (obstacles, m)
+        pos = ca.horzcat(*[ca.mtimes(Wp, x[j * nb:(j + 1) * nb]) for j in range(3)])  # (M, 3)
+        D = scn.n_drones
+        others = ca.SX.sym("others", max(D - 1, 0) * M * 3)
+        planned = ca.SX.sym("planned", M * 3)
+        weights = ca.SX.sym("weights", 3)  # jerk (1 / h^5), tracking (dt of a sample), robustness (window)
+        g = []
+        # Bernstein hull of dp/ds and d2p/ds2 (bounds v_max h and a_max h^2 come per call)
+        hr, hc, hv, kinds = [], [], [], []
+        row = 0
+        for s_ in range(K - 1):
+            cols = _seg_cols(s_, K)
+            for u0, u1 in ((0.0, 0.5), (0.5, 1.0)):
+                for Wb, kind in ((_bernstein_weights(1.0, 4, "v", u0, u1), "v"),
+                                 (_bernstein_weights(1.0, 3, "a", u0, u1), "a")):
+                    for i in range(Wb.shape[0]):
+                        for q in range(6):
+                            if Wb[i, q] != 0.0:
+                                hr.append(row), hc.append(cols[q]), hv.append(Wb[i, q])
+                        kinds.append(kind)
+                        row += 1
+        Hm = _sparse_dm(hr, hc, hv, (row, nb))
+        g += [ca.mtimes(Hm, x[j * nb:(j + 1) * nb]) for j in range(3)]
+        inner = slice(1, M - 1)  # the ends are fixed states: measured and planned
+        ws = scn.workspace
+        g.append(ca.vec(ca.repmat(ca.DM(ws.b).T, M - 2, 1) - ca.mtimes(pos[inner, :], ws.A.T)))
+        c = cfg.c
+        for o in scn.obstacles:
+            e = c * (ca.mtimes(pos[inner, :], o.A.T) - ca.repmat(ca.DM(o.b).T, M - 2, 1))  # (M-2, faces)
+            g.append(ca.log(ca.sum2(ca.exp(e))) / c - r)
+        for k in range(D - 1):
+            q = ca.reshape(others[k * M * 3:(k + 1) * M * 3], M, 3)
+            g.append(ca.sum2((pos[inner, :] - q[inner, :]) ** 2))
+        gx, gw = np.polynomial.legendre.leggauss(3)
+        Wj = _segment_weights(1.0, (gx + 1) / 2, "j") * np.sqrt(gw / 2)[:, None]
+        jr, jc, jv = [], [], []
+        for s_ in range(K - 1):
+            cols = _seg_cols(s_, K)
+            for i in range(3):
+                for q in range(6):
+                    if Wj[i, q] != 0.0:
+                        jr.append(3 * s_ + i), jc.append(cols[q]), jv.append(Wj[i, q])
+        Jm = _sparse_dm(jr, jc, jv, (3 * (K - 1), nb))
+        jerk = sum(ca.sumsqr(ca.mtimes(Jm, x[j * nb:(j + 1) * nb])) for j in range(3))
+        track = ca.sumsqr(pos - ca.reshape(planned, M, 3))
+        f = weights[0] * jerk + weights[1] * track - weights[2] * r
+        nlp = {"x": ca.vertcat(x, r), "p": ca.vertcat(others, planned, weights), "f": f, "g": ca.vertcat(*g)}
+        opts = {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": cfg.max_iter,
+                "ipopt.tol": 1e-6, "ipopt.mu_strategy": "adaptive"}
+        out = {"solver": ca.nlpsol(f"replan{n_seg}", "ipopt", nlp, opts), "K": K, "M": M, "s": s_all, "nb": nb,
+               "kinds": np.array(kinds), "n_ws": (M - 2) * ws.b.size, "n_obs": (M - 2) * len(scn.obstacles),
+               "n_sep": (M - 2) * (D - 1)}
+        self._nlps[n_seg] = out
+        return out
+
+    # one trigger ---------------------------------------------------------------------------
+    def replan(self, drone: int, t: float, p: np.ndarray, v: np.ndarray, a: np.ndarray,
+               deviation: float) -> Trigger:
+        """Replan drone ``drone`` (0-based) from its measured state at ``t``; lay the segment on the reference."""
+        t_start = time.perf_counter()
+        prm, cfg = self.scn.params, self.cfg
+        # the measured state may be outside the bounds (the drone was pushed); the reference
+        # starts from it clipped to the bounds, and the controller absorbs the difference
+        v0 = np.clip(v, -0.999 * prm.v_max, 0.999 * prm.v_max)
+        a0 = np.clip(a, -0.999 * prm.a_max, 0.999 * prm.a_max)
+        solve_ms, tried, status = 0.0, 0, "no topic waypoint ahead"
+        for tr in self.rejoin_times(t):
+            tried += 1
+            W = tr - t
+            n_seg = self.n_segments(W)
+            nlp = self._nlp(n_seg)
+            K, M, nb = nlp["K"], nlp["M"], nlp["nb"]
+            h = W / n_seg
+            goal = self.ref.planned(drone, [tr])
+            knot_t = t + h * np.arange(K)
+            # initial guess: the single fixed-end primitive from the measured state to the waypoint
+            prim = Primitive.between(p, v0, a0, W, goal["p"][0], goal["v"][0], goal["a"][0])
+            s0 = prim.sample((knot_t - t)[:, None])  # (K, 3) each
+            scale = (1.0, h, h * h)  # normalised knots: p, h v, h^2 a
+            x0 = np.concatenate([np.concatenate([s0["p"][:, j], h * s0["v"][:, j], h * h * s0["a"][:, j]])
+                                 for j in range(3)])
+            lbx, ubx = np.full(3 * nb, -np.inf), np.full(3 * nb, np.inf)
+            ends = ((p, goal["p"][0]), (v0, goal["v"][0]), (a0, goal["a"][0]))
+            for j in range(3):
+                for comp, (first, last) in enumerate(ends):
+                    i0, i1 = j * nb + comp * K, j * nb + comp * K + K - 1
+                    lbx[i0] = ubx[i0] = x0[i0] = scale[comp] * first[j]
+                    lbx[i1] = ubx[i1] = x0[i1] = scale[comp] * last[j]
+            r_cap = max(cfg.margin_m, self.r_cap)
+            x0 = np.append(x0, cfg.margin_m)
+            lbx, ubx = np.append(lbx, cfg.margin_m), np.append(ubx, r_cap)
+            hull = np.where(nlp["kinds"] == "v", prm.v_max * h, prm.a_max * h * h)
+            sep = (prm.delta_min + cfg.margin_m) ** 2
+            lbg = np.concatenate([np.tile(-hull, 3), np.zeros(nlp["n_ws"] + nlp["n_obs"]), np.full(nlp["n_sep"], sep)])
+            ubg = np.concatenate([np.tile(hull, 3), np.full(nlp["n_ws"] + nlp["n_obs"] + nlp["n_sep"], np.inf)])
+            times = t + h * nlp["s"]
+            others = [self.ref.at(k, times)["p"] for k in range(self.scn.n_drones) if k != drone]
+            dt_s = W / (M - 1)
+            par = np.concatenate([*(o.T.reshape(-1) for o in others), self.ref.planned(drone, times)["p"].T.reshape(-1),
+                                  [h**-5, cfg.track_weight * dt_s, cfg.robustness_weight * W]])
+            t1 = time.perf_counter()
+            sol = nlp["solver"](x0=x0, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg, p=par)
+            solve_ms += 1e3 * (time.perf_counter() - t1)
+            status = str(nlp["solver"].stats().get("return_status", "unknown"))
+            xs = np.asarray(sol["x"]).ravel()[:-1]
+            if not np.all(np.isfinite(xs)):
+                continue
+            knots = xs.reshape(3, 3, K) / np.array(scale)[None, :, None]  # (axis, comp, knot), back to p, v, a
+            segm = Segment(knot_t, knots)
+            if self.check(drone, segm):
+                self.ref.add(drone, segm)
+                return Trigger(drone + 1, t, deviation, tr, True, "replanned",
+                               1e3 * (time.perf_counter() - t_start), solve_ms, tried, status)
+        # no checked reconnection: the original plan, which satisfied the mission, is the reference
+        # again, and the controller pulls the drone back to it
+        self.ref.add(drone, Segment.back_to_plan(t))
+        return Trigger(drone + 1, t, deviation, math.nan, False, "back_to_plan",
+                       1e3 * (time.perf_counter() - t_start), solve_ms, tried, status)
+
+    def check(self, drone: int, seg: Segment) -> bool:
+        """Exact checks of a replanned segment: bounds (extrema), obstacles, workspace, separation (Ts grid)."""
+        prm = self.scn.params
+        kn = seg.knots
+        prim = Primitive.between(kn[:, 0, :-1], kn[:, 1, :-1], kn[:, 2, :-1], np.diff(seg.knot_t)[None, :],
+                                 kn[:, 0, 1:], kn[:, 1, 1:], kn[:, 2, 1:])
+        ext = segment_extrema(prim)
+        if ext["v"].max() > prm.v_max + 1e-6 or ext["a"].max() > prm.a_max + 1e-6:
+            return False
+        n = max(2, int(round((seg.t1 - seg.t0) / prm.Ts)) + 1)
+        times = np.linspace(seg.t0, seg.t1, n)
+        P = seg.sample(times)["p"]
+        if np.any(self.scn.workspace.signed_distance_faces(P) < 0):
+            return False
+        for o in self.scn.obstacles:
+            if np.any(np.max(P @ o.A.T - o.b[None, :], axis=1) <= 0):
+                return False
+        for k in range(self.scn.n_drones):
+            if k != drone and np.any(np.linalg.norm(P - self.ref.at(k, times)["p"], axis=1) < prm.delta_min):
+                return False
+        return True
