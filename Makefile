@@ -22,11 +22,12 @@ run: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
-# every method on the reduced-horizon scenario, in parallel, then collected and checked
+# every method on the reduced-horizon scenario, in parallel, and one flown run; collected and checked
 smoke: $(STAMP)
 	$(BIN)/towerbench experiment=smoke hydra/launcher=joblib hydra.launcher.n_jobs=2
+	$(BIN)/towerbench scenario=power_tower_2d4t_short method=stl flight=nominal runs_dir=runs/smoke
 	$(BIN)/python -m towerbench.collect runs/smoke --out runs/smoke/tables
-	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 6 --must-succeed stl,stl_energy
+	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 7 --must-succeed stl,stl_energy
 
 # the paper sweep (one job at a time, so that runtimes are not shared), its tables and figures
 paper: $(STAMP)

@@ -13,8 +13,8 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from paper_figs import fig_power, fig_scene, fig_states, fig_tradeoff
-from paper_figs.rundata import MissingRunError, load_run
+from paper_figs import fig_disturbances, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
+from paper_figs.rundata import MissingRunError, load_flight, load_run
 from towerbench.collect import write_tables
 from towerbench.io import atomic_save_figure
 
@@ -34,6 +34,23 @@ FIGURES = [
 # Fig. 7 compares the two planners on the energy-aware scenario
 POWER = ("fig07_power.png", "power_tower_2d4t_ea", {"basic (eq. 3)": "stl", "energy-aware (eq. 4)": "stl_energy"})
 TRADEOFF = ("fig_energy_tradeoff.png", "power_tower_2d4t_ea")
+# flown runs: (file, scenario, {column label: method}, run-directory variant)
+TRACKING = ("fig12_tracking.png", "power_tower_2d4t", {"kinodynamic RRT*": "rrtstar", "STL planner": "stl"},
+            "flight=nominal")
+DISTURBANCE = ("fig06_disturbances.png", "power_tower_2d4t", "stl",
+               ("flight=paper_disturbances", "flight.replanner.enabled=True,flight=paper_disturbances"))
+
+
+def pick_flight(df: pd.DataFrame, scenario: str, method: str, variant) -> pd.Series | None:
+    """The lowest-seed flown run of (scenario, method) whose plan is a checked success, made with ``variant``
+    (a run-directory name, or a tuple of equivalent ones)."""
+    variants = (variant,) if isinstance(variant, str) else tuple(variant)
+    if "flight_status" not in df:
+        return None
+    g = df[(df["scenario"] == scenario) & (df["method"] == method)
+           & (df["run_dir"].astype(str).str.rstrip("/").str.split("/").str[-1].isin(variants))
+           & (df["flight_status"] == "flown") & (df["success"].astype(str).str.lower() == "true")]
+    return g.sort_values("seed").iloc[0] if len(g) else None
 
 
 def _default_options(g: pd.DataFrame) -> pd.DataFrame:
@@ -64,6 +81,16 @@ def main(argv: list[str] | None = None) -> int:
         print(f"make_all: error: {csv} has no rows; run first: {FIRST}", file=sys.stderr)
         return 2
     made, missing = [], []
+
+    def save(name: str, fig) -> Path:
+        atomic_save_figure(root / "figures" / name, fig, dpi=130)
+        plt.close(fig)
+        return root / "figures" / name
+
+    def several(labels: dict, pick, load) -> dict:
+        """{label: loaded run} for every (label, method) whose run ``pick(method)`` finds."""
+        rows = {label: pick(method) for label, method in labels.items()}
+        return {label: load(root / row["run_dir"]) for label, row in rows.items() if row is not None}
     for name, mod, scenario, method in FIGURES:
         row = pick_run(df, scenario, method)
         if row is None:
@@ -74,33 +101,32 @@ def main(argv: list[str] | None = None) -> int:
         except MissingRunError as e:
             missing.append(f"{name} ({e})")
             continue
-        fig = mod.make(data)
-        atomic_save_figure(root / "figures" / name, fig, dpi=130)
-        plt.close(fig)
-        made.append(root / "figures" / name)
+        made.append(save(name, mod.make(data)))
     name, scenario, labels = POWER
-    runs = {}
-    for label, method in labels.items():
-        row = pick_run(df, scenario, method)
-        if row is not None:
-            runs[label] = load_run(root / row["run_dir"])
+    runs = several(labels, lambda m: pick_run(df, scenario, m), load_run)
     if len(runs) == len(labels):
-        fig = fig_power.make(runs)
-        atomic_save_figure(root / "figures" / name, fig, dpi=130)
-        plt.close(fig)
-        made.append(root / "figures" / name)
+        made.append(save(name, fig_power.make(runs)))
     else:
         missing.append(f"{name} (needs successful {scenario} runs of {', '.join(labels.values())})")
     name, scenario = TRADEOFF
     sweep = df[(df["scenario"] == scenario) & (df["method"] == "stl_energy")
                & df["run_dir"].astype(str).str.contains("energy_weight")]
     if len(sweep) >= 2:
-        fig = fig_tradeoff.make(sweep, pick_run(df, scenario, "stl"))
-        atomic_save_figure(root / "figures" / name, fig, dpi=130)
-        plt.close(fig)
-        made.append(root / "figures" / name)
+        made.append(save(name, fig_tradeoff.make(sweep, pick_run(df, scenario, "stl"))))
     else:
         missing.append(f"{name} (needs the energy_tradeoff sweep)")
+    name, scenario, labels, var = TRACKING
+    flights = several(labels, lambda m: pick_flight(df, scenario, m, var), load_flight)
+    if len(flights) == len(labels):
+        made.append(save(name, fig_tracking.make(flights)))
+    else:
+        missing.append(f"{name} (needs `towerbench experiment=flight`)")
+    name, scenario, method, var = DISTURBANCE
+    row = pick_flight(df, scenario, method, var)
+    if row is not None:
+        made.append(save(name, fig_disturbances.make(load_flight(root / row["run_dir"]))))
+    else:
+        missing.append(f"{name} (needs `towerbench experiment=disturbance`)")
     made += write_tables(df, root)
     for m in made:
         print(f"wrote {m}")

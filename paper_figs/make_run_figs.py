@@ -1,7 +1,9 @@
 """Rebuild the figures of one saved run: ``python -m paper_figs.make_run_figs RUN_DIR [OUT_DIR]``.
 
 Reads result.json, trajectory.csv and scenario.json; never plans. Writes scene.png (Fig. 3)
-and states.png (Figs. 10/11) into OUT_DIR (default RUN_DIR/figures).
+and states.png (Figs. 10/11) into OUT_DIR (default RUN_DIR/figures); for a flown run (flown.csv,
+flight.json) also flight.png (Fig. 6: flown paths, disturbances, replanned segments) and
+tracking.png (Fig. 12: planned against flown positions).
 """
 
 from __future__ import annotations
@@ -11,8 +13,8 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 
-from paper_figs import fig_scene, fig_states
-from paper_figs.rundata import MissingRunError, load_run
+from paper_figs import fig_disturbances, fig_scene, fig_states, fig_tracking
+from paper_figs.rundata import MissingRunError, load_flight, load_run
 from towerbench.io import atomic_save_figure
 
 
@@ -27,8 +29,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"make_run_figs: error: {e}", file=sys.stderr)
         return 2
     out = Path(argv[1]) if len(argv) > 1 else data.path / "figures"
-    for name, mod in (("scene", fig_scene), ("states", fig_states)):
-        fig = mod.make(data)
+    figs = [("scene", lambda: fig_scene.make(data)), ("states", lambda: fig_states.make(data))]
+    if (data.path / "flown.csv").is_file():
+        flight = load_flight(data.path)
+        figs += [("flight", lambda: fig_disturbances.make(flight)),
+                 ("tracking", lambda: fig_tracking.make({data.row["method"]: flight}))]
+    for name, make in figs:
+        fig = make()
         path = out / f"{name}.png"
         atomic_save_figure(path, fig, dpi=130)
         plt.close(fig)

@@ -45,3 +45,31 @@ def load_run(path: str | Path) -> RunData:
     stack = {k: np.stack([df[df["drone"] == d][[f"{k}{a}" if k != "p" else a for a in "xyz"]].to_numpy()
                           for d in drones]) for k in ("p", "v", "a")}
     return RunData(path, row, scn, t, stack["p"], stack["v"], stack["a"])
+
+
+@dataclass(frozen=True)
+class FlightData:
+    """A flown run: the plan (RunData), the flown states and the reference tracked, and flight.json."""
+
+    run: RunData
+    p: np.ndarray  # flown positions (n_drones, n_steps, 3)
+    v: np.ndarray
+    ref: np.ndarray  # reference tracked (plan with replanned segments)
+    events: dict  # flight.json: disturbances, triggers, segments
+
+
+def load_flight(path: str | Path) -> FlightData:
+    path = Path(path)
+    run = load_run(path)
+    missing = [f for f in ("flown.csv", "flight.json") if not (path / f).is_file()]
+    if missing:
+        raise MissingRunError(f"{path}: not a flown run (missing {', '.join(missing)}); run `towerbench ... "
+                              f"flight=nominal` (or `towerbench experiment=flight`) first")
+    df = pd.read_csv(path / "flown.csv").sort_values(["drone", "t"])
+    drones = sorted(df["drone"].unique())
+
+    def stack(cols):
+        return np.stack([df[df["drone"] == d][cols].to_numpy() for d in drones])
+
+    return FlightData(run, stack(["x", "y", "z"]), stack(["vx", "vy", "vz"]), stack(["ref_x", "ref_y", "ref_z"]),
+                      json.loads((path / "flight.json").read_text()))

@@ -39,6 +39,13 @@ def problems(df: pd.DataFrame, expect: int | None, all_success: bool, must_succe
             bad = bad[bad["method"].isin(must_succeed)]
         for _, r in bad.iterrows():
             out.append(f"{r['scenario']}/{r['method']}/seed{r['seed']}: not a checked success (status {r['status']})")
+    if "flight_status" in df:  # a flight that failed is a defect; a plan without a trajectory is not flown
+        flown = df[df["flight"].notna()] if "flight" in df else df.iloc[0:0]
+        for _, r in flown[flown["flight_status"] == "error"].iterrows():
+            out.append(f"{r['scenario']}/{r['method']}/seed{r['seed']}: flight {r['flight']} failed: "
+                       f"{r.get('flight_message', '')}")
+        for _, r in flown[(flown["flight_status"] == "flown") & flown["track_rms_m"].isna()].iterrows():
+            out.append(f"{r['scenario']}/{r['method']}/seed{r['seed']}: flown but no tracking metrics")
     return out
 
 

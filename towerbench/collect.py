@@ -73,7 +73,7 @@ def variant(run_dir: str) -> str:
 def summarize(df: pd.DataFrame) -> pd.DataFrame:
     """Per scenario, method and variant: success rate, runtime median and IQR, robustness, energy, distances."""
     out = []
-    df = df.assign(variant=df["run_dir"].map(variant) if "run_dir" in df else "")
+    df = df.copy().assign(variant=df["run_dir"].map(variant) if "run_dir" in df else "")
     for (scn, meth, var), g in df.groupby(["scenario", "method", "variant"], sort=True):
         succ = g["success"].fillna(False).astype(bool) if "success" in g else pd.Series(False, index=g.index)
         rt = _num(g, "runtime_s")

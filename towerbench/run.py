@@ -324,6 +324,14 @@ def summary(row: dict, run_dir: str | Path) -> str:
 
     vmax, amax = worst("max_abs_v", "mps"), worst("max_abs_a", "mps2")
     ok = "SUCCESS" if row.get("success") else "NOT A SOLUTION"
+    flight = []
+    if row.get("flight"):
+        flight = [
+            f"  flight {row['flight']}: {row.get('flight_status')}{' (' + row['flight_message'] + ')' if row.get('flight_message') else ''}"
+            f"   tracking RMS {f('track_rms_m', '{:.3f}')} m, max {f('track_max_m', '{:.3f}')} m   "
+            f"flown robustness {f('flown_robustness', '{:+.3f}')} (flown success: {row.get('flown_success')})   "
+            f"triggers {f('n_triggers', '{:.0f}')} (replanned {f('n_replanned', '{:.0f}')}, "
+            f"latency max {f('replan_latency_max_ms', '{:.0f}')} ms)"]
     return "\n".join([
         f"{row['scenario']} / {row['method']} / seed {row['seed']}: {ok}  "
         f"(status {row['status']}, solver: {row['solver_status'] or '-'}, {f('iterations', '{:.0f}')} iterations)",
@@ -333,5 +341,6 @@ def summary(row: dict, run_dir: str | Path) -> str:
         f"  max |v| {vmax} m/s (<= {row['p_scenario_v_max']:g})   max |a| {amax} m/s^2 "
         f"(<= {row['p_scenario_a_max']:g})   energy proxy {f('energy_proxy_m2ps3', '{:.1f}')} m^2/s^3   "
         f"mission time {f('mission_time_s', '{:.1f}')} s",
+        *flight,
         f"  runtime {f('runtime_s')} s (build {f('build_time_s')} s, solve {f('solve_time_s')} s)   -> {run_dir}",
     ])

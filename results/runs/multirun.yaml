@@ -10,10 +10,11 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      scenario: power_tower_4d8t
-      method: stl
+      scenario: power_tower_2d4t,power_tower_2d4t_short
+      method: stl,rrtstar
+      flight: paper_disturbances
+      flight.replanner.enabled: true,false
       seed: '0'
-      scenario.allocation: paper,balanced
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -98,7 +99,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - experiment=allocation
+    - experiment=disturbance
   job:
     name: __main__
     chdir: false
@@ -137,7 +138,8 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      experiment: allocation
+      experiment: disturbance
+      flight: none
       method: stl
       scenario: power_tower_2d4t
       hydra/env: default
@@ -358,6 +360,9 @@ method:
   linear_solver: mumps
   mumps_pivot_order: 6
   fallback: true
+flight:
+  name: none
+  enabled: false
 seed: 0
 runs_dir: results/runs
 force: false

@@ -1,0 +1,204 @@
+"""Closed-loop flight (towerbench/sim): vehicle, disturbances, reference, tracking, replanner, harness."""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from towerbench.dynamics import sample_piecewise
+from towerbench.methods.base import Trajectory
+from towerbench.metrics.energy import QuadrotorEnergyModel
+from towerbench.sim import F450, Disturbances, FlightConfig, fly, flight_metrics
+from towerbench.sim.disturbance import DisturbanceError
+from towerbench.sim.flight import FlightError
+from towerbench.sim.reference import Reference, Segment
+from towerbench.sim.replanner import Replanner, ReplannerConfig
+from towerbench.sim.vehicle import hover_rotor_speed
+
+
+@pytest.fixture(scope="module")
+def mini():
+    from omegaconf import OmegaConf
+
+    from towerbench.scenarios import build_scenario
+
+    cfg = OmegaConf.to_container(OmegaConf.load(ROOT / "tests" / "conf" / "scenario" / "mini_flight.yaml"))
+    cfg.pop("_target_")
+    return build_scenario(**cfg)
+
+
+def leg_plan(scn, stops_t=(0.0, 4.0, 6.0, 10.0, 12.0)) -> Trajectory:
+    """Home -> target centre (hold) -> home for each drone, rest to rest, on the Ts grid."""
+    t = np.linspace(0.0, scn.params.T, scn.params.n_steps)
+    p, v, a = [], [], []
+    for d in range(scn.n_drones):
+        home = scn.starts[d]
+        tgt = scn.route(d + 1)[0].region.center
+        pts = np.array([home, tgt, tgt, home, home]).T  # (3, K)
+        zero = np.zeros_like(pts)
+        s = sample_piecewise(np.array(stops_t), pts, zero, zero, t)
+        p.append(s["p"].T), v.append(s["v"].T), a.append(s["a"].T)
+    return Trajectory(t, np.stack(p), np.stack(v), np.stack(a))
+
+
+def test_f450_hover_power_agrees_with_the_energy_model():
+    w = hover_rotor_speed(F450)
+    assert 450 < w < 600 < F450["rotor_speed_max"]
+    shaft = 4 * F450["k_m"] * w**3
+    assert shaft == pytest.approx(QuadrotorEnergyModel().hover_power_W(), rel=0.15)
+
+
+def test_gust_is_one_minus_cosine_and_push_is_a_window():
+    d = Disturbances.from_config({"gusts": [{"t": 2.0, "duration": 2.0, "velocity": [4, 0, 0]}],
+                                  "pushes": [{"t": 1.0, "duration": 0.5, "force": [0, 3, 0], "drone": 2}]},
+                                 n_drones=2, T=10.0, seed=0)
+    assert np.allclose(d.wind(1, 1.99), 0) and np.allclose(d.wind(1, 3.0), [4, 0, 0])
+    assert np.allclose(d.wind(2, 2.5), [2, 0, 0]) and np.allclose(d.wind(1, 4.01), 0)
+    assert np.allclose(d.force(2, 1.2), [0, 3, 0]) and np.allclose(d.force(1, 1.2), 0)
+    assert np.allclose(d.force(2, 1.5), 0)
+
+
+def test_random_disturbances_follow_the_seed():
+    spec = {"random": {"gusts": 3, "pushes": 2}}
+    a = Disturbances.from_config(spec, n_drones=2, T=60.0, seed=4).to_json()
+    b = Disturbances.from_config(spec, n_drones=2, T=60.0, seed=4).to_json()
+    c = Disturbances.from_config(spec, n_drones=2, T=60.0, seed=5).to_json()
+    assert a == b and a != c
+    assert len(a["gusts"]) == 3 and all(6.0 <= g["t"] <= 54.0 for g in a["gusts"])
+
+
+@pytest.mark.parametrize("spec, key", [
+    ({"pushes": [{"t": 1.0, "duration": 1.0, "force": [0, 1, 0], "drone": 3}]}, "pushes[0].drone"),
+    ({"pushes": [{"t": 99.0, "duration": 1.0, "force": [0, 1, 0], "drone": 1}]}, "pushes[0].t"),
+    ({"gusts": [{"t": 1.0, "duration": 0.0, "velocity": [1, 0, 0]}]}, "gusts[0].duration"),
+    ({"gusts": [{"t": 1.0, "duration": 1.0, "velocity": [1, 0]}]}, "gusts[0].velocity"),
+    ({"random": {"gusts": -1}}, "random.gusts"),
+    ({"breeze": 1}, "disturbances.breeze"),
+])
+def test_bad_disturbance_names_the_key(spec, key):
+    with pytest.raises(DisturbanceError, match=key.replace("[", r"\[").replace("]", r"\]")):
+        Disturbances.from_config(spec, n_drones=2, T=10.0, seed=0)
+
+
+@pytest.mark.parametrize("spec, key", [
+    ({"enabled": True, "rate_hz": 50}, "rate_hz"),
+    ({"enabled": True, "rate_hz": 130}, "rate_hz"),
+    ({"enabled": True, "replanner": {"enabled": True, "T_e": 0.07}}, "T_e"),
+    ({"enabled": True, "replanner": {"enabled": True, "eta": -1}}, "eta"),
+    ({"enabled": "yes"}, "enabled"),
+])
+def test_bad_flight_option_names_the_key(mini, spec, key):
+    with pytest.raises(FlightError, match=key):
+        FlightConfig.from_config(spec, mini, 0)
+
+
+def test_reference_interpolates_the_plan_and_lays_segments_over_it(mini):
+    plan = leg_plan(mini)
+    ref = Reference(plan)
+    s = ref.at(0, plan.t[::7])
+    assert np.allclose(s["p"], plan.p[0, ::7]) and np.allclose(s["v"], plan.v[0, ::7], atol=1e-9)
+    knots = np.zeros((3, 3, 2))
+    knots[:, 0, 0] = knots[:, 0, 1] = [5.0, 5.0, 5.0]
+    ref.add(0, Segment(np.array([2.0, 3.0]), knots))
+    assert np.allclose(ref.at(0, [2.5])["p"], [[5, 5, 5]])
+    assert np.allclose(ref.at(0, [3.5])["p"], ref.planned(0, [3.5])["p"])  # after the segment: the plan
+    ref.add(0, Segment(np.array([2.0, 4.0]), knots))
+    ref.add(0, Segment.back_to_plan(2.6))
+    assert np.allclose(ref.at(0, [2.7])["p"], ref.planned(0, [2.7])["p"])
+
+
+def test_nominal_flight_tracks_a_smooth_plan_closely(mini):
+    plan = leg_plan(mini)
+    res = fly(mini, plan, FlightConfig.from_config({"enabled": True}, mini, 0))
+    m = flight_metrics(mini, plan, res)
+    assert m["track_rms_m"] < 0.1 and m["track_max_m"] < 0.25
+    assert m["n_triggers"] == 0 and math.isnan(m["replan_latency_max_ms"])
+    assert m["flown_collision_free"] and m["flown_separated"]
+    assert res.flown.p.shape == plan.p.shape
+    # the flown path starts where the plan does and ends near its end
+    assert np.linalg.norm(res.flown.p[:, -1] - plan.p[:, -1], axis=1).max() < 0.1
+    assert 0 < m["flown_rotor_energy_J"] and m["flown_max_rotor_speed_frac"] < 1
+
+
+def test_push_deviates_the_drone_and_flight_is_reproducible(mini):
+    plan = leg_plan(mini)
+    spec = {"enabled": True, "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [10, 0, 0],
+                                                          "drone": 1}]}}
+    a = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    b = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    assert np.array_equal(a.flown.p, b.flown.p)
+    err = np.linalg.norm(a.flown.p - plan.p, axis=2)
+    k = int(2.9 / mini.params.Ts)
+    assert err[0, k] > 0.5 and err[1].max() < 0.25  # drone 1 pushed, drone 2 not
+
+
+def test_replanner_triggers_replans_within_bounds_and_rejoins(mini):
+    plan = leg_plan(mini)
+    spec = {"enabled": True,
+            "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
+            "replanner": {"enabled": True, "T_e": 0.25, "T_g": 2.0, "eta": 0.4}}
+    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    trig = res.triggers
+    assert trig and all(tr.drone == 1 and 2.0 <= tr.t <= 4.0 for tr in trig)
+    assert all(tr.deviation_m > 0.4 for tr in trig)
+    done = [tr for tr in trig if tr.replanned]
+    assert done and all(tr.latency_ms < 1000 for tr in trig)
+    segs = [s for s in res.reference_ref.segments[0] if s.knots is not None]
+    prm = mini.params
+    for s in segs:
+        dense = s.sample(np.linspace(s.t0, s.t1, 200))
+        assert np.abs(dense["v"]).max() <= prm.v_max + 1e-6 and np.abs(dense["a"]).max() <= prm.a_max + 1e-6
+        end = Reference(plan).planned(0, [s.t1])
+        assert np.allclose(dense["p"][-1], end["p"][0], atol=1e-6)  # rejoins the plan's state
+        assert np.allclose(dense["v"][-1], end["v"][0], atol=1e-6)
+    assert done[-1].rejoined is True and done[-1].rejoin_error_m <= 0.4
+    m = flight_metrics(mini, plan, res)
+    assert m["n_replanned"] == len(done) and m["replan_latency_max_ms"] == max(tr.latency_ms for tr in trig)
+
+
+def test_unreachable_waypoint_sends_the_drone_back_to_the_plan(mini):
+    plan = leg_plan(mini)
+    ref = Reference(plan)
+    rp = Replanner(mini, ref, ReplannerConfig(min_lead_s=0.5, lookahead=0, T_g=1.0))
+    far = np.array([9.0, 1.0, 5.0])  # 8 m from the plan with one second to get back: beyond v_max
+    tr = rp.replan(0, 3.0, far, np.zeros(3), np.zeros(3), 8.0)
+    assert not tr.replanned and tr.action == "back_to_plan" and math.isnan(tr.rejoin_t)
+    assert ref.active(0, 3.5) is None
+
+
+def _app(*args):
+    return subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"), *args],
+                          capture_output=True, text=True, cwd=ROOT, timeout=600)
+
+
+def test_cli_flight_run_writes_flight_columns_and_files(tmp_path):
+    r = _app("scenario=mini_flight", "method=stl", "flight=nominal", f"runs_dir={tmp_path}")
+    assert r.returncode in (0, 3), r.stderr
+    run = next(tmp_path.rglob("flown.csv")).parent
+    assert run.name == "flight=nominal"
+    row = json.loads((run / "result.json").read_text())
+    assert row["flight"] == "nominal" and row["flight_status"] == "flown"
+    assert 0 < row["track_rms_m"] < 0.2 and isinstance(row["flown_robustness"], float)
+    assert (run / "flight.json").is_file()
+    figs = subprocess.run([sys.executable, "-m", "paper_figs.make_run_figs", str(run), str(tmp_path / "figs")],
+                          capture_output=True, text=True, cwd=ROOT, timeout=300)
+    assert figs.returncode == 0, figs.stderr
+    assert all((tmp_path / "figs" / f"{n}.png").stat().st_size > 10_000 for n in ("flight", "tracking"))
+    from towerbench.schema import spec_of
+
+    assert [c for c in row if spec_of(c) is None] == ["solver_info"]
+    plain = _app("scenario=mini_flight", "method=stl", f"runs_dir={tmp_path}")
+    assert plain.returncode in (0, 3)
+    plain_row = json.loads(next(p for p in tmp_path.rglob("result.json") if p.parent.name == "seed0").read_text())
+    assert plain_row["config_hash"] != row["config_hash"] and "flight" not in plain_row
+
+
+def test_cli_bad_flight_option_exits_2_and_writes_nothing(tmp_path):
+    r = _app("scenario=mini_flight", "method=stl", "flight=nominal", "+flight.replanner.T_e=0.07",
+             f"runs_dir={tmp_path}")
+    assert r.returncode == 2 and "flight.replanner.T_e" in r.stderr and "0.07" in r.stderr
+    assert not any(tmp_path.rglob("*.json"))
