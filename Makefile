@@ -40,6 +40,7 @@ figures: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_planner.py
+	$(BIN)/python benchmarks/bench_replan.py
 
 clean:
 	rm -rf $(VENV) runs outputs multirun

@@ -34,3 +34,27 @@ def test_every_method_composes_and_instantiates(method):
 def test_groups_are_not_empty():
     assert _options("scenario") and _options("method")
     assert Path(CONF / "config.yaml").is_file()
+
+
+@pytest.mark.parametrize("flight", _options("flight"))
+def test_every_flight_config_composes_and_validates(flight, tower):
+    from towerbench.run import flight_of
+
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("config", overrides=[f"flight={flight}"])
+    fc = flight_of(cfg, tower)
+    assert (fc is None) == (flight == "none")
+    if fc is not None:
+        assert fc.name == flight and fc.rate_hz >= 100
+
+
+@pytest.mark.parametrize("experiment", _options("experiment"))
+def test_every_experiment_sweeps_existing_options(experiment):
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("config", overrides=[f"experiment={experiment}"], return_hydra_config=True)
+    params = cfg.hydra.sweeper.params
+    assert params, experiment
+    for group in ("scenario", "method", "flight"):
+        if group in params:
+            for opt in str(params[group]).split(","):
+                assert opt.strip() in _options(group), f"{experiment}: {group}={opt} does not exist"

@@ -90,6 +90,8 @@ def test_bad_disturbance_names_the_key(spec, key):
     ({"enabled": True, "replanner": {"enabled": True, "T_e": 0.07}}, "T_e"),
     ({"enabled": True, "replanner": {"enabled": True, "eta": -1}}, "eta"),
     ({"enabled": "yes"}, "enabled"),
+    ({"enabled": True, "replanner": {"enabled": True, "start": "guess"}}, "start"),
+    ({"enabled": True, "replanner": {"enabled": True, "budget_ms": 0}}, "budget_ms"),
 ])
 def test_bad_flight_option_names_the_key(mini, spec, key):
     with pytest.raises(FlightError, match=key):
@@ -202,3 +204,46 @@ def test_cli_bad_flight_option_exits_2_and_writes_nothing(tmp_path):
              f"runs_dir={tmp_path}")
     assert r.returncode == 2 and "flight.replanner.T_e" in r.stderr and "0.07" in r.stderr
     assert not any(tmp_path.rglob("*.json"))
+
+
+def test_a_trigger_stops_trying_when_its_budget_is_spent(mini):
+    plan = leg_plan(mini)
+    ref = Reference(plan)
+    rp = Replanner(mini, ref, ReplannerConfig(min_lead_s=0.5, lookahead=3, T_g=1.0, budget_ms=1.0))
+    tr = rp.replan(0, 3.0, np.array([9.0, 1.0, 5.0]), np.zeros(3), np.zeros(3), 8.0)
+    assert tr.action == "back_to_plan" and tr.tried == 1 and "budget" in tr.solver_status
+
+
+def test_collect_summarizes_flown_runs_apart():
+    import pandas as pd
+
+    from towerbench.collect import summarize_flights
+
+    rows = [{"scenario": "s", "method": "stl", "seed": k, "run_dir": f"runs/s/stl/seed{k}/flight=nominal",
+             "flight": "nominal", "flight_status": "flown", "flown_success": k == 0, "track_rms_m": 0.1 * (k + 1),
+             "track_max_m": 0.3, "robustness": 1.0, "flown_robustness": 0.5 - k, "n_triggers": k,
+             "n_replanned": k, "replan_latency_max_ms": 20.0 * k if k else float("nan")} for k in range(2)]
+    rows.append({"scenario": "s", "method": "stl", "seed": 0, "run_dir": "runs/s/stl/seed0", "robustness": 1.0})
+    t = summarize_flights(pd.DataFrame(rows))
+    assert len(t) == 1
+    r = t.iloc[0]
+    assert r["runs"] == 2 and r["flown_success_rate"] == 0.5 and r["track_rms_median_m"] == pytest.approx(0.15)
+    assert r["robustness_flown_min"] == -0.5 and r["triggers"] == 1 and r["latency_max_ms"] == 20.0
+
+
+@pytest.mark.parametrize("start", ["measured", "position"])
+def test_replanned_segment_starts_where_the_option_says(mini, start):
+    plan = leg_plan(mini)
+    spec = {"enabled": True,
+            "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
+            "replanner": {"enabled": True, "eta": 0.4, "start": start}}
+    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    first = next(tr for tr in res.triggers if tr.replanned)
+    seg = next(s for s in res.reference_ref.segments[0] if s.knots is not None)
+    i = int(round(first.t / mini.params.Ts))
+    assert seg.t0 == pytest.approx(first.t)
+    assert np.allclose(seg.knots[:, 0, 0], res.flown.p[0, i])  # always the measured position
+    v_ref = Reference(plan).planned(0, [first.t])["v"][0]
+    v_meas = np.clip(res.flown.v[0, i], -0.999 * mini.params.v_max, 0.999 * mini.params.v_max)
+    assert np.allclose(seg.knots[:, 1, 0], v_meas if start == "measured" else v_ref)
+    assert not np.allclose(v_meas, v_ref, atol=0.1)  # the two options differ here

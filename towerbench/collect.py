@@ -90,6 +90,30 @@ def summarize(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
+def summarize_flights(df: pd.DataFrame) -> pd.DataFrame:
+    """Per scenario, method and variant of the flown runs: tracking error, flown robustness, replanner."""
+    if "flight" not in df:
+        return pd.DataFrame()
+    df = df[df["flight"].notna()].copy()
+    df["variant"] = df["run_dir"].map(variant) if "run_dir" in df else ""
+    out = []
+    for (scn, meth, var), g in df.groupby(["scenario", "method", "variant"], sort=True):
+        flown = g[g["flight_status"] == "flown"]
+        ok = flown["flown_success"].astype(str).str.lower() == "true"
+        out.append({
+            "scenario": scn, "method": meth, "variant": var or "-", "runs": len(g), "flown": len(flown),
+            "flown_success_rate": ok.mean() if len(flown) else math.nan,
+            "track_rms_median_m": _num(flown, "track_rms_m").median(), "track_max_m": _num(flown, "track_max_m").max(),
+            "robustness_plan_median": _num(flown, "robustness").median(),
+            "robustness_flown_median": _num(flown, "flown_robustness").median(),
+            "robustness_flown_min": _num(flown, "flown_robustness").min(),
+            "max_tilt_deg": _num(flown, "flown_max_tilt_deg").max(),
+            "triggers": _num(flown, "n_triggers").sum(), "replanned": _num(flown, "n_replanned").sum(),
+            "latency_max_ms": _num(flown, "replan_latency_max_ms").max(),
+        })
+    return pd.DataFrame(out)
+
+
 def _cell(v, latex=False) -> str:
     if isinstance(v, float):
         return "--" if math.isnan(v) else f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
@@ -117,8 +141,15 @@ def write_tables(df: pd.DataFrame, out: Path) -> list[Path]:
     t = summarize(df)
     md = ("# Summary per scenario, method and variant\n\nFrom `runs.csv`; runtime is the wall time of plan(); "
           "variant is the extra overrides of the runs (- for none).\n\n" + to_markdown(t))
+    tex = to_latex(t)
+    f = summarize_flights(df)
+    if len(f):
+        md += ("\n## Flown runs\n\nTracking error against the plan, exact robustness of the plan and of the "
+               "flown path, the event-triggered replanner's triggers and largest latency (towerbench/sim).\n\n"
+               + to_markdown(f))
+        tex += "\n" + to_latex(f)
     atomic_write_text(out / "summary.md", md)
-    atomic_write_text(out / "summary.tex", to_latex(t))
+    atomic_write_text(out / "summary.tex", tex)
     return [out / "summary.md", out / "summary.tex"]
 
 

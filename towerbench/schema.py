@@ -70,7 +70,8 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("flown_<metric>", "any", "the plan check or metric <metric> above, computed on the flown path"),
     ("n_triggers", "int", "event-triggered replanner: triggers (|p_flown - p_reference| > eta at a check)"),
     ("n_replanned", "int", "triggers that gave the drone a checked replanned segment"),
-    ("n_rejoined", "int", "replanned segments after which the drone was within eta of the plan at the rejoin time"),
+    ("n_rejoined", "int", "replanned segments that ran to their rejoin time (not superseded by a later trigger) and "
+                          "ended within eta of the plan"),
     ("replan_latency_max_ms", "float", "largest wall time from a trigger to its replanned segment (ms)"),
     ("replan_latency_median_ms", "float", "median wall time from a trigger to its replanned segment (ms)"),
     ("replan_prepare_s", "float", "time to build the replanner's NLPs before the flight (s)"),

@@ -16,3 +16,6 @@ replanner:
   eta: 0.5         # trigger threshold (m)
   min_lead_s: 1.5  # rejoin no sooner than this after a trigger (s)
   lookahead: 3     # later topic waypoints tried when the next one cannot be reached
+  start: measured  # a segment starts at the measured state (Sec. IV-B); "position": measured position,
+                   # the reference's velocity and acceleration
+  budget_ms: 500   # wall time a trigger may spend before the drone goes back to the plan

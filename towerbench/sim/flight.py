@@ -154,9 +154,14 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
             break
         if replanner is not None and k > 0 and k % check_every == 0:
             for d in range(D):
-                dev = float(np.linalg.norm(states[d]["x"] - ref.at(d, t)["p"][0]))
+                now = ref.at(d, t)
+                dev = float(np.linalg.norm(states[d]["x"] - now["p"][0]))
                 if dev > cfg.replanner.eta:
-                    tr = replanner.replan(d, t, states[d]["x"], states[d]["v"], a_meas[d], dev)
+                    if cfg.replanner.start == "measured":  # Sec. IV-B: the measured state
+                        v0, a0 = states[d]["v"], a_meas[d]
+                    else:  # the measured position with the reference's velocity and acceleration
+                        v0, a0 = now["v"][0], now["a"][0]
+                    tr = replanner.replan(d, t, states[d]["x"], v0, a0, dev)
                     triggers.append(tr)
                     if tr.replanned:
                         pending = [p for p in pending if p.drone != tr.drone]  # superseded

@@ -5,7 +5,7 @@ reference it is tracking; when they are more than ``eta`` apart it replans that 
 measured state to the next "topic" waypoint of the original plan (the plan subsampled every
 ``T_g`` seconds), and the drone rejoins the original plan there. If the next topic waypoint
 is closer than ``min_lead_s``, or no feasible path reaches it, the following ones are tried
-(up to ``lookahead``). When none can be reached, the drone goes back to tracking the original
+(up to ``lookahead``, within ``budget_ms`` of wall time). When none can be reached, the drone goes back to tracking the original
 plan (which satisfied the mission), and its controller pulls it back.
 
 The replanning problem is the planner's problem reshaped to the window (a CasADi/IPOPT NLP):
@@ -61,6 +61,11 @@ class ReplannerConfig:
     robustness_weight: float = 10.0  # weight of the keep-out margin reached (per m and s of window)
     max_iter: int = 60  # a reconnection needs 10 to 30; more is spent proving infeasibility
     prebuild: bool = True  # build every window's NLP before the flight
+    # where a replanned segment starts: "measured" (position, velocity, acceleration: Sec. IV-B) or
+    # "position" (measured position, the reference's velocity and acceleration: the controller keeps
+    # damping the velocity a push gave the drone instead of the new reference adopting it)
+    start: str = "measured"
+    budget_ms: float = 500.0  # wall time a trigger may spend on waypoints before going back to the plan
 
     @classmethod
     def from_config(cls, spec: dict | None, Ts: float) -> "ReplannerConfig":
@@ -70,7 +75,7 @@ class ReplannerConfig:
             if k not in known:
                 raise ReplannerError(f"flight.replanner.{k} is not an option (options: {', '.join(sorted(known))})")
         cfg = cls(**spec)
-        for k in ("T_e", "T_g", "eta", "knot_dt", "sample_dt", "c"):
+        for k in ("T_e", "T_g", "eta", "knot_dt", "sample_dt", "c", "budget_ms"):
             v = getattr(cfg, k)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
                 raise ReplannerError(f"flight.replanner.{k} must be a finite number > 0 (got {v!r})")
@@ -82,6 +87,8 @@ class ReplannerConfig:
             v = getattr(cfg, k)
             if isinstance(v, bool) or not isinstance(v, int) or v < lo:
                 raise ReplannerError(f"flight.replanner.{k} must be an integer >= {lo} (got {v!r})")
+        if cfg.start not in ("measured", "position"):
+            raise ReplannerError(f"flight.replanner.start must be 'measured' or 'position' (got {cfg.start!r})")
         if not _multiple(cfg.T_e, Ts):
             raise ReplannerError(f"flight.replanner.T_e must be a multiple of Ts = {Ts:g} s (got {cfg.T_e!r})")
         if not _multiple(cfg.T_g, cfg.T_e):
@@ -213,8 +220,10 @@ class Replanner:
         track = ca.sumsqr(pos - ca.reshape(planned, M, 3))
         f = weights[0] * jerk + weights[1] * track - weights[2] * r
         nlp = {"x": ca.vertcat(x, r), "p": ca.vertcat(others, planned, weights), "f": f, "g": ca.vertcat(*g)}
+        # each waypoint gets an equal share of the trigger's budget: a hard case cannot hold the drone up
+        share_s = cfg.budget_ms / 1e3 / (1 + cfg.lookahead)
         opts = {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": cfg.max_iter,
-                "ipopt.tol": 1e-6, "ipopt.mu_strategy": "adaptive"}
+                "ipopt.tol": 1e-6, "ipopt.mu_strategy": "adaptive", "ipopt.max_wall_time": share_s}
         out = {"solver": ca.nlpsol(f"replan{n_seg}", "ipopt", nlp, opts), "K": K, "M": M, "s": s_all, "nb": nb,
                "kinds": np.array(kinds), "n_ws": (M - 2) * ws.b.size, "n_obs": (M - 2) * len(scn.obstacles),
                "n_sep": (M - 2) * (D - 1)}
@@ -233,6 +242,9 @@ class Replanner:
         a0 = np.clip(a, -0.999 * prm.a_max, 0.999 * prm.a_max)
         solve_ms, tried, status = 0.0, 0, "no topic waypoint ahead"
         for tr in self.rejoin_times(t):
+            if 1e3 * (time.perf_counter() - t_start) >= cfg.budget_ms:
+                status = f"budget of {cfg.budget_ms:g} ms spent"
+                break
             tried += 1
             W = tr - t
             n_seg = self.n_segments(W)
