@@ -13,7 +13,7 @@ hydra:
       scenario: power_tower_2d4t,power_tower_2d4t_short
       method: stl,rrtstar
       flight: paper_disturbances
-      flight.replanner.enabled: true,false
+      flight.replanner.start: position
       seed: '0'
   help:
     app_name: ${hydra.job.name}
@@ -99,7 +99,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - experiment=disturbance
+    - experiment=replanner_start
   job:
     name: __main__
     chdir: false
@@ -138,7 +138,7 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      experiment: disturbance
+      experiment: replanner_start
       flight: none
       method: stl
       scenario: power_tower_2d4t

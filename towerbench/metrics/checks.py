@@ -59,22 +59,18 @@ def _mission_time(scn: Scenario, p: np.ndarray, t: np.ndarray) -> float:
 
 
 def nan_metrics(scn: Scenario) -> dict:
-    m = {k: math.nan for k in ("robustness", "min_separation_m", "min_clearance_m", "min_workspace_margin_m",
-                               "energy_proxy_m2ps3", "energy_J", "peak_power_W", "path_length_m",
-                               "mission_time_s")}
-    for d in range(scn.n_drones):
-        m[f"energy_J_d{d + 1}"] = math.nan
-    for ax in "xyz":
-        m[f"max_abs_v{ax}_mps"] = math.nan
-        m[f"max_abs_a{ax}_mps2"] = math.nan
-    for node in scn.mission.walk():
-        if node.name:
-            m[f"robustness_{node.name}"] = math.nan
-    for o in scn.obstacles:
-        m[f"clearance_{o.name}_m"] = math.nan
-    m.update(stl_satisfied=False, collision_free=None, within_bounds=None, in_workspace=None,
-             separated=None, success=False)
-    return m
+    """The metrics of a run without a usable trajectory: every key evaluate_trajectory gives, NaN or None.
+
+    The keys come from evaluating the drones held at their starts, so they can never drift apart
+    from the real metrics; the values are then blanked (checks None, numbers NaN).
+    """
+    prm = scn.params
+    t = np.linspace(0.0, prm.T, prm.n_steps)
+    p = np.repeat(scn.starts[:, None, :], t.size, axis=1)
+    m = evaluate_trajectory(scn, Trajectory(t, p, np.zeros_like(p), np.zeros_like(p)))
+    out = {k: (None if isinstance(v, bool) else math.nan) for k, v in m.items()}
+    out.update(stl_satisfied=False, success=False)
+    return out
 
 
 def evaluate_trajectory(scn: Scenario, traj: Trajectory) -> dict:

@@ -224,6 +224,8 @@ flight:
     eta: 0.5
     min_lead_s: 1.5
     lookahead: 3
+    start: measured
+    budget_ms: 500
 seed: 0
 runs_dir: results/runs
 force: false
