@@ -247,3 +247,16 @@ def test_replanned_segment_starts_where_the_option_says(mini, start):
     v_meas = np.clip(res.flown.v[0, i], -0.999 * mini.params.v_max, 0.999 * mini.params.v_max)
     assert np.allclose(seg.knots[:, 1, 0], v_meas if start == "measured" else v_ref)
     assert not np.allclose(v_meas, v_ref, atol=0.1)  # the two options differ here
+
+
+def test_hold_force_waits_for_the_push_to_end(mini):
+    plan = leg_plan(mini)
+    spec = {"enabled": True,
+            "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
+            "replanner": {"enabled": True, "eta": 0.4, "hold_force_N": 3.0}}
+    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    assert res.n_held > 0 and res.triggers
+    assert all(tr.t >= 2.8 for tr in res.triggers)  # none while the 10 N push acts
+    calm = fly(mini, plan, FlightConfig.from_config({"enabled": True, "replanner": {"enabled": True,
+                                                                                      "hold_force_N": 3.0}}, mini, 0))
+    assert calm.n_held == 0 and not calm.triggers  # still air: the force estimate stays under 3 N

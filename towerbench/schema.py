@@ -72,6 +72,8 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("n_replanned", "int", "triggers that gave the drone a checked replanned segment"),
     ("n_rejoined", "int", "replanned segments that ran to their rejoin time (not superseded by a later trigger) and "
                           "ended within eta of the plan"),
+    ("n_held", "int", "checks past eta at which the trigger was held because an external force still acted "
+                      "(replanner.hold_force_N)"),
     ("replan_latency_max_ms", "float", "largest wall time from a trigger to its replanned segment (ms)"),
     ("replan_latency_median_ms", "float", "median wall time from a trigger to its replanned segment (ms)"),
     ("replan_prepare_s", "float", "time to build the replanner's NLPs before the flight (s)"),

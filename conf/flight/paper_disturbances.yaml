@@ -19,3 +19,4 @@ replanner:
   start: measured  # a segment starts at the measured state (Sec. IV-B); "position": measured position,
                    # the reference's velocity and acceleration
   budget_ms: 500   # wall time a trigger may spend before the drone goes back to the plan
+  hold_force_N: null  # (not the paper's) hold triggers while an estimated external force > this acts

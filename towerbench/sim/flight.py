@@ -69,6 +69,7 @@ class FlightResult:
     flown: Trajectory  # measured states on the Ts grid
     reference: Trajectory  # the reference actually tracked (plan with replanned segments) on the Ts grid
     triggers: list[Trigger]
+    n_held: int  # checks past eta at which a trigger was held (an external force still acting)
     rotor_energy_J: np.ndarray  # shaft energy per drone, integral of sum k_m omega^3 (J)
     max_tilt_deg: float
     max_rotor_speed_frac: float  # largest commanded rotor speed / limit
@@ -135,7 +136,9 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
     w_frac = 0.0
     triggers: list[Trigger] = []
     pending: list[Trigger] = []  # replans whose rejoin time has not come yet
-    k_m, w_max = F450["k_m"], F450["rotor_speed_max"]
+    k_m, w_max, k_eta, mass = F450["k_m"], F450["rotor_speed_max"], F450["k_eta"], F450["mass"]
+    f_ext = [np.zeros(3) for _ in range(D)]  # low-passed external force estimate (N)
+    held = 0
     for k in range(n + 1):
         t = k * dt
         if k % stride == 0:
@@ -156,7 +159,10 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
             for d in range(D):
                 now = ref.at(d, t)
                 dev = float(np.linalg.norm(states[d]["x"] - now["p"][0]))
-                if dev > cfg.replanner.eta:
+                hold = cfg.replanner.hold_force_N
+                if dev > cfg.replanner.eta and hold is not None and np.linalg.norm(f_ext[d]) > hold:
+                    held += 1  # a push is still acting: the controller fights it, the replanner waits
+                elif dev > cfg.replanner.eta:
                     if cfg.replanner.start == "measured":  # Sec. IV-B: the measured state
                         v0, a0 = states[d]["v"], a_meas[d]
                     else:  # the measured position with the reference's velocity and acceleration
@@ -176,22 +182,25 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
             a_meas[d] = (s["v"] - v_prev[d]) / dt
             v_prev[d] = s["v"].copy()
             w = s["rotor_speeds"]
+            qx, qy, qz, qw = s["q"]
+            b3 = np.array([2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx), 1 - 2 * (qx * qx + qy * qy)])
+            f_hat = mass * (a_meas[d] + np.array([0.0, 0.0, 9.81])) - k_eta * float(np.sum(w**2)) * b3
+            f_ext[d] += (dt / 0.1) * (f_hat - f_ext[d])
             energy[d] += float(np.sum(k_m * np.abs(w) ** 3)) * dt
             w_frac = max(w_frac, float(np.max(np.clip(u["cmd_motor_speeds"], 0, None))) / w_max)
-            b3z = 1.0 - 2.0 * (s["q"][0] ** 2 + s["q"][1] ** 2)  # R[2, 2] of the unit quaternion [i, j, k, w]
-            tilt = max(tilt, math.degrees(math.acos(max(-1.0, min(1.0, b3z)))))
+            tilt = max(tilt, math.degrees(math.acos(max(-1.0, min(1.0, b3[2])))))
     for tr in pending:  # a rejoin time past the end of the flight
         tr.rejoined = None
     Acc = A_fine[:, ::stride]
     t_grid = np.linspace(0.0, prm.T, n_grid)
     ref_traj = Trajectory(t_grid, R, *(np.stack([ref.at(d, t_grid)[key] for d in range(D)]) for key in ("v", "a")))
-    return FlightResult(Trajectory(t_grid, P, V, Acc), ref_traj, triggers, energy, tilt, w_frac,
+    return FlightResult(Trajectory(t_grid, P, V, Acc), ref_traj, triggers, held, energy, tilt, w_frac,
                         time.perf_counter() - wall0, prepare_s, cfg.replanner.enabled, ref)
 
 
 # flight metrics that are not harness checks of the flown path; each is NaN when a run is not flown
 FLIGHT_KEYS = ("track_rms_m", "track_max_m", "track_ref_rms_m", "flown_success", "flown_rotor_energy_J",
-               "flown_max_tilt_deg", "flown_max_rotor_speed_frac", "n_triggers", "n_replanned", "n_rejoined",
+               "flown_max_tilt_deg", "flown_max_rotor_speed_frac", "n_triggers", "n_replanned", "n_rejoined", "n_held",
                "replan_latency_max_ms", "replan_latency_median_ms", "replan_prepare_s", "flight_wall_s")
 
 
@@ -226,6 +235,7 @@ def flight_metrics(scn: Scenario, plan: Trajectory, res: FlightResult) -> dict:
         "n_triggers": len(res.triggers),
         "n_replanned": sum(tr.replanned for tr in res.triggers),
         "n_rejoined": sum(bool(tr.rejoined) for tr in res.triggers),
+        "n_held": res.n_held,
         "replan_latency_max_ms": float(max(lat)) if lat else math.nan,
         "replan_latency_median_ms": float(np.median(lat)) if lat else math.nan,
         "replan_prepare_s": res.prepare_s if res.replanner_enabled else math.nan,

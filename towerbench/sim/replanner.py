@@ -65,7 +65,12 @@ class ReplannerConfig:
     # "position" (measured position, the reference's velocity and acceleration: the controller keeps
     # damping the velocity a push gave the drone instead of the new reference adopting it)
     start: str = "measured"
-    budget_ms: float = 500.0  # wall time a trigger may spend on waypoints before going back to the plan
+    budget_ms: float = 500.0
+    # beyond the paper: hold triggers while the estimated external force on the drone (mass times
+    # measured acceleration minus thrust and gravity, low-passed over 0.1 s; drag and wind count)
+    # exceeds this many newtons, so the controller fights a push that is still acting and the
+    # replanner plans once it has passed. None: trigger as Sec. IV-B does.
+    hold_force_N: float | None = None  # wall time a trigger may spend on waypoints before going back to the plan
 
     @classmethod
     def from_config(cls, spec: dict | None, Ts: float) -> "ReplannerConfig":
@@ -87,6 +92,9 @@ class ReplannerConfig:
             v = getattr(cfg, k)
             if isinstance(v, bool) or not isinstance(v, int) or v < lo:
                 raise ReplannerError(f"flight.replanner.{k} must be an integer >= {lo} (got {v!r})")
+        h = cfg.hold_force_N
+        if h is not None and (isinstance(h, bool) or not isinstance(h, (int, float)) or not math.isfinite(h) or h <= 0):
+            raise ReplannerError(f"flight.replanner.hold_force_N must be a number > 0 or null (got {h!r})")
         if cfg.start not in ("measured", "position"):
             raise ReplannerError(f"flight.replanner.start must be 'measured' or 'position' (got {cfg.start!r})")
         if not _multiple(cfg.T_e, Ts):
