@@ -10,10 +10,9 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      scenario: power_tower_2d4t,power_tower_2d4t_short
-      method: stl,rrtstar
-      flight: paper_disturbances
-      flight.replanner.start: position
+      scenario: power_tower_4d8t
+      method: stl
+      flight: nominal,gusts
       seed: '0'
   help:
     app_name: ${hydra.job.name}
@@ -99,7 +98,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - experiment=replanner_start
+    - experiment=flight_4d8t
   job:
     name: __main__
     chdir: false
@@ -138,7 +137,7 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      experiment: replanner_start
+      experiment: flight_4d8t
       flight: none
       method: stl
       scenario: power_tower_2d4t

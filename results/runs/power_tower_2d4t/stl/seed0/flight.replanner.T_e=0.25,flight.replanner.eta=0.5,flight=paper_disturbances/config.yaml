@@ -235,6 +235,7 @@ flight:
     lookahead: 3
     start: measured
     budget_ms: 500
+    hold_force_N: null
 seed: 0
 runs_dir: results/runs
 force: false

@@ -1,0 +1,235 @@
+scenario:
+  _target_: towerbench.scenarios.build_scenario
+  name: power_tower_2d4t_short
+  description: power_tower_2d4t with T = 36 s (tests and smoke runs)
+  params:
+    Ts: 0.05
+    T: 36.0
+    v_max: 3.0
+    a_max: 3.0
+    delta_min: 3.0
+    c: 5.0
+    dwell_s: 1.0
+  workspace:
+    box:
+      lo:
+      - 0.0
+      - 0.0
+      - 0.0
+      hi:
+      - 14.0
+      - 18.0
+      - 23.0
+  obstacles:
+  - name: tower
+    prism:
+      center:
+      - 7.0
+      - 9.0
+      apothem: 3.0
+      sides: 8
+      z:
+      - 0.0
+      - 20.0
+  - name: camera
+    box:
+      lo:
+      - 6.0
+      - 8.0
+      - 20.0
+      hi:
+      - 8.0
+      - 10.0
+      - 21.5
+  - name: light_w
+    box:
+      lo:
+      - 4.5
+      - 8.5
+      - 20.0
+      hi:
+      - 5.5
+      - 9.5
+      - 20.8
+  - name: light_e
+    box:
+      lo:
+      - 8.5
+      - 8.5
+      - 20.0
+      hi:
+      - 9.5
+      - 9.5
+      - 20.8
+  - name: mast
+    box:
+      lo:
+      - 3.0
+      - 3.5
+      - 0.0
+      hi:
+      - 4.0
+      - 4.5
+      - 12.0
+  - name: shed
+    box:
+      lo:
+      - 9.5
+      - 12.5
+      - 0.0
+      hi:
+      - 12.5
+      - 14.0
+      - 4.0
+  targets:
+  - name: tr1
+    drone: 1
+    window_s:
+    - 0.0
+    - 12.0
+    box:
+      lo:
+      - 6.0
+      - 3.0
+      - 19.5
+      hi:
+      - 8.0
+      - 5.0
+      - 21.5
+  - name: tr3
+    drone: 1
+    window_s:
+    - 12.0
+    - 24.0
+    box:
+      lo:
+      - 1.5
+      - 8.0
+      - 16.0
+      hi:
+      - 3.5
+      - 10.0
+      - 18.0
+  - name: tr2
+    drone: 2
+    window_s:
+    - 0.0
+    - 12.0
+    box:
+      lo:
+      - 6.0
+      - 13.0
+      - 19.5
+      hi:
+      - 8.0
+      - 15.0
+      - 21.5
+  - name: tr4
+    drone: 2
+    window_s:
+    - 12.0
+    - 24.0
+    box:
+      lo:
+      - 10.5
+      - 8.0
+      - 16.0
+      hi:
+      - 12.5
+      - 10.0
+      - 18.0
+  homes:
+  - name: home1
+    drone: 1
+    start:
+    - 2.0
+    - 2.0
+    - 1.0
+    window_s:
+    - 24.0
+    - 36.0
+    box:
+      lo:
+      - 1.0
+      - 1.0
+      - 0.0
+      hi:
+      - 3.0
+      - 3.0
+      - 2.0
+  - name: home2
+    drone: 2
+    start:
+    - 12.0
+    - 16.0
+    - 1.0
+    window_s:
+    - 24.0
+    - 36.0
+    box:
+      lo:
+      - 11.0
+      - 15.0
+      - 0.0
+      hi:
+      - 13.0
+      - 17.0
+      - 2.0
+  mission:
+    safe_d1: G[0,36](safe(d1))
+    reach_tr1: F[0,11](G[0,1](in(tr1)))
+    reach_tr3: F[12,23](G[0,1](in(tr3)))
+    home_d1: F[24,36](in(home1))
+    safe_d2: G[0,36](safe(d2))
+    reach_tr2: F[0,11](G[0,1](in(tr2)))
+    reach_tr4: F[12,23](G[0,1](in(tr4)))
+    home_d2: F[24,36](in(home2))
+    sep_d1_d2: G[0,36](dist(d1, d2) >= 3)
+method:
+  _target_: towerbench.methods.rrtstar.KinodynamicRRTStar
+  name: rrtstar
+  effort_weight: 1.0
+  motion_checks_per_leg: 1500
+  goal_threshold: 0.6
+  clearance_m: 0.3
+  separation_margin_m: 0.3
+  hover_extra_s: 0.5
+  range: 100.0
+  check_dt_s: 0.05
+  max_corridor_rounds: 4
+flight:
+  name: paper_disturbances
+  enabled: true
+  rate_hz: 100.0
+  disturbances:
+    pushes:
+    - t: 12.0
+      duration: 1.0
+      force:
+      - 0.0
+      - 12.0
+      - 0.0
+      drone: 1
+    - t: 30.0
+      duration: 1.0
+      force:
+      - -12.0
+      - 0.0
+      - 0.0
+      drone: 2
+  replanner:
+    enabled: true
+    T_e: 0.25
+    T_g: 2.0
+    eta: 0.5
+    min_lead_s: 1.5
+    lookahead: 3
+    start: measured
+    budget_ms: 500
+    hold_force_N: 3.0
+seed: 0
+runs_dir: results/runs
+force: false
+harness:
+  isolate: true
+  timeout_s: 3600.0
