@@ -78,7 +78,7 @@ def make(fl: FlightData):
     r = run.row
     trig = ev.get("triggers", [])
     lat = max((t["latency_ms"] for t in trig), default=float("nan"))
-    fig.suptitle(f"{run.label}, flight {r.get('flight')}: flown robustness {r.get('flown_robustness', float('nan')):+.3f}"
+    fig.suptitle(f"{run.label}, {run.path.name.replace('flight.', '')}: flown robustness {r.get('flown_robustness', float('nan')):+.3f}"
                  f" (plan {r.get('robustness', float('nan')):+.3f}), min clearance flown "
                  f"{r.get('flown_min_clearance_m', float('nan')):.2f} m\n{len(trig)} triggers, "
                  f"{sum(t['replanned'] for t in trig)} replanned, largest latency {lat:.0f} ms", fontsize=10)

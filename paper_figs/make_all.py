@@ -37,8 +37,12 @@ TRADEOFF = ("fig_energy_tradeoff.png", "power_tower_2d4t_ea")
 # flown runs: (file, scenario, {column label: method}, run-directory variant)
 TRACKING = ("fig12_tracking.png", "power_tower_2d4t", {"kinodynamic RRT*": "rrtstar", "STL planner": "stl"},
             "flight=nominal")
-DISTURBANCE = ("fig06_disturbances.png", "power_tower_2d4t", "stl",
-               ("flight=paper_disturbances", "flight.replanner.enabled=True,flight=paper_disturbances"))
+DISTURBANCES = [
+    ("fig06_disturbances.png", "power_tower_2d4t", "stl",
+     ("flight=paper_disturbances", "flight.replanner.enabled=True,flight=paper_disturbances"), "disturbance"),
+    ("fig06b_disturbances_hold.png", "power_tower_2d4t", "stl",
+     ("flight.replanner.hold_force_N=3.0,flight=paper_disturbances",), "replanner_hold"),
+]
 
 
 def pick_flight(df: pd.DataFrame, scenario: str, method: str, variant) -> pd.Series | None:
@@ -121,12 +125,12 @@ def main(argv: list[str] | None = None) -> int:
         made.append(save(name, fig_tracking.make(flights)))
     else:
         missing.append(f"{name} (needs `towerbench experiment=flight`)")
-    name, scenario, method, var = DISTURBANCE
-    row = pick_flight(df, scenario, method, var)
-    if row is not None:
-        made.append(save(name, fig_disturbances.make(load_flight(root / row["run_dir"]))))
-    else:
-        missing.append(f"{name} (needs `towerbench experiment=disturbance`)")
+    for name, scenario, method, var, experiment in DISTURBANCES:
+        row = pick_flight(df, scenario, method, var)
+        if row is not None:
+            made.append(save(name, fig_disturbances.make(load_flight(root / row["run_dir"]))))
+        else:
+            missing.append(f"{name} (needs `towerbench experiment={experiment}`)")
     made += write_tables(df, root)
     for m in made:
         print(f"wrote {m}")
