@@ -80,6 +80,37 @@ def _sample_map(h: float, tau: np.ndarray, seg: np.ndarray, K: int, what: str) -
     return _sparse_dm(rows, cols, vals, (len(tau), 3 * K))
 
 
+def _per_segment(W: np.ndarray, K: int) -> ca.DM:
+    """Sparse ((K-1) r, 3K) map applying the (r, 6) segment weights W to every segment of a drone-axis block."""
+    rows, cols, vals = [], [], []
+    for s in range(K - 1):
+        for q, col in enumerate(_seg_cols(s, K)):
+            for i in np.nonzero(W[:, q])[0]:
+                rows.append(s * W.shape[0] + i), cols.append(col), vals.append(W[i, q])
+    return _sparse_dm(rows, cols, vals, ((K - 1) * W.shape[0], 3 * K))
+
+
+def _hull_weights(h: float, splits: int) -> tuple[np.ndarray, np.ndarray]:
+    """Bernstein coefficients of v (degree 4) and a (degree 3) on ``splits`` sub-intervals of a segment.
+
+    Returns the stacked (rows, 6) weights and each row's kind ("v" or "a"), for |v| <= v_max and
+    |a| <= a_max on the whole segment (convex-hull property).
+    """
+    W, kinds = [], []
+    u = np.linspace(0.0, 1.0, splits + 1)
+    for u0, u1 in zip(u[:-1], u[1:]):
+        for degree, what in ((4, "v"), (3, "a")):
+            W.append(_bernstein_weights(h, degree, what, u0, u1))
+            kinds += [what] * (degree + 1)
+    return np.vstack(W), np.array(kinds)
+
+
+def _jerk_weights(h: float) -> np.ndarray:
+    """(3, 6) weights whose squared outputs sum to the integral of jerk^2 over a segment (3-point Gauss, exact)."""
+    gx, gw = np.polynomial.legendre.leggauss(3)
+    return _segment_weights(h, h * (gx + 1) / 2, "j") * np.sqrt(gw * h / 2)[:, None]
+
+
 def _sparse_dm(rows, cols, vals, shape) -> ca.DM:
     """A CasADi sparse matrix from triplets (duplicates summed), via SciPy's CSC layout."""
     m = scipy.sparse.csc_matrix((vals, (rows, cols)), shape=shape)
@@ -220,24 +251,9 @@ class STLPlanner:
         Wp = _sample_map(h, tau, seg, K, "p")
 
         # Bernstein hull rows for |v| and |a| on every segment and sub-interval
-        hr, hc, hv, bound = [], [], [], []
-        row = 0
-        splits = np.linspace(0.0, 1.0, self.hull_splits + 1)
-        blocks = []
-        for u0, u1 in zip(splits[:-1], splits[1:]):
-            blocks.append((_bernstein_weights(h, 4, "v", u0, u1), p.v_max))
-            blocks.append((_bernstein_weights(h, 3, "a", u0, u1), p.a_max))
-        for s in range(K - 1):
-            idx = _seg_cols(s, K)
-            for W, lim in blocks:
-                for r_ in range(W.shape[0]):
-                    for q in range(6):
-                        if W[r_, q] != 0.0:
-                            hr.append(row), hc.append(idx[q]), hv.append(W[r_, q])
-                    bound.append(lim)
-                    row += 1
-        Hm = _sparse_dm(hr, hc, hv, (row, nseg))
-        hull_bound = np.array(bound)
+        Wh, kinds = _hull_weights(h, self.hull_splits)
+        Hm = _per_segment(Wh, K)
+        hull_bound = np.tile(np.where(kinds == "v", p.v_max, p.a_max), K - 1)
 
         x = ca.SX.sym("x", D * 3 * nseg)
         # Positions on the eval grid are variables of their own, tied to the knots by linear
@@ -316,17 +332,7 @@ class STLPlanner:
 
         g_hull = [ca.mtimes(Hm, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg]) for d in range(D) for j in range(3)]
         # smoothness regulariser: the primitive's own cost, integral of jerk^2, exact by 3-point Gauss
-        gx, gw = np.polynomial.legendre.leggauss(3)
-        taus = h * (gx + 1) / 2
-        Wj = _segment_weights(h, taus, "j") * np.sqrt(gw * h / 2)[:, None]
-        jr, jc, jv = [], [], []
-        for s_ in range(K - 1):
-            idx = _seg_cols(s_, K)
-            for r_ in range(3):
-                for q in range(6):
-                    if Wj[r_, q] != 0.0:
-                        jr.append(3 * s_ + r_), jc.append(idx[q]), jv.append(Wj[r_, q])
-        Jm = _sparse_dm(jr, jc, jv, (3 * (K - 1), nseg))
+        Jm = _per_segment(_jerk_weights(h), K)
         reg = self.reg_weight * sum(ca.sumsqr(ca.mtimes(Jm, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg]))
                                     for d in range(D) for j in range(3))
         # energy-aware variant (eq. 4): slacks eps >= a_k^2 on the eval grid, per drone and axis,

@@ -32,7 +32,7 @@ import casadi as ca
 import numpy as np
 
 from towerbench.dynamics import Primitive, segment_extrema
-from towerbench.methods.stl_planner import _bernstein_weights, _sample_map, _seg_cols, _segment_weights, _sparse_dm
+from towerbench.methods.stl_planner import _hull_weights, _jerk_weights, _per_segment, _sample_map
 from towerbench.scenarios import Scenario
 from towerbench.stl import Signal
 from towerbench.sim.reference import Reference, Segment
@@ -189,20 +189,9 @@ class Replanner:
         weights = ca.SX.sym("weights", 3)  # jerk (1 / h^5), tracking (dt of a sample), robustness (window)
         g = []
         # Bernstein hull of dp/ds and d2p/ds2 (bounds v_max h and a_max h^2 come per call)
-        hr, hc, hv, kinds = [], [], [], []
-        row = 0
-        for s_ in range(K - 1):
-            cols = _seg_cols(s_, K)
-            for u0, u1 in ((0.0, 0.5), (0.5, 1.0)):
-                for Wb, kind in ((_bernstein_weights(1.0, 4, "v", u0, u1), "v"),
-                                 (_bernstein_weights(1.0, 3, "a", u0, u1), "a")):
-                    for i in range(Wb.shape[0]):
-                        for q in range(6):
-                            if Wb[i, q] != 0.0:
-                                hr.append(row), hc.append(cols[q]), hv.append(Wb[i, q])
-                        kinds.append(kind)
-                        row += 1
-        Hm = _sparse_dm(hr, hc, hv, (row, nb))
+        Wh, kinds = _hull_weights(1.0, 2)
+        Hm = _per_segment(Wh, K)
+        kinds = np.tile(kinds, K - 1)
         g += [ca.mtimes(Hm, x[j * nb:(j + 1) * nb]) for j in range(3)]
         inner = slice(1, M - 1)  # the ends are fixed states: measured and planned
         ws = scn.workspace
@@ -214,16 +203,7 @@ class Replanner:
         for k in range(D - 1):
             q = ca.reshape(others[k * M * 3:(k + 1) * M * 3], M, 3)
             g.append(ca.sum2((pos[inner, :] - q[inner, :]) ** 2))
-        gx, gw = np.polynomial.legendre.leggauss(3)
-        Wj = _segment_weights(1.0, (gx + 1) / 2, "j") * np.sqrt(gw / 2)[:, None]
-        jr, jc, jv = [], [], []
-        for s_ in range(K - 1):
-            cols = _seg_cols(s_, K)
-            for i in range(3):
-                for q in range(6):
-                    if Wj[i, q] != 0.0:
-                        jr.append(3 * s_ + i), jc.append(cols[q]), jv.append(Wj[i, q])
-        Jm = _sparse_dm(jr, jc, jv, (3 * (K - 1), nb))
+        Jm = _per_segment(_jerk_weights(1.0), K)  # integral of (d3p/ds3)^2; weights[0] = 1/h^5 scales it
         jerk = sum(ca.sumsqr(ca.mtimes(Jm, x[j * nb:(j + 1) * nb])) for j in range(3))
         track = ca.sumsqr(pos - ca.reshape(planned, M, 3))
         f = weights[0] * jerk + weights[1] * track - weights[2] * r
@@ -233,7 +213,7 @@ class Replanner:
         opts = {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": cfg.max_iter,
                 "ipopt.tol": 1e-6, "ipopt.mu_strategy": "adaptive", "ipopt.max_wall_time": share_s}
         out = {"solver": ca.nlpsol(f"replan{n_seg}", "ipopt", nlp, opts), "K": K, "M": M, "s": s_all, "nb": nb,
-               "kinds": np.array(kinds), "n_ws": (M - 2) * ws.b.size, "n_obs": (M - 2) * len(scn.obstacles),
+               "kinds": kinds, "n_ws": (M - 2) * ws.b.size, "n_obs": (M - 2) * len(scn.obstacles),
                "n_sep": (M - 2) * (D - 1)}
         self._nlps[n_seg] = out
         return out
