@@ -12,6 +12,7 @@ the same checks as the plan.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from dataclasses import dataclass, field
@@ -21,7 +22,7 @@ import numpy as np
 from towerbench.methods.base import Trajectory
 from towerbench.scenarios import Scenario
 from towerbench.sim.disturbance import DisturbanceError, Disturbances
-from towerbench.sim.reference import Reference
+from towerbench.sim.reference import Reference, flat_output
 from towerbench.sim.replanner import Replanner, ReplannerConfig, ReplannerError, Trigger
 from towerbench.sim.vehicle import F450, hover_rotor_speed
 
@@ -79,22 +80,20 @@ class FlightResult:
     reference_ref: Reference = field(repr=False)
 
 
-class _PushedMultirotor:
-    """Factory for RotorPy's Multirotor with an external world-frame force added to its dynamics."""
+@functools.cache
+def _pushed_multirotor():
+    """RotorPy's Multirotor with an external world-frame force (``f_ext``, N) added to its dynamics."""
+    from rotorpy.vehicles.multirotor import Multirotor
 
-    @staticmethod
-    def make(params: dict, state: dict):
-        from rotorpy.vehicles.multirotor import Multirotor
+    class PushedMultirotor(Multirotor):
+        f_ext = np.zeros(3)
 
-        class Pushed(Multirotor):
-            f_ext = np.zeros(3)
+        def _s_dot_fn(self, t, s, cmd_rotor_speeds):
+            s_dot = super()._s_dot_fn(t, s, cmd_rotor_speeds)
+            s_dot[3:6] += self.f_ext / self.mass
+            return s_dot
 
-            def _s_dot_fn(self, t, s, cmd_rotor_speeds):
-                s_dot = super()._s_dot_fn(t, s, cmd_rotor_speeds)
-                s_dot[3:6] += self.f_ext / self.mass
-                return s_dot
-
-        return Pushed(params, initial_state=state, control_abstraction="cmd_motor_speeds", aero=True)
+    return PushedMultirotor
 
 
 def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
@@ -122,15 +121,16 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
     for d in range(D):
         st = {"x": plan.p[d, 0].copy(), "v": plan.v[d, 0].copy(), "q": np.array([0.0, 0.0, 0.0, 1.0]),
               "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.full(4, w_hover)}
-        vehicles.append(_PushedMultirotor.make(F450, st))
+        vehicles.append(_pushed_multirotor()(F450, initial_state=st, control_abstraction="cmd_motor_speeds",
+                                             aero=True))
         states.append({k: np.array(v, float) for k, v in st.items()})
     controllers = [SE3Control(F450) for _ in range(D)]
     P = np.empty((D, n_grid, 3))
     V = np.empty((D, n_grid, 3))
     R = np.empty((D, n_grid, 3))
+    A = np.empty((D, n_grid, 3))
     v_prev = [s["v"].copy() for s in states]
     a_meas = [np.zeros(3) for _ in range(D)]
-    A_fine = np.empty((D, n + 1, 3))
     energy = np.zeros(D)
     tilt = 0.0
     w_frac = 0.0
@@ -141,24 +141,22 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
     held = 0
     for k in range(n + 1):
         t = k * dt
+        now = [ref.at(d, t) for d in range(D)]  # the reference each drone tracks at t
         if k % stride == 0:
             i = k // stride
             for d in range(D):
-                P[d, i], V[d, i] = states[d]["x"], states[d]["v"]
-                R[d, i] = ref.at(d, t)["p"][0]
+                P[d, i], V[d, i], A[d, i] = states[d]["x"], states[d]["v"], a_meas[d]
+                R[d, i] = now[d]["p"][0]
             for tr in [tr for tr in pending if tr.rejoin_t <= t + 1e-9]:
                 err = float(np.linalg.norm(states[tr.drone - 1]["x"] - ref.planned(tr.drone - 1, [t])["p"][0]))
                 tr.rejoin_error_m = err
                 tr.rejoined = bool(err <= cfg.replanner.eta)
                 pending.remove(tr)
-        for d in range(D):
-            A_fine[d, k] = a_meas[d]
         if k == n:
             break
         if replanner is not None and k > 0 and k % check_every == 0:
             for d in range(D):
-                now = ref.at(d, t)
-                dev = float(np.linalg.norm(states[d]["x"] - now["p"][0]))
+                dev = float(np.linalg.norm(states[d]["x"] - now[d]["p"][0]))
                 hold = cfg.replanner.hold_force_N
                 if dev > cfg.replanner.eta and hold is not None and np.linalg.norm(f_ext[d]) > hold:
                     held += 1  # a push is still acting: the controller fights it, the replanner waits
@@ -166,9 +164,10 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
                     if cfg.replanner.start == "measured":  # Sec. IV-B: the measured state
                         v0, a0 = states[d]["v"], a_meas[d]
                     else:  # the measured position with the reference's velocity and acceleration
-                        v0, a0 = now["v"][0], now["a"][0]
+                        v0, a0 = now[d]["v"][0], now[d]["a"][0]
                     tr = replanner.replan(d, t, states[d]["x"], v0, a0, dev)
                     triggers.append(tr)
+                    now[d] = ref.at(d, t)  # the new segment (or the plan again) from t on
                     if tr.replanned:
                         pending = [p for p in pending if p.drone != tr.drone]  # superseded
                         pending.append(tr)
@@ -176,7 +175,7 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
             s = states[d]
             s["wind"] = cfg.disturbances.wind(d + 1, t)
             vehicles[d].f_ext = cfg.disturbances.force(d + 1, t)
-            u = controllers[d].update(t, s, ref.flat_output(d, t))
+            u = controllers[d].update(t, s, flat_output(now[d]))
             s = vehicles[d].step(s, u, dt)
             states[d] = s
             a_meas[d] = (s["v"] - v_prev[d]) / dt
@@ -191,10 +190,9 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
             tilt = max(tilt, math.degrees(math.acos(max(-1.0, min(1.0, b3[2])))))
     for tr in pending:  # a rejoin time past the end of the flight
         tr.rejoined = None
-    Acc = A_fine[:, ::stride]
     t_grid = np.linspace(0.0, prm.T, n_grid)
     ref_traj = Trajectory(t_grid, R, *(np.stack([ref.at(d, t_grid)[key] for d in range(D)]) for key in ("v", "a")))
-    return FlightResult(Trajectory(t_grid, P, V, Acc), ref_traj, triggers, held, energy, tilt, w_frac,
+    return FlightResult(Trajectory(t_grid, P, V, A), ref_traj, triggers, held, energy, tilt, w_frac,
                         time.perf_counter() - wall0, prepare_s, cfg.replanner.enabled, ref)
 
 

@@ -83,8 +83,8 @@ class Reference:
                     out[k][i] = s[k][0]
         return out
 
-    def flat_output(self, drone: int, t: float) -> dict:
-        """RotorPy's flat outputs (position and its derivatives, yaw held at 0) at time t."""
-        s = self.at(drone, t)
-        return {"x": s["p"][0], "x_dot": s["v"][0], "x_ddot": s["a"][0], "x_dddot": s["j"][0],
-                "x_ddddot": np.zeros(3), "yaw": 0.0, "yaw_dot": 0.0}
+
+def flat_output(sample: dict) -> dict:
+    """RotorPy's flat outputs (position and its derivatives, yaw held at 0) from one ``Reference.at`` sample."""
+    return {"x": sample["p"][0], "x_dot": sample["v"][0], "x_ddot": sample["a"][0], "x_dddot": sample["j"][0],
+            "x_ddddot": np.zeros(3), "yaw": 0.0, "yaw_dot": 0.0}
