@@ -244,7 +244,10 @@ def cached_row(run_dir: str | Path, chash: str) -> dict | None:
 
 
 def validate(cfg: DictConfig):
-    """Build scenario and method from the config and check they fit; raises before any write."""
+    """Build scenario, method and flight (None: not flown) from the config and check they fit.
+
+    Raises before anything is written.
+    """
     seed = cfg.get("seed")
     if not isinstance(seed, int) or isinstance(seed, bool):
         raise ConfigError(f"seed must be an integer (got {seed!r})")
@@ -252,8 +255,7 @@ def validate(cfg: DictConfig):
     method = build_method_from_cfg(cfg.method)
     if hasattr(method, "validate"):
         method.validate(scn)
-    flight_of(cfg, scn)  # bad flight options fail here, before anything is written
-    return scn, method
+    return scn, method, flight_of(cfg, scn)
 
 
 def run(cfg: DictConfig, run_dir: str | Path, *, isolate: bool = True, timeout_s: float = 3600.0) -> dict[str, Any]:
@@ -262,13 +264,12 @@ def run(cfg: DictConfig, run_dir: str | Path, *, isolate: bool = True, timeout_s
     Raises ``ScenarioError`` / ``ConfigError`` / ``ValueError`` before anything is written.
     With ``isolate`` the plan runs in a child process (``plan_in_child``).
     """
-    scn, method = validate(cfg)
+    scn, method, fc = validate(cfg)
     if isolate:
         result, runtime = plan_in_child(cfg, int(cfg.seed), timeout_s)
     else:
         result, runtime = _timed_plan(scn, method, int(cfg.seed))
     status, metrics = evaluate_plan(scn, result)
-    fc = flight_of(cfg, scn)
     flight = None
     if fc is not None:
         cols, flight = fly_and_check(cfg, scn, fc, result, status)

@@ -30,14 +30,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from towerbench.metrics.energy import QuadrotorEnergyModel
+
+_BODY = QuadrotorEnergyModel()  # one source for the mass and rotor size the energy model also uses
 ARM_M = 0.225
 _S = np.sqrt(0.5)
 
 F450: dict = {
-    "mass": 1.5,
+    "mass": _BODY.mass_kg,
     "Ixx": 0.0174, "Iyy": 0.0174, "Izz": 0.0338, "Ixy": 0.0, "Iyz": 0.0, "Ixz": 0.0,
-    "num_rotors": 4,
-    "rotor_radius": 0.127,
+    "num_rotors": _BODY.n_rotors,
+    "rotor_radius": _BODY.rotor_radius_m,
     "rotor_pos": {
         "r1": ARM_M * np.array([_S, _S, 0.0]),
         "r2": ARM_M * np.array([_S, -_S, 0.0]),
