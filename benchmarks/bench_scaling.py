@@ -1,18 +1,25 @@
 """Solve time against fleet size on the generated tower family (n drones, 2n targets, T = 60 s).
 
-    python benchmarks/bench_scaling.py [--sizes 1 2 4 8] [--seed 0] [overrides ...]
+    python benchmarks/bench_scaling.py [--sizes 1 2 4 8 16] [--seed 0] [--out results/benchmarks/scaling.csv]
+                                       [overrides ...]
 
 Each size is planned once through the harness (exact robustness and checks computed from the
-trajectory). Prints build time (our Python plus CasADi's derivatives), IPOPT's solve time,
-total plan() time, iterations, robustness and whether every check passed; then the machine.
-The paper reports 43 s for 4 drones / 8 targets (MATLAB + CasADi, i7-8565U).
+trajectory). Prints build time (our Python plus CasADi's derivatives), IPOPT's solve time, total
+plan() time, iterations, time per iteration, robustness and whether every check passed; a size
+that fails is a row with its status (an exception becomes status ``error`` with its message),
+never a crash. ``--out`` writes the rows as CSV (written whole, then renamed), for
+``paper_figs/fig_scaling.py``. The paper reports 21 s for 2 drones / 4 targets and 43 s for 4 / 8
+(MATLAB + CasADi, i7-8565U).
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
+import math
 import os
 import sys
+import traceback
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -24,26 +31,58 @@ from towerbench.run import build_method_from_cfg, plan_and_check  # noqa: E402
 from towerbench.scenarios.generate import tower_family  # noqa: E402
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
+COLUMNS = ["drones", "targets", "build_s", "solve_s", "total_s", "iters", "s_per_iter", "robustness", "status",
+           "solver_status", "success", "message"]
+
+
+def one(n: int, seed: int, method_cfg) -> dict:
+    row = {"drones": n, "targets": 2 * n}
+    try:
+        scn = tower_family(n, 2 * n, seed)
+        res, status, m, runtime = plan_and_check(scn, build_method_from_cfg(method_cfg), seed)
+        it = res.iterations or 0
+        row.update(build_s=res.build_time_s, solve_s=res.solve_time_s, total_s=runtime, iters=it,
+                   s_per_iter=(res.solve_time_s / it) if it and res.solve_time_s else math.nan,
+                   robustness=m["robustness"], status=status.value, solver_status=res.solver_status,
+                   success=bool(m["success"]), message=res.message)
+    except Exception as e:  # a size that fails is a row, not a crash
+        traceback.print_exc()
+        row.update(build_s=math.nan, solve_s=math.nan, total_s=math.nan, iters=math.nan, s_per_iter=math.nan,
+                   robustness=math.nan, status="error", solver_status="", success=False,
+                   message=f"{type(e).__name__}: {e}")
+    return row
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sizes", type=int, nargs="+", default=[1, 2, 4, 8])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[1, 2, 4, 8, 16])
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--method", default="stl")
+    ap.add_argument("--out", type=Path)
     ap.add_argument("overrides", nargs="*")
     a = ap.parse_args()
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose("config", overrides=[f"method={a.method}", *a.overrides])
     prov = provenance()
-    print(f"machine: {prov['cpu']}, {prov['n_cpus']} CPUs; casadi {prov['v_casadi']}; method {a.method}")
-    print(f"{'drones':>6} {'targets':>7} {'build_s':>8} {'solve_s':>8} {'total_s':>8} {'iters':>6} {'robust':>8}  status")
+    print(f"machine: {prov['cpu']}, {prov['n_cpus']} CPUs; casadi {prov['v_casadi']}; method {a.method}; "
+          f"git {prov.get('git_sha')}; solver cache {os.environ.get('TOWERBENCH_NLP_CACHE', 'default')}")
+    print(f"{'drones':>6} {'targets':>7} {'build_s':>8} {'solve_s':>8} {'total_s':>8} {'iters':>6} {'ms/iter':>8} "
+          f"{'robust':>8}  status")
+    rows = []
     for n in a.sizes:
-        scn = tower_family(n, 2 * n, a.seed)
-        res, status, m, runtime = plan_and_check(scn, build_method_from_cfg(cfg.method), a.seed)
-        print(f"{n:>6} {2 * n:>7} {res.build_time_s or float('nan'):8.2f} {res.solve_time_s or float('nan'):8.2f} "
-              f"{runtime:8.2f} {res.iterations or 0:>6} {m['robustness']:+8.3f}  {status.value} "
-              f"({res.solver_status}), success={m['success']}", flush=True)
+        r = one(n, a.seed, cfg.method)
+        rows.append(r)
+        print(f"{n:>6} {2 * n:>7} {r['build_s']:8.2f} {r['solve_s']:8.2f} {r['total_s']:8.2f} {r['iters']:>6} "
+              f"{1e3 * r['s_per_iter']:8.1f} {r['robustness']:+8.3f}  {r['status']} ({r['solver_status']}), "
+              f"success={r['success']} {r['message']}", flush=True)
+    if a.out:
+        a.out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = a.out.with_suffix(".tmp")
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS)
+            w.writeheader()
+            w.writerows(rows)
+        os.replace(tmp, a.out)
     return 0
 
 

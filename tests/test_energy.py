@@ -37,17 +37,16 @@ def test_energy_of_a_hover_is_power_times_time():
 
 
 @pytest.mark.slow
-def test_energy_aware_variant_adds_the_slack_problem_and_plans():
+def test_energy_aware_variant_adds_the_energy_cost_and_plans():
     from towerbench.methods.stl_planner import STLPlanner
     from towerbench.metrics.checks import evaluate_plan
 
     scn = load_scenario("power_tower_2d4t_short")
     basic = STLPlanner().plan(scn, seed=0)
     aware = STLPlanner(energy_weight=0.1).plan(scn, seed=0)
-    # one slack per eval sample, drone and axis, and as many constraints eps >= a^2
-    M = int(scn.params.T / 0.25) + 1
-    assert aware.info["n_variables"] - basic.info["n_variables"] == scn.n_drones * 3 * M
-    assert aware.info["n_constraints"] - basic.info["n_constraints"] == scn.n_drones * 3 * M
+    # eq. (4) is one more cost piece (eps = a^2 at the optimum, so no slacks): same variables
+    assert "energy" in aware.info["costs"] and "energy" not in basic.info["costs"]
+    assert aware.info["n_variables"] == basic.info["n_variables"]
     _, mb = evaluate_plan(scn, basic)
     _, ma = evaluate_plan(scn, aware)
     assert ma["success"] and mb["success"]

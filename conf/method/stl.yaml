@@ -20,3 +20,13 @@ print_level: 0
 linear_solver: mumps
 mumps_pivot_order: 6  # QAMD ordering (quasi-dense rows): measured fastest here on 2d4t and 4d8t
 fallback: true        # retry once from a slower initial route if IPOPT fails (not on limits)
+# beyond the paper (towerbench/methods/stl_planner.py, Problem): rows that cannot be active are left
+# out until the exact check finds them violated; then an exact stage on the Ts grid
+lazy: true            # working sets of rows, checked exactly after every solve
+lazy_margin_m: 1.5    # a lazy row is kept when within this of its block's value
+hull_frac: 0.5        # a hull row is kept beyond this fraction of its bound
+lazy_min_leaves: 64   # epigraph blocks with this many leaves have lazy rows
+lazy_rounds: 5        # solves per stage at most; the last but one adds every row left out
+polish: true          # exact stage: each F / or fixed to its witness, each keep-out to its face, on the Ts grid
+trust_m: 1.0          # the exact stage moves position knots at most this far per solve
+exact_tol: 1.0e-6       # IPOPT tol of the exact stage

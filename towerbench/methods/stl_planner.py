@@ -21,6 +21,7 @@ and separation predicates), so it is solved jointly, not per axis as eq. (3) sug
 from __future__ import annotations
 
 import dataclasses
+import os
 import math
 import time
 from dataclasses import dataclass
@@ -29,12 +30,14 @@ import casadi as ca
 import numpy as np
 import scipy.sparse
 
-from towerbench.dynamics import Primitive, sample_piecewise
+from towerbench.dynamics import sample_piecewise
+from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_map, to_dm
 from towerbench.methods.base import PlanResult, Status, Trajectory
 from towerbench.methods.initial_guess import knot_guess
+from towerbench.methods.nlp import NLPBuilder
 from towerbench.scenarios import Scenario
-from towerbench.stl import CasadiSemantics
-from towerbench.stl.formula import MAX, MIN
+from towerbench.stl.encoding import Affine, MissionEncoding
+from towerbench.stl.formula import MAX
 
 _IPOPT_STATUS = {
     "Solve_Succeeded": Status.SOLVED,
@@ -44,79 +47,6 @@ _IPOPT_STATUS = {
     "Maximum_WallTime_Exceeded": Status.TIMEOUT,
     "Infeasible_Problem_Detected": Status.INFEASIBLE,
 }
-
-
-def _segment_weights(h: float, taus: np.ndarray, what: str) -> np.ndarray:
-    """Weights (len(taus), 6) of (p0, v0, a0, p1, v1, a1) giving ``what`` at times taus in a segment."""
-    E = np.eye(6)
-    prim = Primitive.between(E[0], E[1], E[2], h, E[3], E[4], E[5])
-    W = prim.sample(np.asarray(taus, float)[:, None])[what]
-    W[np.abs(W) < 1e-12] = 0.0  # round-off would make the sparse problem dense
-    return W
-
-
-def _bernstein_weights(h: float, degree: int, what: str, u0: float, u1: float) -> np.ndarray:
-    """Weights (degree+1, 6) of the Bernstein coefficients of ``what`` on [u0 h, u1 h] of a segment."""
-    s = np.linspace(0.0, 1.0, degree + 1)
-    B = np.array([[math.comb(degree, i) * sj**i * (1 - sj) ** (degree - i) for i in range(degree + 1)] for sj in s])
-    W = np.linalg.solve(B, _segment_weights(h, h * (u0 + s * (u1 - u0)), what))
-    W[np.abs(W) < 1e-10] = 0.0
-    return W
-
-
-def _seg_cols(s: int, K: int) -> list[int]:
-    """Columns of (p_s, v_s, a_s, p_s+1, v_s+1, a_s+1) in one drone-axis block [p(K), v(K), a(K)]."""
-    return [s, K + s, 2 * K + s, s + 1, K + s + 1, 2 * K + s + 1]
-
-
-def _sample_map(h: float, tau: np.ndarray, seg: np.ndarray, K: int, what: str) -> ca.DM:
-    """Sparse (M, 3K) map from one drone-axis block of knots to ``what`` at the M samples."""
-    W = _segment_weights(h, tau, what)
-    rows, cols, vals = [], [], []
-    for m in range(len(tau)):
-        for q, col in enumerate(_seg_cols(int(seg[m]), K)):
-            if W[m, q] != 0.0:
-                rows.append(m), cols.append(col), vals.append(W[m, q])
-    return _sparse_dm(rows, cols, vals, (len(tau), 3 * K))
-
-
-def _per_segment(W: np.ndarray, K: int) -> ca.DM:
-    """Sparse ((K-1) r, 3K) map applying the (r, 6) segment weights W to every segment of a drone-axis block."""
-    rows, cols, vals = [], [], []
-    for s in range(K - 1):
-        for q, col in enumerate(_seg_cols(s, K)):
-            for i in np.nonzero(W[:, q])[0]:
-                rows.append(s * W.shape[0] + i), cols.append(col), vals.append(W[i, q])
-    return _sparse_dm(rows, cols, vals, ((K - 1) * W.shape[0], 3 * K))
-
-
-def _hull_weights(h: float, splits: int) -> tuple[np.ndarray, np.ndarray]:
-    """Bernstein coefficients of v (degree 4) and a (degree 3) on ``splits`` sub-intervals of a segment.
-
-    Returns the stacked (rows, 6) weights and each row's kind ("v" or "a"), for |v| <= v_max and
-    |a| <= a_max on the whole segment (convex-hull property).
-    """
-    W, kinds = [], []
-    u = np.linspace(0.0, 1.0, splits + 1)
-    for u0, u1 in zip(u[:-1], u[1:]):
-        for degree, what in ((4, "v"), (3, "a")):
-            W.append(_bernstein_weights(h, degree, what, u0, u1))
-            kinds += [what] * (degree + 1)
-    return np.vstack(W), np.array(kinds)
-
-
-def _jerk_weights(h: float) -> np.ndarray:
-    """(3, 6) weights whose squared outputs sum to the integral of jerk^2 over a segment (3-point Gauss, exact)."""
-    gx, gw = np.polynomial.legendre.leggauss(3)
-    return _segment_weights(h, h * (gx + 1) / 2, "j") * np.sqrt(gw * h / 2)[:, None]
-
-
-def _sparse_dm(rows, cols, vals, shape) -> ca.DM:
-    """A CasADi sparse matrix from triplets (duplicates summed), via SciPy's CSC layout."""
-    m = scipy.sparse.csc_matrix((vals, (rows, cols)), shape=shape)
-    m.sum_duplicates()
-    m.sort_indices()
-    return ca.DM(ca.Sparsity(shape[0], shape[1], m.indptr.tolist(), m.indices.tolist()), m.data.tolist())
 
 
 @dataclass
@@ -142,13 +72,24 @@ class STLPlanner:
     linear_solver: str = "mumps"
     fallback: bool = True  # retry once from a slower initial route when IPOPT returns no plan
     mumps_pivot_order: int = 6  # QAMD: handles the quasi-dense rows; 4d8t solve 29 s against 45 s with AMD
+    lazy: bool = True  # rows that cannot be active stay out of the solve until the exact check finds them violated
+    lazy_margin_m: float = 1.5  # a lazy row is in the working set when within this of its block's value
+    hull_frac: float = 0.5  # a hull row is in the working set beyond this fraction of its bound
+    lazy_min_leaves: int = 64  # epigraph blocks with this many leaves have lazy rows
+    lazy_rounds: int = 5  # solves at most; the last but one adds every row left out
+    polish: bool = True  # then fix each F/or to its best witness time and maximise the exact robustness
+    trust_m: float = 1.0  # the exact stage moves position knots at most this far per solve
+    exact_tol: float = 1e-6  # IPOPT's tol in the exact stage: at 1e-5 it stops about 0.005 m short on 2d4t
 
     def __post_init__(self):
-        for key in ("knot_dt", "eval_dt", "max_wall_time_s", "tol", "cruise_mps"):
+        for key in ("knot_dt", "eval_dt", "max_wall_time_s", "tol", "cruise_mps", "lazy_margin_m", "hull_frac", "trust_m", "exact_tol"):
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
                 raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
-        for key, lo in (("hull_splits", 1), ("fan_in", 2), ("max_iter", 1)):
+        for key in ("lazy", "polish", "fallback", "rest_at_end"):
+            if not isinstance(getattr(self, key), bool):
+                raise ValueError(f"method.{key} must be true or false (got {getattr(self, key)!r})")
+        for key, lo in (("hull_splits", 1), ("fan_in", 2), ("max_iter", 1), ("lazy_min_leaves", 2), ("lazy_rounds", 1)):
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, int) or v < lo:
                 raise ValueError(f"method.{key} must be an integer >= {lo} (got {v!r})")
@@ -187,24 +128,69 @@ class STLPlanner:
 
     @staticmethod
     def _solve(scenario: Scenario, cfg: "STLPlanner") -> PlanResult:
+        """Solve on a working set of rows, check every row exactly, add the violated ones, re-solve warm."""
         t0 = time.perf_counter()
-        prob = cfg._build(scenario)
-        solver = ca.nlpsol("stl", "ipopt", prob["nlp"], cfg._ipopt_options())
-        build_s = time.perf_counter() - t0  # building the problem and CasADi's derivatives
-        t1 = time.perf_counter()
-        sol = solver(x0=prob["x0"], lbx=prob["lbx"], ubx=prob["ubx"], lbg=prob["lbg"], ubg=prob["ubg"])
-        solve_s = time.perf_counter() - t1
-        stats = solver.stats()
-        raw = str(stats.get("return_status", "unknown"))
+        prob = Problem(scenario, cfg)
+        build_s, solve_s, iters, rounds, hits = time.perf_counter() - t0, 0.0, 0, [], 0
+        sol, raw = None, "not solved"
+        stages = ("smooth", "exact") if cfg.polish else ("smooth",)
+        for stage in stages:
+            if stage == "exact":
+                t1 = time.perf_counter()
+                smooth = prob
+                # the smooth robustness reached predicts the exact one: rows near it enter the working set
+                prob = Problem(scenario, cfg, "exact", start=smooth.knots(np.asarray(sol["x"]).ravel()).reshape(-1),
+                               r_hint=max(0.0, -float(sol["f"])))
+                build_s += time.perf_counter() - t1
+            w0 = prob.w0
+            for rnd in range(cfg.lazy_rounds):
+                t1 = time.perf_counter()
+                nlp = prob.assemble()
+                opts = cfg._ipopt_options()
+                if stage == "exact":
+                    opts["ipopt.tol"] = cfg.exact_tol
+                solver, hit = nlp.solver(opts)
+                hits += int(hit)
+                bnd = nlp.bounds()
+                build_s += time.perf_counter() - t1
+                t2 = time.perf_counter()
+                cand = solver(x0=w0, lbx=bnd["lbx"], ubx=bnd["ubx"], lbg=bnd["lbg"], ubg=bnd["ubg"])
+                solve_s += time.perf_counter() - t2
+                stats = solver.stats()
+                cand_raw = str(stats.get("return_status", "unknown"))
+                iters += int(stats.get("iter_count", 0))
+                w = np.asarray(cand["x"]).ravel()
+                pieces = {"costs": [n for n, _ in nlp.costs], "rows_by_piece": nlp.constraint_sizes()}
+                rounds.append({"stage": stage, "rows": int(bnd["lbg"].size), "variables": int(w.size),
+                               "iterations": int(stats.get("iter_count", 0)), "status": cand_raw,
+                               "cached_solver": bool(hit)})
+                ok = _IPOPT_STATUS.get(cand_raw) in (Status.SOLVED, Status.ACCEPTABLE) and np.all(np.isfinite(w))
+                if stage == "exact" and not ok:
+                    prob = smooth  # keep the smooth stage's plan
+                    break
+                sol, raw = cand, cand_raw
+                if not ok:
+                    break
+                added = prob.add_violated(w, last=rnd == cfg.lazy_rounds - 2)
+                rounds[-1]["added"] = added
+                moved = stage == "exact" and rnd < cfg.lazy_rounds - 1 and prob.at_trust_bound(w)
+                rounds[-1]["trust_recentred"] = bool(moved)
+                if added == 0 and not moved:
+                    break
+                w0 = w
+            if _IPOPT_STATUS.get(raw) not in (Status.SOLVED, Status.ACCEPTABLE) or rounds[-1].get("added", 0):
+                break
         status = _IPOPT_STATUS.get(raw, Status.ERROR)
-        iters = int(stats.get("iter_count", -1))
         x = np.asarray(sol["x"]).ravel()
-        info = {"n_variables": int(x.size), "n_constraints": int(prob["lbg"].size), "n_aux": prob["n_aux"],
-                "c": prob["c"], "objective_smooth": -float(sol["f"]), "attempts": 1}
+        info = {"n_variables": int(x.size), "n_constraints": rounds[-1]["rows"], "n_aux": len(prob.enc.blocks),
+                "n_candidate_rows": prob.n_candidates(), "rounds": rounds, "cached_solvers": hits,
+                "c": prob.c, "objective_smooth": -float(sol["f"]), "attempts": 1, **pieces}
         if not np.all(np.isfinite(x)):
             return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
                               "solver returned NaN or inf", info)
-        traj = cfg.trajectory(scenario, prob["knot_t"], prob["unpack"](x))
+        if status.has_plan and rounds[-1].get("added", 0):
+            status, raw = Status.ERROR, f"{raw}; rows still violated after {cfg.lazy_rounds} rounds"
+        traj = cfg.trajectory(scenario, prob.knot_t, prob.knots(x))
         if not traj.is_finite():
             return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
                               "trajectory has NaN or inf", info)
@@ -222,6 +208,7 @@ class STLPlanner:
             "ipopt.linear_solver": self.linear_solver,
             **({"ipopt.mumps_pivot_order": self.mumps_pivot_order} if self.linear_solver == "mumps" else {}),
             "ipopt.mu_strategy": "adaptive",
+            **({"ipopt.print_timing_statistics": "yes"} if self.print_level >= 3 else {}),
         }
 
     def _grid(self, scn: Scenario):
@@ -237,155 +224,248 @@ class STLPlanner:
         M = int(round(p.T / self.eval_dt)) + 1
         return np.linspace(0.0, p.T, K), np.linspace(0.0, p.T, M)
 
-    def _build(self, scn: Scenario) -> dict:
-        p = scn.params
-        c = float(self.c if self.c is not None else p.c)
-        knot_t, eval_t = self._grid(scn)
-        scn.mission.check(self.eval_dt, p.T)
-        K, M, D, h = knot_t.size, eval_t.size, scn.n_drones, self.knot_dt
-        nseg = 3 * K  # variables per drone and axis: p[0..K), v[0..K), a[0..K)
-
-        # positions on the eval grid: linear in the knots of each sample's segment
-        seg = np.minimum((eval_t / h + 1e-9).astype(int), K - 2)
-        tau = eval_t - knot_t[seg]
-        Wp = _sample_map(h, tau, seg, K, "p")
-
-        # Bernstein hull rows for |v| and |a| on every segment and sub-interval
-        Wh, kinds = _hull_weights(h, self.hull_splits)
-        Hm = _per_segment(Wh, K)
-        hull_bound = np.tile(np.where(kinds == "v", p.v_max, p.a_max), K - 1)
-
-        x = ca.SX.sym("x", D * 3 * nseg)
-        # Positions on the eval grid are variables of their own, tied to the knots by linear
-        # equalities: every nonlinear block then touches only a few variables, which keeps the
-        # Hessian nearly block-diagonal and building its derivatives cheap.
-        qs = ca.SX.sym("q", D * 3 * M)
-        positions = [ca.reshape(qs[d * 3 * M:(d + 1) * 3 * M], M, 3).T for d in range(D)]
-        g_pos = [qs[(d * 3 + j) * M:(d * 3 + j + 1) * M] - ca.mtimes(Wp, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg])
-                 for d in range(D) for j in range(3)]
-
-        # initial guess and the aux variables' starting values (same traversal, numeric)
-        guess = knot_guess(scn, knot_t, cruise_mps=self.cruise_mps, margin_m=self.guess_margin_m)
-        x0 = guess.reshape(-1).copy()  # (D, 3 axes, 3 comps, K) flattens to the variable layout
-        guess_pos = np.stack([sample_piecewise(knot_t, guess[d, :, 0], guess[d, :, 1], guess[d, :, 2], eval_t)["p"].T
-                              for d in range(D)])
-        epigraph = self.min_encoding == "epigraph"
-        z0: list[float] = []
-
-        def tree(make):
-            """Split LSE blocks with more than ``fan_in`` leaves into a tree of smaller ones.
-
-            LSE is associative (LSE(x, y, w) = LSE(LSE(x, y), w)), so the value is unchanged,
-            while each constraint row stays short: fewer colours for the Jacobian and Hessian.
-            """
-            def block(kind, leaves):
-                n = int(np.size(leaves)) if isinstance(leaves, np.ndarray) else int(leaves.numel())
-                if (kind == MIN and epigraph) or n <= self.fan_in:
-                    return make(kind, leaves)
-                parts = [block(kind, leaves[i:min(i + self.fan_in, n)]) for i in range(0, n, self.fan_in)]
-                stacked = np.array(parts, float) if isinstance(leaves, np.ndarray) else ca.vertcat(*parts)
-                return block(kind, stacked)
-            return block
-
-        def numeric_block(kind, y):
-            sgn = 1.0 if kind == MAX else -1.0
-            if kind == MIN and epigraph:
-                val = float(y.min())
-            else:
-                m = (sgn * c * y).max()
-                val = sgn * (m + np.log(np.exp(sgn * c * y - m).sum())) / c
-            z0.append(val - 1e-3)
-            return val
-
-        CasadiSemantics(guess_pos, self.eval_dt, c, block=tree(numeric_block),
-                        share_nested_min=epigraph).value(scn.mission, 0)
-
-        zs, gz, lbz, ubz = [], [], [], []
-
-        def symbolic_block(kind, leaves):
-            z = ca.SX.sym(f"z{len(zs)}")
-            zs.append(z)
-            y = leaves - z
-            n = int(leaves.numel())
-            if kind == MIN and epigraph:
-                # z <= every leaf: the exact min, one sparse (mostly linear) row per leaf
-                gz.append(y)
-                lbz.extend([0.0] * n)
-                ubz.extend([np.inf] * n)
-            else:
-                # max: log sum exp(c y) >= 0; LSE min: log sum exp(-c y) <= 0. The log form's
-                # gradient does not vanish when z overshoots every leaf (a plain sum of exps
-                # does, and IPOPT then stalls at a point of local infeasibility). No max-shift
-                # here: it doubles the cost of building the Hessian, and exp(c y) only overflows
-                # for y > 700 / c, far outside the box bounds on z; IPOPT backtracks from a
-                # trial point whose value is not finite. The Hessian is dense only over the
-                # block's <= fan_in leaves.
-                e = (c if kind == MAX else -c) * y
-                gz.append(ca.log(ca.sum1(ca.exp(e))))
-                lbz.append(0.0 if kind == MAX else -np.inf)
-                ubz.append(np.inf if kind == MAX else 0.0)
-            return z
-
-        rho = CasadiSemantics(positions, self.eval_dt, c, block=tree(symbolic_block),
-                              share_nested_min=epigraph).value(scn.mission, 0)
-        assert len(zs) == len(z0), "numeric and symbolic traversals disagree"
-
-        g_hull = [ca.mtimes(Hm, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg]) for d in range(D) for j in range(3)]
-        # smoothness regulariser: the primitive's own cost, integral of jerk^2, exact by 3-point Gauss
-        Jm = _per_segment(_jerk_weights(h), K)
-        reg = self.reg_weight * sum(ca.sumsqr(ca.mtimes(Jm, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg]))
-                                    for d in range(D) for j in range(3))
-        # energy-aware variant (eq. 4): slacks eps >= a_k^2 on the eval grid, per drone and axis,
-        # penalised by eps' Q eps with Q = energy_weight * eval_dt * I (positive semi-definite).
-        # On the eval grid, not only at knots: with knots alone the optimizer zeroes a at the
-        # knots and lets it swing in between.
-        if self.energy_weight > 0:
-            Wa = _sample_map(h, tau, seg, K, "a")
-            acc = ca.vertcat(*[ca.mtimes(Wa, x[(d * 3 + j) * nseg:(d * 3 + j + 1) * nseg])
-                               for d in range(D) for j in range(3)])
-            eps = ca.SX.sym("eps", acc.numel())
-            energy = self.energy_weight * self.eval_dt * ca.sumsqr(eps)
-            g_energy, lbe, ube = [acc**2 - eps], np.full(acc.numel(), -np.inf), np.zeros(acc.numel())
-        else:
-            eps, energy, g_energy, lbe, ube = ca.SX(0, 1), 0.0, [], np.zeros(0), np.zeros(0)
-        w = ca.vertcat(x, qs, *zs, eps)
-        g = ca.vertcat(*g_pos, *g_hull, *gz, *g_energy)
-        lbg = np.concatenate([np.zeros(D * 3 * M), np.tile(-hull_bound, 3 * D), lbz, lbe])
-        ubg = np.concatenate([np.zeros(D * 3 * M), np.tile(hull_bound, 3 * D), ubz, ube])
-
-        lbx = np.full(x.numel(), -np.inf)
-        ubx = np.full(x.numel(), np.inf)
-        starts = scn.starts
-        for d in range(D):
-            for j in range(3):
-                off = (d * 3 + j) * nseg
-                fix = {off: starts[d, j], off + K: 0.0, off + 2 * K: 0.0}
-                if self.rest_at_end:
-                    fix.update({off + 2 * K - 1: 0.0, off + 3 * K - 1: 0.0})
-                for i, v in fix.items():
-                    lbx[i] = ubx[i] = v
-                    x0[i] = v
-        # every block value is a robustness in metres: bounded by the workspace's size
-        zb = float(np.ptp(scn.workspace.vertices, axis=0).max()) * 2.0
-        q0 = guess_pos.transpose(0, 2, 1).reshape(-1)  # (D, 3, M): the layout of q
-        if self.energy_weight > 0:
-            acc0 = np.stack([sample_piecewise(knot_t, guess[d, :, 0], guess[d, :, 1], guess[d, :, 2], eval_t)["a"]
-                             for d in range(D)])  # (D, 3, M): the layout of acc
-            eps0 = acc0.reshape(-1) ** 2 + 1e-3
-        else:
-            eps0 = np.zeros(0)
-        lbw = np.concatenate([lbx, np.full(qs.numel(), -np.inf), np.full(len(zs), -zb), np.zeros(eps.numel())])
-        ubw = np.concatenate([ubx, np.full(qs.numel(), np.inf), np.full(len(zs), zb), np.full(eps.numel(), np.inf)])
-        w0 = np.concatenate([x0, q0, z0, eps0])
-
-        def unpack(wv):
-            return wv[: x.numel()].reshape(D, 3, 3, K)
-
-        return {"nlp": {"x": w, "f": -rho + reg + energy, "g": g}, "x0": w0, "lbx": lbw, "ubx": ubw,
-                "lbg": lbg, "ubg": ubg, "knot_t": knot_t, "unpack": unpack, "n_aux": len(zs), "c": c}
-
     def trajectory(self, scn: Scenario, knot_t: np.ndarray, knots: np.ndarray) -> Trajectory:
         """Sample the knot chain (n_drones, 3, 3, K) on the scenario's Ts grid."""
         t = np.linspace(0.0, scn.params.T, scn.params.n_steps)
         s = [sample_piecewise(knot_t, knots[d, :, 0], knots[d, :, 1], knots[d, :, 2], t) for d in range(knots.shape[0])]
         return Trajectory(t, *(np.stack([si[k].T for si in s]) for k in ("p", "v", "a")))
+
+
+# -------------------------------------------------------------------------------------------
+# the problem, assembled from named pieces
+
+
+class Problem:
+    """The planner's NLP for one scenario and stage, with the rows it holds chosen round by round.
+
+    Stage ``smooth`` (eq. 3, Def. 2): the mission on the eval grid (``eval_dt``), its positions
+    as variables of their own (``q``, tied to the knots by the linear ``kinematics`` rows, so
+    every nonlinear row touches three variables), LSE for every max block and keep-out.
+    Stage ``exact`` (beyond the paper): the mission on the scenario's Ts grid, the grid the
+    harness scores on; every max block fixed to the leaf that attains it at the smooth stage's
+    plan (the witness time of each F, the branch of each or) and every keep-out to its witness
+    face, so each row is exact and the root's value is a lower bound of the exact robustness
+    that the solve maximises. Blocks the witnesses do not reach are left out. Positions are
+    linear maps of the knots here (no q): with fixed faces most rows are linear.
+
+    Variables: knot states per drone, axis and component (``knots``), ``q`` (smooth stage), one
+    value per mission block (``z``). Lazy rows (big epigraph blocks of the mission, hull bounds)
+    enter only where they can be active: at the start, where the start point is within
+    ``lazy_margin_m`` of the block's value (hull: beyond ``hull_frac`` of the bound); after each
+    solve every left-out row is evaluated at the solution and the violated ones, with their near
+    neighbours, are added for a warm-started solve. When no left-out row is violated, the
+    solution satisfies every row of the full problem, so it is the full problem's.
+    """
+
+    def __init__(self, scn: Scenario, cfg: "STLPlanner", stage: str = "smooth", start: np.ndarray | None = None,
+                 r_hint: float = 0.0):
+        p = scn.params
+        self.scn, self.cfg, self.stage = scn, cfg, stage
+        self.exact = stage == "exact"
+        self.c = float(cfg.c if cfg.c is not None else p.c)
+        self.knot_t, self.eval_t = cfg._grid(scn)
+        dt = p.Ts if self.exact else cfg.eval_dt
+        if self.exact:
+            self.eval_t = np.linspace(0.0, p.T, p.n_steps)
+        scn.mission.check(dt, p.T)
+        K, M, D, h = self.knot_t.size, self.eval_t.size, scn.n_drones, cfg.knot_dt
+        self.K, self.M, self.D = K, M, D
+        nb = 3 * D  # drone-axis blocks of 3K knot variables
+        seg = np.minimum((self.eval_t / h + 1e-9).astype(int), K - 2)
+        tau = self.eval_t - self.knot_t[seg]
+        eye = scipy.sparse.identity(nb, format="csc")
+        self.Wp = scipy.sparse.kron(eye, sample_map(h, tau, seg, K, "p"), format="csc")
+        Wh, kinds = hull_weights(h, cfg.hull_splits)
+        self.Hm = scipy.sparse.kron(eye, per_segment(Wh, K), format="csc")
+        self.hull_bound = np.tile(np.where(kinds == "v", p.v_max, p.a_max), (K - 1) * nb)
+        self.Jm = scipy.sparse.kron(eye, per_segment(jerk_weights(h), K), format="csc")
+        if cfg.energy_weight > 0:
+            seg_e = np.minimum((self._energy_t() / h + 1e-9).astype(int), K - 2)
+            self.Wa = scipy.sparse.kron(eye, sample_map(h, self._energy_t() - self.knot_t[seg_e], seg_e, K, "a"),
+                                        format="csc")
+
+        if start is None:  # the timed route through each drone's targets
+            start = knot_guess(scn, self.knot_t, cruise_mps=cfg.cruise_mps, margin_m=cfg.guess_margin_m).reshape(-1)
+        self.x0 = np.array(start, float)  # (D, 3 axes, 3 comps, K): the variable layout
+        self.lbx, self.ubx = np.full(self.x0.size, -np.inf), np.full(self.x0.size, np.inf)
+        for d in range(D):
+            for j in range(3):
+                off = (d * 3 + j) * 3 * K
+                fix = {off: scn.starts[d, j], off + K: 0.0, off + 2 * K: 0.0}
+                if cfg.rest_at_end:
+                    fix.update({off + 2 * K - 1: 0.0, off + 3 * K - 1: 0.0})
+                for i, v in fix.items():
+                    self.lbx[i] = self.ubx[i] = self.x0[i] = v
+        self.free = self.lbx < self.ubx
+        if self.exact:  # a trust region around the smooth plan's positions: the relaxation cannot wander
+            self._trust(self.x0)
+        self.enc = MissionEncoding(scn.mission, dt, M, self.c, epigraph=cfg.min_encoding == "epigraph" or self.exact,
+                                   fan_in=10**9 if self.exact else cfg.fan_in,
+                                   lazy_min_leaves=cfg.lazy_min_leaves if cfg.lazy else 10**12)
+        q0 = self.Wp @ self.x0
+        P0 = self._positions(q0)
+        self.zb = float(np.ptp(scn.workspace.vertices, axis=0).max()) * 2.0  # block values are metres
+        z0 = np.clip(self.enc.values(P0, exact=self.exact) - 1e-3, -self.zb, self.zb)
+        self.witness = self.enc.witnesses(P0) if self.exact else None
+        self.live = self._reached() if self.exact else set(range(len(self.enc.blocks)))
+        self.n_x, self.n_q = self.x0.size, (0 if self.exact else q0.size)
+        self.w0 = np.concatenate([self.x0, q0[: self.n_q], z0])
+
+        # the working set: lazy mission rows near their block's value, hull rows near the bound
+        self.sel: dict[int, list] = {}
+        zf = np.maximum(z0, r_hint) + cfg.lazy_margin_m
+        for n, blk in enumerate(self.enc.blocks):
+            if blk.lazy and n in self.live:
+                self.sel[n] = [np.nonzero(v < zf[n])[0] for v in blk.leaf_values(P0, z0, self.exact)]
+        self.hull_sel = (np.nonzero(np.abs(self.Hm @ self.x0) > cfg.hull_frac * self.hull_bound)[0]
+                         if cfg.lazy else np.arange(self.hull_bound.size))
+
+    def _trust(self, centre: np.ndarray) -> None:
+        R = self.cfg.trust_m
+        pos = np.zeros((self.D, 3, 3, self.K), bool)
+        pos[:, :, 0, :] = True
+        box = pos.reshape(-1) & self.free
+        self.lbx[box], self.ubx[box] = centre[box] - R, centre[box] + R
+        self.box = box
+
+    def at_trust_bound(self, w: np.ndarray) -> bool:
+        """Whether a position knot of w is on the trust region's edge; if so, centre the region there."""
+        x = w[: self.n_x]
+        hit = self.box & ((x <= self.lbx + 1e-6) | (x >= self.ubx - 1e-6))
+        if hit.any():
+            self._trust(x)
+            return True
+        return False
+
+    def _energy_t(self) -> np.ndarray:
+        """The grid of eq. (4)'s acceleration samples: the eval grid in both stages (one objective)."""
+        _, t = self.cfg._grid(self.scn)
+        return t
+
+    def _reached(self) -> set[int]:
+        """Blocks the root reaches when every max block follows its witness."""
+        from towerbench.stl.encoding import Blocks
+
+        seen, todo = set(), [self.enc.root]
+        while todo:
+            n = todo.pop()
+            if n in seen:
+                continue
+            seen.add(n)
+            blk = self.enc.blocks[n]
+            ids = [i for ch in blk.chunks if isinstance(ch, Blocks) for i in ch.ids]
+            if blk.kind == MAX:  # only the witness leaf; it is a block when past the atoms
+                offs = np.cumsum([0] + [ch.size() for ch in blk.chunks])
+                w = self.witness[n]
+                ci = int(np.searchsorted(offs, w, side="right") - 1)
+                ch = blk.chunks[ci]
+                ids = [ch.ids[w - offs[ci]]] if isinstance(ch, Blocks) else []
+            todo.extend(ids)
+        return seen
+
+    def positions(self, w: np.ndarray) -> np.ndarray:
+        """Positions (D, M, 3) on this stage's grid at the point w."""
+        q = w[self.n_x:self.n_x + self.n_q] if self.n_q else self.Wp @ w[: self.n_x]
+        return self._positions(q)
+
+    def _positions(self, q: np.ndarray) -> np.ndarray:
+        """q (D * 3 * M,) in the variable layout as positions (D, M, 3)."""
+        return q.reshape(self.D, 3, self.M).transpose(0, 2, 1)
+
+    def knots(self, w: np.ndarray) -> np.ndarray:
+        return w[: self.n_x].reshape(self.D, 3, 3, self.K)
+
+    def n_candidates(self) -> int:
+        return int(sum(blk.size() if blk.lazy else 0 for blk in self.enc.blocks) + self.hull_bound.size)
+
+    # assembly ------------------------------------------------------------------------------------
+    def assemble(self) -> NLPBuilder:
+        nlp = NLPBuilder()
+        X, Q = kinematics(nlp, self)
+        mission(nlp, self, Q)
+        hull_bounds(nlp, self, X)
+        if self.cfg.reg_weight > 0:
+            regulariser(nlp, self, X)
+        if self.cfg.energy_weight > 0:
+            energy(nlp, self, X)
+        return nlp
+
+    def add_violated(self, w: np.ndarray, last: bool = False) -> int:
+        """Add the left-out rows the solution w violates (and their neighbours); all of them if ``last``."""
+        cfg, tol = self.cfg, 1e-6
+        P, z = self.positions(w), w[self.n_x + self.n_q:]
+        plans, violated = [], 0
+        for n, sel in self.sel.items():
+            for ci, v in enumerate(self.enc.blocks[n].leaf_values(P, z, self.exact)):
+                out = np.ones(v.size, bool)
+                out[sel[ci]] = False
+                violated += int(np.count_nonzero(out & (v < z[n] - tol)))
+                plans.append((n, ci, np.nonzero(out & ((v < z[n] + cfg.lazy_margin_m) | last))[0]))
+        hv = np.abs(self.Hm @ w[: self.n_x])
+        hout = np.ones(hv.size, bool)
+        hout[self.hull_sel] = False
+        hviol = int(np.count_nonzero(hout & (hv > self.hull_bound * (1 + 1e-9))))
+        if os.environ.get("TOWERBENCH_DEBUG_BUILD"):
+            print(f"{self.stage}: {violated} mission rows and {hviol} hull rows violated", flush=True)
+        violated += hviol
+        if violated == 0 and not last:
+            return 0
+        added = 0
+        for n, ci, new in plans:
+            if new.size:
+                self.sel[n][ci] = np.union1d(self.sel[n][ci], new)
+                added += new.size
+        hnew = np.nonzero(hout & ((hv > cfg.hull_frac * self.hull_bound) | last))[0]
+        self.hull_sel = np.union1d(self.hull_sel, hnew)
+        return added + hnew.size
+
+
+def kinematics(nlp: NLPBuilder, pb: Problem):
+    """Knot states (start fixed, at rest at the end) and the positions they give on the stage's grid."""
+    X = nlp.add_vars("knots", pb.n_x, pb.lbx, pb.ubx, pb.x0)
+    if pb.n_q:
+        q = nlp.add_vars("q", pb.n_q, x0=pb.w0[pb.n_x:pb.n_x + pb.n_q])
+        nlp.add_constraints("kinematics", q - ca.mtimes(to_dm(pb.Wp), X), 0.0, 0.0)
+    else:
+        q = ca.mtimes(to_dm(pb.Wp), X)
+    return X, q
+
+
+def mission(nlp: NLPBuilder, pb: Problem, q):
+    """One value per block of the mission's encoding; the cost is minus the root's. Unreached blocks are fixed."""
+    enc = pb.enc
+    z0 = pb.w0[pb.n_x + pb.n_q:]
+    live = np.array([n in pb.live for n in range(len(enc.blocks))])
+    Z = nlp.add_vars("z", len(enc.blocks), np.where(live, -pb.zb, z0), np.where(live, pb.zb, z0), z0)
+    asm = Affine(pb.D, pb.M, len(enc.blocks))
+    for n in sorted(pb.live):
+        enc.emit(n, asm, pb.sel.get(n), pb.witness)
+    g, lo, hi = asm.build(q, Z)
+    if g.numel():
+        nlp.add_constraints("mission", g, lo, hi)
+    nlp.add_cost("robustness", -Z[enc.root])
+    return Z
+
+
+def hull_bounds(nlp: NLPBuilder, pb: Problem, X) -> None:
+    """|v| <= v_max and |a| <= a_max on every segment: bounds on the Bernstein coefficients (working set)."""
+    if pb.hull_sel.size:
+        b = pb.hull_bound[pb.hull_sel]
+        nlp.add_constraints("hull", ca.mtimes(to_dm(pb.Hm[pb.hull_sel]), X), -b, b)
+
+
+def regulariser(nlp: NLPBuilder, pb: Problem, X) -> None:
+    """Among equally robust plans the smoothest: the primitive's own cost, integral of jerk^2 (3-point Gauss, exact)."""
+    nlp.add_cost("regulariser", pb.cfg.reg_weight * ca.sumsqr(ca.mtimes(to_dm(pb.Jm), X)))
+
+
+def energy(nlp: NLPBuilder, pb: Problem, X) -> None:
+    """Eq. (4): eps' Q eps with eps >= a^2 on the eval grid and Q = energy_weight * eval_dt * I.
+
+    At the optimum eps = a^2 (the cost grows with eps >= 0), so the term is the weight times
+    eval_dt times the sum of a^4 over samples, drones and axes, written without the slacks. On the
+    eval grid, not only at knots: with knots alone the optimizer zeroes a at the knots and lets it
+    swing in between.
+    """
+    acc = ca.mtimes(to_dm(pb.Wa), X)
+    nlp.add_cost("energy", pb.cfg.energy_weight * pb.cfg.eval_dt * ca.sumsqr(acc**2))

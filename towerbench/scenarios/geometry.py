@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -143,9 +145,13 @@ class Region:
     def contains(self, points, margin: float = 0.0) -> np.ndarray:
         return self.signed_distance_faces(points) > margin
 
-    @property
+    @functools.cached_property
     def center(self) -> np.ndarray:
-        return chebyshev_center(self.A, self.b)[0]
+        """The Chebyshev centre (one linear program, computed once per region)."""
+        c = chebyshev_center(self.A, self.b)[0]
+        if c is not None:
+            c.setflags(write=False)
+        return c
 
     def hull_faces(self) -> list[np.ndarray]:
         """Polygons (vertex arrays, ordered) of every facet, for drawing."""

@@ -32,7 +32,7 @@ import casadi as ca
 import numpy as np
 
 from towerbench.dynamics import Primitive, segment_extrema
-from towerbench.methods.stl_planner import _hull_weights, _jerk_weights, _per_segment, _sample_map
+from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_map, to_dm
 from towerbench.scenarios import Scenario
 from towerbench.stl import Signal
 from towerbench.sim.reference import Reference, Segment
@@ -178,7 +178,7 @@ class Replanner:
         M = n_seg * per + 1
         s_all = np.linspace(0.0, n_seg, M)
         seg = np.minimum((s_all + 1e-9).astype(int), K - 2)
-        Wp = _sample_map(1.0, s_all - seg, seg, K, "p")
+        Wp = to_dm(sample_map(1.0, s_all - seg, seg, K, "p"))
         nb = 3 * K
         x = ca.SX.sym("x", 3 * nb)
         r = ca.SX.sym("r")  # robustness margin reached on the window (obstacles, m)
@@ -189,8 +189,8 @@ class Replanner:
         weights = ca.SX.sym("weights", 3)  # jerk (1 / h^5), tracking (dt of a sample), robustness (window)
         g = []
         # Bernstein hull of dp/ds and d2p/ds2 (bounds v_max h and a_max h^2 come per call)
-        Wh, kinds = _hull_weights(1.0, 2)
-        Hm = _per_segment(Wh, K)
+        Wh, kinds = hull_weights(1.0, 2)
+        Hm = to_dm(per_segment(Wh, K))
         kinds = np.tile(kinds, K - 1)
         g += [ca.mtimes(Hm, x[j * nb:(j + 1) * nb]) for j in range(3)]
         inner = slice(1, M - 1)  # the ends are fixed states: measured and planned
@@ -203,7 +203,7 @@ class Replanner:
         for k in range(D - 1):
             q = ca.reshape(others[k * M * 3:(k + 1) * M * 3], M, 3)
             g.append(ca.sum2((pos[inner, :] - q[inner, :]) ** 2))
-        Jm = _per_segment(_jerk_weights(1.0), K)  # integral of (d3p/ds3)^2; weights[0] = 1/h^5 scales it
+        Jm = to_dm(per_segment(jerk_weights(1.0), K))  # integral of (d3p/ds3)^2; weights[0] = 1/h^5 scales it
         jerk = sum(ca.sumsqr(ca.mtimes(Jm, x[j * nb:(j + 1) * nb])) for j in range(3))
         track = ca.sumsqr(pos - ca.reshape(planned, M, 3))
         f = weights[0] * jerk + weights[1] * track - weights[2] * r

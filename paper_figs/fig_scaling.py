@@ -1,0 +1,59 @@
+"""Planner time against fleet size (log-log), from results/benchmarks/scaling.csv, with the paper's two points.
+
+    python -m paper_figs.fig_scaling [results/benchmarks/scaling.csv] [--out results/benchmarks/scaling.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+PAPER = {2: 21.0, 4: 43.0}  # Silano et al. 2021, Sec. V: MATLAB + CasADi on an i7-8565U
+
+
+def make(df: pd.DataFrame):
+    fig, ax = plt.subplots(figsize=(5.5, 4.0))
+    ok = df[df.success.astype(str).str.lower() == "true"]
+    bad = df[df.success.astype(str).str.lower() != "true"]
+    ax.loglog(df.drones, df.total_s, "-", color="tab:blue", alpha=0.5)
+    ax.loglog(ok.drones, ok.total_s, "o", color="tab:blue", label="towerbench stl: plan() (success)")
+    if len(bad):
+        ax.loglog(bad.drones, bad.total_s, "x", color="tab:red", ms=9, label="towerbench stl: not a solution")
+    ax.loglog(df.drones, df.build_s, "s--", color="tab:gray", ms=4, label="of which build")
+    ax.loglog(list(PAPER), list(PAPER.values()), "D", color="black", label="paper (MATLAB, i7-8565U)")
+    for _, r in df.iterrows():
+        ax.annotate(f"{int(r.drones)}d/{int(r.targets)}t", (r.drones, r.total_s), textcoords="offset points",
+                    xytext=(4, -10), fontsize=7)
+    ax.set_xlabel("drones (targets = 2 x drones)")
+    ax.set_ylabel("wall time (s)")
+    ax.set_xticks(sorted(df.drones.unique()))
+    ax.set_xticklabels([str(int(x)) for x in sorted(df.drones.unique())])
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title("STL planner at fleet scale (tower family, T = 60 s, 2 cores)", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("csv", nargs="?", default="results/benchmarks/scaling.csv", type=Path)
+    ap.add_argument("--out", type=Path)
+    a = ap.parse_args()
+    out = a.out or a.csv.with_suffix(".png")
+    fig = make(pd.read_csv(a.csv))
+    tmp = out.with_name(out.stem + ".tmp.png")
+    fig.savefig(tmp, dpi=130)
+    tmp.replace(out)
+    print(out)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,154 @@
+"""A small NLP builder over CasADi MX: named variable blocks, constraint blocks and cost terms, one IPOPT solver.
+
+Pieces of a problem (kinematics, mission, bounds, regulariser, energy) each add what they need
+through ``add_vars``, ``add_constraints`` and ``add_cost``; ``solver`` assembles them into one
+``nlpsol``. Creating an nlpsol generates the derivatives (gradient, Jacobian, Hessian of the
+Lagrangian), which is most of the build time, so solvers are cached by the problem's content:
+
+* key: SHA-256 of CasADi's serialisation of the function (w, p) -> (f, g), which holds every
+  expression, constant and sparsity pattern, plus the solver options and the casadi version.
+  Two problems with one key are the same function, so a cached solver cannot give the plan of
+  another problem; any change to a piece, a bound-free constant or an option is a new key.
+  Bounds and start values are not part of the function (they are passed at each call).
+* where: in memory (per process, up to ``MEMORY_SLOTS`` solvers) and, unless the environment
+  sets ``TOWERBENCH_NLP_CACHE=off``, on disk in ``$TOWERBENCH_NLP_CACHE`` (default
+  ``~/.cache/towerbench/nlp``), one ``<key>.casadi`` file per solver written atomically (temporary
+  file, then rename). A file that does not load is deleted and rebuilt.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import tempfile
+import time
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+MEMORY_SLOTS = 32
+_MEMORY: "OrderedDict[str, ca.Function]" = OrderedDict()
+
+
+def cache_dir() -> Path | None:
+    """The on-disk solver cache, or None when ``TOWERBENCH_NLP_CACHE=off``."""
+    v = os.environ.get("TOWERBENCH_NLP_CACHE", "")
+    if v.lower() in ("off", "0", "no", "false"):
+        return None
+    return Path(v).expanduser() if v else Path.home() / ".cache" / "towerbench" / "nlp"
+
+
+@dataclass
+class _Block:
+    name: str
+    sym: ca.MX
+    lb: np.ndarray
+    ub: np.ndarray
+    x0: np.ndarray
+
+
+@dataclass
+class NLPBuilder:
+    """Collects variables, constraints and costs; ``solver()`` makes (or reuses) the IPOPT solver."""
+
+    vars: list = field(default_factory=list)
+    cons: list = field(default_factory=list)
+    costs: list = field(default_factory=list)
+
+    def add_vars(self, name: str, n: int, lb=-np.inf, ub=np.inf, x0=0.0) -> ca.MX:
+        sym = ca.MX.sym(name, int(n))
+        self.vars.append(_Block(name, sym, *(np.broadcast_to(np.asarray(v, float), (int(n),)).copy()
+                                             for v in (lb, ub, x0))))
+        return sym
+
+    def add_constraints(self, name: str, g, lb, ub) -> None:
+        g = ca.vertcat(g) if not isinstance(g, (ca.SX, ca.MX)) else g
+        n = int(g.numel())
+        self.cons.append(_Block(name, ca.vec(g), *(np.broadcast_to(np.asarray(v, float), (n,)).copy()
+                                                   for v in (lb, ub)), np.zeros(n)))
+
+    def add_cost(self, name: str, f) -> None:
+        self.costs.append((name, f))
+
+    # assembled views --------------------------------------------------------------------------
+    def var(self, name: str) -> _Block:
+        return next(b for b in self.vars if b.name == name)
+
+    def offsets(self) -> dict[str, slice]:
+        out, o = {}, 0
+        for b in self.vars:
+            out[b.name] = slice(o, o + b.sym.numel())
+            o += b.sym.numel()
+        return out
+
+    def constraint_sizes(self) -> dict[str, int]:
+        sizes: dict[str, int] = {}
+        for b in self.cons:
+            sizes[b.name] = sizes.get(b.name, 0) + int(b.sym.numel())
+        return sizes
+
+    def bounds(self) -> dict[str, np.ndarray]:
+        cat = np.concatenate
+        return {"x0": cat([b.x0 for b in self.vars]), "lbx": cat([b.lb for b in self.vars]),
+                "ubx": cat([b.ub for b in self.vars]),
+                "lbg": cat([b.lb for b in self.cons]) if self.cons else np.zeros(0),
+                "ubg": cat([b.ub for b in self.cons]) if self.cons else np.zeros(0)}
+
+    def problem(self) -> dict:
+        f = sum((c for _, c in self.costs), ca.MX(0))
+        g = ca.vertcat(*[b.sym for b in self.cons]) if self.cons else ca.MX(0, 1)
+        return {"x": ca.vertcat(*[b.sym for b in self.vars]), "f": f, "g": g}
+
+    def solver(self, options: dict) -> tuple[ca.Function, bool]:
+        """The IPOPT solver of this problem with ``options``, and whether it came from the cache."""
+        return cached_nlpsol(self.problem(), options)
+
+
+def problem_key(nlp: dict, options: dict) -> str:
+    fn = ca.Function("nlp_key", [nlp["x"]], [nlp["f"], nlp["g"]])
+    h = hashlib.sha256(fn.serialize().encode())
+    h.update(repr(sorted(options.items())).encode())
+    h.update(ca.__version__.encode())
+    return h.hexdigest()[:32]
+
+
+def cached_nlpsol(nlp: dict, options: dict) -> tuple[ca.Function, bool]:
+    """``ca.nlpsol(..., "ipopt", nlp, options)``, reused from memory or disk when the same problem was built before."""
+    key = problem_key(nlp, options)
+    if key in _MEMORY:
+        _MEMORY.move_to_end(key)
+        return _MEMORY[key], True
+    folder = cache_dir()
+    path = folder / f"{key}.casadi" if folder else None
+    solver = None
+    if path is not None and path.is_file():
+        try:
+            solver = ca.Function.load(str(path))
+        except Exception:  # a damaged or foreign file: rebuild it
+            path.unlink(missing_ok=True)
+            solver = None
+    hit = solver is not None
+    if solver is None:
+        t0 = time.perf_counter()
+        solver = ca.nlpsol("stl", "ipopt", nlp, options)
+        if os.environ.get("TOWERBENCH_DEBUG_BUILD"):
+            print(f"nlpsol {time.perf_counter() - t0:.3f} s, {nlp['g'].numel()} rows", flush=True)
+        if path is not None:
+            try:
+                folder.mkdir(parents=True, exist_ok=True)
+                fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
+                os.close(fd)
+                solver.save(tmp)
+                os.replace(tmp, path)
+            except Exception:  # a read-only or full disk: the cache is an optimisation only
+                try:
+                    os.unlink(tmp)
+                except Exception:
+                    pass
+    _MEMORY[key] = solver
+    while len(_MEMORY) > MEMORY_SLOTS:
+        _MEMORY.popitem(last=False)
+    return solver, hit
