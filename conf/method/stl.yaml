@@ -3,7 +3,7 @@
 _target_: towerbench.methods.stl_planner.STLPlanner
 name: stl
 knot_dt: 1.0          # s between knots (position, velocity, acceleration per axis)
-eval_dt: 0.25         # s between the samples on which the optimizer evaluates the mission
+eval_dt: 0.5          # s between the samples of the smooth stage (the exact stage uses the scenario's Ts)
 c: null               # LSE scaling; null takes the scenario's (Table I: 5)
 min_encoding: epigraph  # epigraph: exact min (z <= every leaf); lse: Def. 2 for mins too
 fan_in: 16
@@ -15,7 +15,7 @@ cruise_mps: 1.5       # initial-guess cruise speed
 guess_margin_m: 1.0   # initial-guess clearance from obstacles
 max_iter: 1000
 max_wall_time_s: 300.0   # IPOPT stops with status timeout
-tol: 1.0e-5
+tol: 1.0e-4           # IPOPT tol of the smooth stage (the exact stage refines: exact_tol)
 print_level: 0
 linear_solver: mumps
 mumps_pivot_order: 6  # QAMD ordering (quasi-dense rows): measured fastest here on 2d4t and 4d8t

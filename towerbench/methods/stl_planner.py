@@ -55,7 +55,7 @@ class STLPlanner:
 
     name: str = "stl"
     knot_dt: float = 1.0
-    eval_dt: float = 0.25
+    eval_dt: float = 0.5  # the smooth stage's grid; the exact stage uses the scenario's Ts
     c: float | None = None  # LSE scaling; None takes the scenario's (Table I: 5)
     hull_splits: int = 2
     min_encoding: str = "epigraph"  # "epigraph" (exact min) or "lse" (Def. 2 for mins too)
@@ -67,7 +67,7 @@ class STLPlanner:
     guess_margin_m: float = 1.0
     max_iter: int = 1000
     max_wall_time_s: float = 300.0
-    tol: float = 1e-5
+    tol: float = 1e-4  # the smooth stage's; the exact stage has exact_tol
     print_level: int = 0
     linear_solver: str = "mumps"
     fallback: bool = True  # retry once from a slower initial route when IPOPT returns no plan
