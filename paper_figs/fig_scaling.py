@@ -27,7 +27,11 @@ def make(df: pd.DataFrame):
         ax.loglog(bad.drones, bad.total_s, "x", color="tab:red", ms=9, label="towerbench stl: not a solution")
     ax.loglog(df.drones, df.build_s, "s--", color="tab:gray", ms=4, label="of which build")
     ax.loglog(list(PAPER), list(PAPER.values()), "D", color="black", label="paper (MATLAB, i7-8565U)")
-    for _, r in df.iterrows():
+    for _, r in bad[bad.total_s.isna()].iterrows():  # no time to draw: say what happened where it would be
+        ax.axvline(r.drones, color="tab:red", ls=":", lw=1)
+        ax.text(r.drones, ax.get_ylim()[0] * 1.5, f" {int(r.drones)}d/{int(r.targets)}t: {r.status}\n {str(r.message)[:40]}",
+                color="tab:red", fontsize=6, ha="right", rotation=90, va="bottom")
+    for _, r in df[df.total_s.notna()].iterrows():
         ax.annotate(f"{int(r.drones)}d/{int(r.targets)}t", (r.drones, r.total_s), textcoords="offset points",
                     xytext=(4, -10), fontsize=7)
     ax.set_xlabel("drones (targets = 2 x drones)")
@@ -35,7 +39,7 @@ def make(df: pd.DataFrame):
     ax.set_xticks(sorted(df.drones.unique()))
     ax.set_xticklabels([str(int(x)) for x in sorted(df.drones.unique())])
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="lower right")
     ax.set_title("STL planner at fleet scale (tower family, T = 60 s, 2 cores)", fontsize=9)
     fig.tight_layout()
     return fig
