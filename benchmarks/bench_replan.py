@@ -35,6 +35,8 @@ def main(argv=None) -> int:
     ap.add_argument("--scenario", default="power_tower_2d4t")
     ap.add_argument("--n", type=int, default=60)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
+                    help="replanner options, e.g. tol=1e-4 mu_strategy=monotone")
     args = ap.parse_args(argv)
     scn = load_scenario(args.scenario)
     res = STLPlanner().plan(scn)
@@ -42,7 +44,11 @@ def main(argv=None) -> int:
         print(f"bench_replan: the plan failed ({res.solver_status})", file=sys.stderr)
         return 1
     plan = res.trajectory
-    cfg = ReplannerConfig(min_lead_s=1.5)
+    from omegaconf import OmegaConf
+
+    # values typed as on Hydra's command line (1e-4 is a float, true a bool)
+    opts = OmegaConf.to_container(OmegaConf.from_dotlist(args.set))
+    cfg = ReplannerConfig.from_config({"min_lead_s": 1.5, **opts}, scn.params.Ts)
     rng = np.random.default_rng(args.seed)
     lat, solve, ok, tried = [], [], 0, []
     rp = Replanner(scn, Reference(plan), cfg)
@@ -70,7 +76,9 @@ def main(argv=None) -> int:
     print(f"scenario {args.scenario}, {args.n} triggers (seed {args.seed}), T_e {cfg.T_e} s, T_g {cfg.T_g} s, "
           f"eta {cfg.eta} m")
     print(f"prepare (build {len(rp._nlps)} NLPs before the flight): {prepare:.2f} s")
-    print(f"latency ms: median {np.median(lat):.1f}, p90 {np.percentile(lat, 90):.1f}, max {lat.max():.1f}"
+    print(f"replanner options: {args.set or 'defaults'}")
+    print(f"latency ms: median {np.median(lat):.1f}, p90 {np.percentile(lat, 90):.1f}, "
+          f"p99 {np.percentile(lat, 99):.1f}, max {lat.max():.1f}"
           f"  (IPOPT share: median {np.median(solve):.1f} ms)")
     print(f"replanned {ok}/{args.n}; back to plan {args.n - ok}; waypoints tried: mean {np.mean(tried):.2f}, "
           f"max {max(tried)}")

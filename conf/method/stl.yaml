@@ -14,7 +14,7 @@ rest_at_end: true
 cruise_mps: 1.5       # initial-guess cruise speed
 guess_margin_m: 1.0   # initial-guess clearance from obstacles
 max_iter: 1000
-max_wall_time_s: 300.0   # IPOPT stops with status timeout
+max_wall_time_s: 300.0   # wall-time budget of the whole plan (every stage and solve); then status timeout
 tol: 1.0e-4           # IPOPT tol of the smooth stage (the exact stage refines: exact_tol)
 print_level: 0
 linear_solver: mumps
@@ -23,10 +23,14 @@ fallback: true        # retry once from a slower initial route if IPOPT fails (n
 # beyond the paper (towerbench/methods/stl_planner.py, Problem): rows that cannot be active are left
 # out until the exact check finds them violated; then an exact stage on the Ts grid
 lazy: true            # working sets of rows, checked exactly after every solve
-lazy_margin_m: 1.5    # a lazy row is kept when within this of its block's value
+lazy_margin_m: 1.0    # a lazy row is kept when within this of its block's value
 hull_frac: 0.5        # a hull row is kept beyond this fraction of its bound
 lazy_min_leaves: 64   # epigraph blocks with this many leaves have lazy rows
 lazy_rounds: 5        # solves per stage at most; the last but one adds every row left out
 polish: true          # exact stage: each F / or fixed to its witness, each keep-out to its face, on the Ts grid
-trust_m: 1.0          # the exact stage moves position knots at most this far per solve
+trust_m: 0.5          # the exact stage moves position knots at most this far per solve
+exact_margin_m: 0.4   # the exact stage's lazy margin
+mu_strategy: adaptive  # IPOPT's barrier update (adaptive or monotone)
+warm_duals: true      # a re-solve after rows were added starts from the last multipliers
+warm_mu_init: 1.0e-4
 exact_tol: 1.0e-6       # IPOPT tol of the exact stage

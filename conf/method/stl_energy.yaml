@@ -2,7 +2,8 @@
 # eps >= a_k^2 (per eval sample, drone and axis) and the penalty eps' Q eps, Q = energy_weight
 # * eval_dt * I. At the optimum eps = a^2, so the penalty is energy_weight * sum a^4 dt: a
 # fourth-power penalty on acceleration, which punishes peaks harder than a plain quadratic
-# sum a^2 dt (the energy proxy) would; see README.
+# sum a^2 dt (the energy proxy) would; the planner adds it as that one cost piece (the slacks
+# have the same optimum and are left out); see README.
 defaults:
   - stl
   - _self_

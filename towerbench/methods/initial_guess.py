@@ -44,12 +44,16 @@ def detour(scn: Scenario, a: np.ndarray, b: np.ndarray, margin: float, depth: in
         side = np.cross(b - a, [0.0, 0.0, 1.0])
     side /= max(np.linalg.norm(side), 1e-9)
     candidates = []
+    steps = np.arange(0.25, 12.0, 0.25)
     for direction in (side, -side, np.array([0.0, 0.0, 1.0])):
-        for step in np.arange(0.25, 12.0, 0.25):
-            p = np.clip(q + step * direction, lo + margin, hi - margin)
-            if _too_close(scn, p[None], 1.2 * margin) is None:
-                candidates.append(p)
-                break
+        # the first step along the direction that clears every obstacle by 1.2 margins
+        P = np.clip(q + steps[:, None] * direction, lo + margin, hi - margin)
+        clear = np.ones(len(P), bool)
+        for o in scn.obstacles:
+            clear &= o.signed_distance_faces(P) <= -1.2 * margin
+        first = np.flatnonzero(clear)
+        if first.size:
+            candidates.append(P[first[0]])
     best = None
     for p in candidates:
         route = detour(scn, a, p, margin, depth - 1)[:-1] + detour(scn, p, b, margin, depth - 1)

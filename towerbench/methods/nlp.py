@@ -5,7 +5,7 @@ through ``add_vars``, ``add_constraints`` and ``add_cost``; ``solver`` assembles
 ``nlpsol``. Creating an nlpsol generates the derivatives (gradient, Jacobian, Hessian of the
 Lagrangian), which is most of the build time, so solvers are cached by the problem's content:
 
-* key: SHA-256 of CasADi's serialisation of the function (w, p) -> (f, g), which holds every
+* key: SHA-256 of CasADi's serialisation of the function (w[, p]) -> (f, g), which holds every
   expression, constant and sparsity pattern, plus the solver options and the casadi version.
   Two problems with one key are the same function, so a cached solver cannot give the plan of
   another problem; any change to a piece, a bound-free constant or an option is a new key.
@@ -48,27 +48,42 @@ class _Block:
     lb: np.ndarray
     ub: np.ndarray
     x0: np.ndarray
+    keys: list = field(default_factory=list)
 
 
 @dataclass
 class NLPBuilder:
-    """Collects variables, constraints and costs; ``solver()`` makes (or reuses) the IPOPT solver."""
+    """Collects variables, parameters, constraints and costs; ``solver()`` makes (or reuses) the IPOPT solver.
+
+    ``sym``: the CasADi symbol type, MX (default: a few big sparse products, cheap to derive) or
+    SX (small problems solved many times, such as the replanner's, evaluate faster as SX).
+    """
 
     vars: list = field(default_factory=list)
     cons: list = field(default_factory=list)
     costs: list = field(default_factory=list)
+    params: list = field(default_factory=list)
+    sym: type = ca.MX
 
-    def add_vars(self, name: str, n: int, lb=-np.inf, ub=np.inf, x0=0.0) -> ca.MX:
-        sym = ca.MX.sym(name, int(n))
+    def add_vars(self, name: str, n: int, lb=-np.inf, ub=np.inf, x0=0.0):
+        sym = self.sym.sym(name, int(n))
         self.vars.append(_Block(name, sym, *(np.broadcast_to(np.asarray(v, float), (int(n),)).copy()
                                              for v in (lb, ub, x0))))
         return sym
 
-    def add_constraints(self, name: str, g, lb, ub) -> None:
+    def add_params(self, name: str, n: int):
+        """Symbols whose values are given at each solve (``p``), for example other drones' positions."""
+        sym = self.sym.sym(name, int(n))
+        self.params.append((name, sym))
+        return sym
+
+    def add_constraints(self, name: str, g, lb, ub, keys=None) -> None:
+        """Rows lb <= g <= ub; ``keys`` (one per row, default their index) name them for warm starts."""
         g = ca.vertcat(g) if not isinstance(g, (ca.SX, ca.MX)) else g
         n = int(g.numel())
         self.cons.append(_Block(name, ca.vec(g), *(np.broadcast_to(np.asarray(v, float), (n,)).copy()
                                                    for v in (lb, ub)), np.zeros(n)))
+        self.cons[-1].keys = [(name, k) for k in (keys if keys is not None else range(n))]
 
     def add_cost(self, name: str, f) -> None:
         self.costs.append((name, f))
@@ -97,10 +112,16 @@ class NLPBuilder:
                 "lbg": cat([b.lb for b in self.cons]) if self.cons else np.zeros(0),
                 "ubg": cat([b.ub for b in self.cons]) if self.cons else np.zeros(0)}
 
+    def row_keys(self) -> list:
+        return [k for b in self.cons for k in b.keys]
+
     def problem(self) -> dict:
-        f = sum((c for _, c in self.costs), ca.MX(0))
-        g = ca.vertcat(*[b.sym for b in self.cons]) if self.cons else ca.MX(0, 1)
-        return {"x": ca.vertcat(*[b.sym for b in self.vars]), "f": f, "g": g}
+        f = sum((c for _, c in self.costs), self.sym(0))
+        g = ca.vertcat(*[b.sym for b in self.cons]) if self.cons else self.sym(0, 1)
+        out = {"x": ca.vertcat(*[b.sym for b in self.vars]), "f": f, "g": g}
+        if self.params:
+            out["p"] = ca.vertcat(*[s for _, s in self.params])
+        return out
 
     def solver(self, options: dict) -> tuple[ca.Function, bool]:
         """The IPOPT solver of this problem with ``options``, and whether it came from the cache."""
@@ -108,7 +129,8 @@ class NLPBuilder:
 
 
 def problem_key(nlp: dict, options: dict) -> str:
-    fn = ca.Function("nlp_key", [nlp["x"]], [nlp["f"], nlp["g"]])
+    ins = [nlp["x"]] + ([nlp["p"]] if "p" in nlp else [])
+    fn = ca.Function("nlp_key", ins, [nlp["f"], nlp["g"]])
     h = hashlib.sha256(fn.serialize().encode())
     h.update(repr(sorted(options.items())).encode())
     h.update(ca.__version__.encode())

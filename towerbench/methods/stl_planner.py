@@ -36,7 +36,7 @@ from towerbench.methods.base import PlanResult, Status, Trajectory
 from towerbench.methods.initial_guess import knot_guess
 from towerbench.methods.nlp import NLPBuilder
 from towerbench.scenarios import Scenario
-from towerbench.stl.encoding import Affine, MissionEncoding
+from towerbench.stl.encoding import Affine, Blocks, MissionEncoding
 from towerbench.stl.formula import MAX
 
 _IPOPT_STATUS = {
@@ -73,20 +73,25 @@ class STLPlanner:
     fallback: bool = True  # retry once from a slower initial route when IPOPT returns no plan
     mumps_pivot_order: int = 6  # QAMD: handles the quasi-dense rows; 4d8t solve 29 s against 45 s with AMD
     lazy: bool = True  # rows that cannot be active stay out of the solve until the exact check finds them violated
-    lazy_margin_m: float = 1.5  # a lazy row is in the working set when within this of its block's value
+    lazy_margin_m: float = 1.0  # a lazy row is in the working set when within this of its block's value
     hull_frac: float = 0.5  # a hull row is in the working set beyond this fraction of its bound
     lazy_min_leaves: int = 64  # epigraph blocks with this many leaves have lazy rows
     lazy_rounds: int = 5  # solves at most; the last but one adds every row left out
     polish: bool = True  # then fix each F/or to its best witness time and maximise the exact robustness
-    trust_m: float = 1.0  # the exact stage moves position knots at most this far per solve
+    trust_m: float = 0.5  # the exact stage moves position knots at most this far per solve
+    exact_margin_m: float = 0.4  # the exact stage's lazy margin (it starts near its optimum, in a trust region)
+    mu_strategy: str = "adaptive"  # IPOPT's barrier update
+    warm_duals: bool = True  # a re-solve after rows were added starts from the last multipliers
+    warm_mu_init: float = 1e-4  # and from a small barrier parameter
     exact_tol: float = 1e-6  # IPOPT's tol in the exact stage: at 1e-5 it stops about 0.005 m short on 2d4t
 
     def __post_init__(self):
-        for key in ("knot_dt", "eval_dt", "max_wall_time_s", "tol", "cruise_mps", "lazy_margin_m", "hull_frac", "trust_m", "exact_tol"):
+        for key in ("knot_dt", "eval_dt", "max_wall_time_s", "tol", "cruise_mps", "lazy_margin_m", "hull_frac",
+                    "trust_m", "exact_tol", "exact_margin_m", "warm_mu_init"):
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
                 raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
-        for key in ("lazy", "polish", "fallback", "rest_at_end"):
+        for key in ("lazy", "polish", "fallback", "rest_at_end", "warm_duals"):
             if not isinstance(getattr(self, key), bool):
                 raise ValueError(f"method.{key} must be true or false (got {getattr(self, key)!r})")
         for key, lo in (("hull_splits", 1), ("fan_in", 2), ("max_iter", 1), ("lazy_min_leaves", 2), ("lazy_rounds", 1)):
@@ -99,6 +104,8 @@ class STLPlanner:
                 raise ValueError(f"method.{key} must be a finite number >= 0 (got {v!r})")
         if self.c is not None and not (math.isfinite(self.c) and self.c > 0):
             raise ValueError(f"method.c must be > 0 or null (got {self.c})")
+        if self.mu_strategy not in ("adaptive", "monotone"):
+            raise ValueError(f"method.mu_strategy must be 'adaptive' or 'monotone' (got {self.mu_strategy!r})")
         if self.min_encoding not in ("epigraph", "lse"):
             raise ValueError(f"method.min_encoding must be 'epigraph' or 'lse' (got {self.min_encoding!r})")
 
@@ -142,30 +149,43 @@ class STLPlanner:
                 prob = Problem(scenario, cfg, "exact", start=smooth.knots(np.asarray(sol["x"]).ravel()).reshape(-1),
                                r_hint=max(0.0, -float(sol["f"])))
                 build_s += time.perf_counter() - t1
-            w0 = prob.w0
+            w0, duals = prob.w0, None
             for rnd in range(cfg.lazy_rounds):
                 t1 = time.perf_counter()
                 nlp = prob.assemble()
                 opts = cfg._ipopt_options()
                 if stage == "exact":
                     opts["ipopt.tol"] = cfg.exact_tol
+                keys = nlp.row_keys()
+                args = {}
+                if duals is not None and cfg.warm_duals:
+                    # a re-solve with more rows: start from the last solution's multipliers
+                    opts.update({"ipopt.warm_start_init_point": "yes", "ipopt.mu_init": cfg.warm_mu_init,
+                                 "ipopt.warm_start_bound_push": 1e-6, "ipopt.warm_start_slack_bound_push": 1e-6,
+                                 "ipopt.warm_start_mult_bound_push": 1e-6})
+                    args = {"lam_x0": duals[0], "lam_g0": np.array([duals[1].get(k, 0.0) for k in keys])}
                 solver, hit = nlp.solver(opts)
                 hits += int(hit)
                 bnd = nlp.bounds()
                 build_s += time.perf_counter() - t1
                 t2 = time.perf_counter()
-                cand = solver(x0=w0, lbx=bnd["lbx"], ubx=bnd["ubx"], lbg=bnd["lbg"], ubg=bnd["ubg"])
+                cand = solver(x0=w0, lbx=bnd["lbx"], ubx=bnd["ubx"], lbg=bnd["lbg"], ubg=bnd["ubg"], **args)
                 solve_s += time.perf_counter() - t2
                 stats = solver.stats()
                 cand_raw = str(stats.get("return_status", "unknown"))
                 iters += int(stats.get("iter_count", 0))
                 w = np.asarray(cand["x"]).ravel()
                 pieces = {"costs": [n for n, _ in nlp.costs], "rows_by_piece": nlp.constraint_sizes()}
-                rounds.append({"stage": stage, "rows": int(bnd["lbg"].size), "variables": int(w.size),
+                rounds.append({"stage": stage, "build_s": round(t2 - t1, 4), "solve_s": round(time.perf_counter() - t2, 4),
+                               "rows": int(bnd["lbg"].size), "variables": int(w.size),
                                "iterations": int(stats.get("iter_count", 0)), "status": cand_raw,
                                "cached_solver": bool(hit)})
+                if time.perf_counter() - t0 > cfg.max_wall_time_s and cand_raw != "Maximum_WallTime_Exceeded":
+                    # max_wall_time_s is the budget of the whole plan, every stage and round together
+                    cand_raw = "Maximum_WallTime_Exceeded"
+                    rounds[-1]["status"] = f"{rounds[-1]['status']}; plan budget of {cfg.max_wall_time_s:g} s spent"
                 ok = _IPOPT_STATUS.get(cand_raw) in (Status.SOLVED, Status.ACCEPTABLE) and np.all(np.isfinite(w))
-                if stage == "exact" and not ok:
+                if stage == "exact" and not ok and cand_raw != "Maximum_WallTime_Exceeded":
                     prob = smooth  # keep the smooth stage's plan
                     break
                 sol, raw = cand, cand_raw
@@ -178,6 +198,7 @@ class STLPlanner:
                 if added == 0 and not moved:
                     break
                 w0 = w
+                duals = (np.asarray(cand["lam_x"]).ravel(), dict(zip(keys, np.asarray(cand["lam_g"]).ravel())))
             if _IPOPT_STATUS.get(raw) not in (Status.SOLVED, Status.ACCEPTABLE) or rounds[-1].get("added", 0):
                 break
         status = _IPOPT_STATUS.get(raw, Status.ERROR)
@@ -207,7 +228,7 @@ class STLPlanner:
             "ipopt.tol": self.tol,
             "ipopt.linear_solver": self.linear_solver,
             **({"ipopt.mumps_pivot_order": self.mumps_pivot_order} if self.linear_solver == "mumps" else {}),
-            "ipopt.mu_strategy": "adaptive",
+            "ipopt.mu_strategy": self.mu_strategy,
             **({"ipopt.print_timing_statistics": "yes"} if self.print_level >= 3 else {}),
         }
 
@@ -313,10 +334,13 @@ class Problem:
 
         # the working set: lazy mission rows near their block's value, hull rows near the bound
         self.sel: dict[int, list] = {}
-        zf = np.maximum(z0, r_hint) + cfg.lazy_margin_m
+        self.margin = cfg.exact_margin_m if self.exact else cfg.lazy_margin_m
+        zf = np.maximum(z0, r_hint) + self.margin
         for n, blk in enumerate(self.enc.blocks):
             if blk.lazy and n in self.live:
-                self.sel[n] = [np.nonzero(v < zf[n])[0] for v in blk.leaf_values(P0, z0, self.exact)]
+                # geometry leaves may wait; other blocks' values are the mission's structure and never do
+                self.sel[n] = [np.arange(v.size) if isinstance(ch, Blocks) else np.nonzero(v < zf[n])[0]
+                               for ch, v in zip(blk.chunks, blk.leaf_values(P0, z0, self.exact))]
         self.hull_sel = (np.nonzero(np.abs(self.Hm @ self.x0) > cfg.hull_frac * self.hull_bound)[0]
                          if cfg.lazy else np.arange(self.hull_bound.size))
 
@@ -344,8 +368,6 @@ class Problem:
 
     def _reached(self) -> set[int]:
         """Blocks the root reaches when every max block follows its witness."""
-        from towerbench.stl.encoding import Blocks
-
         seen, todo = set(), [self.enc.root]
         while todo:
             n = todo.pop()
@@ -400,7 +422,11 @@ class Problem:
                 out = np.ones(v.size, bool)
                 out[sel[ci]] = False
                 violated += int(np.count_nonzero(out & (v < z[n] - tol)))
-                plans.append((n, ci, np.nonzero(out & ((v < z[n] + cfg.lazy_margin_m) | last))[0]))
+                if os.environ.get("TOWERBENCH_DEBUG_BUILD") and np.any(out & (v < z[n] - tol)):
+                    ch = self.enc.blocks[n].chunks[ci]
+                    print(f"  block {n} {type(ch).__name__} drone {getattr(ch, 'drone', getattr(ch, 'i', None))}: "
+                          f"{int(np.count_nonzero(out & (v < z[n] - tol)))} violated, worst {v[out].min() - z[n]:+.2f}")
+                plans.append((n, ci, np.nonzero(out & ((v < z[n] + self.margin) | last))[0]))
         hv = np.abs(self.Hm @ w[: self.n_x])
         hout = np.ones(hv.size, bool)
         hout[self.hull_sel] = False
@@ -424,7 +450,13 @@ def kinematics(nlp: NLPBuilder, pb: Problem):
     """Knot states (start fixed, at rest at the end) and the positions they give on the stage's grid."""
     X = nlp.add_vars("knots", pb.n_x, pb.lbx, pb.ubx, pb.x0)
     if pb.n_q:
-        q = nlp.add_vars("q", pb.n_q, x0=pb.w0[pb.n_x:pb.n_x + pb.n_q])
+        # positions stay in the workspace's bounding box (implied by in(workspace), cheap as bounds):
+        # a working set without the far walls' rows cannot send a drone away
+        lo, hi = pb.scn.workspace.vertices.min(axis=0), pb.scn.workspace.vertices.max(axis=0)
+        lb = np.broadcast_to(lo[None, :, None], (pb.D, 3, pb.M)).reshape(-1)
+        ub = np.broadcast_to(hi[None, :, None], (pb.D, 3, pb.M)).reshape(-1)
+        x0 = np.clip(pb.w0[pb.n_x:pb.n_x + pb.n_q], lb, ub)
+        q = nlp.add_vars("q", pb.n_q, lb, ub, x0)
         nlp.add_constraints("kinematics", q - ca.mtimes(to_dm(pb.Wp), X), 0.0, 0.0)
     else:
         q = ca.mtimes(to_dm(pb.Wp), X)
@@ -442,7 +474,7 @@ def mission(nlp: NLPBuilder, pb: Problem, q):
         enc.emit(n, asm, pb.sel.get(n), pb.witness)
     g, lo, hi = asm.build(q, Z)
     if g.numel():
-        nlp.add_constraints("mission", g, lo, hi)
+        nlp.add_constraints("mission", g, lo, hi, keys=asm.keys)
     nlp.add_cost("robustness", -Z[enc.root])
     return Z
 
@@ -451,7 +483,7 @@ def hull_bounds(nlp: NLPBuilder, pb: Problem, X) -> None:
     """|v| <= v_max and |a| <= a_max on every segment: bounds on the Bernstein coefficients (working set)."""
     if pb.hull_sel.size:
         b = pb.hull_bound[pb.hull_sel]
-        nlp.add_constraints("hull", ca.mtimes(to_dm(pb.Hm[pb.hull_sel]), X), -b, b)
+        nlp.add_constraints("hull", ca.mtimes(to_dm(pb.Hm[pb.hull_sel]), X), -b, b, keys=pb.hull_sel.tolist())
 
 
 def regulariser(nlp: NLPBuilder, pb: Problem, X) -> None:

@@ -3,8 +3,11 @@
 The scene is the power-tower one (14 x 18 x 23 m workspace, 20 m octagonal tower of radius
 3 m with a camera on top). Targets are 2 m boxes on a ring around the tower (centres 5 m from
 its axis, heights 8 to 20 m), drawn with ``numpy.random.default_rng(seed)`` and kept at least
-4 m apart, so that drones inspecting neighbours at the same time can keep 3 m. Homes sit on
-the ground, spread evenly along a rectangle 2 m inside the walls. Allocation is ``balanced``
+4 m apart, so that drones inspecting neighbours at the same time can keep 3 m; when random
+placement cannot hold that many (about 25), a staggered lattice on the ring (heights 6 to 20 m) at
+least 3.6 m apart. Homes sit on
+the ground, spread evenly along a rectangle 2 m inside the walls (more than 8 drones: on its
+corners and evenly between them, 1 m inside, so that no two start within delta_min). Allocation is ``balanced``
 by default. Every instance goes through the same validation as the paper scenarios.
 """
 
@@ -19,7 +22,10 @@ CX, CY = 7.0, 9.0
 
 
 def _homes(n: int) -> list[list[float]]:
+    """n start positions on the ground along a rectangle inside the walls."""
     lo, hi = np.array([2.0, 2.0]), np.array([W - 2.0, L - 2.0])
+    if n > 8:  # evenly along the perimeter would leave neighbours across a corner closer than 3 m
+        return _homes_from_corners(n)
     perim = 2 * ((hi - lo).sum())
     pts = []
     for k in range(n):
@@ -35,6 +41,19 @@ def _homes(n: int) -> list[list[float]]:
     return pts
 
 
+def _homes_from_corners(n: int) -> list[list[float]]:
+    """Big fleets: a home on every corner of a rectangle 1 m inside the walls and evenly between them."""
+    lo, hi = np.array([1.0, 1.0]), np.array([W - 1.0, L - 1.0])
+    half = (n + 1) // 2  # intervals on one x side plus one y side
+    best = max(((nx, half - nx) for nx in range(1, half)),
+               key=lambda p: min((hi[0] - lo[0]) / p[0], (hi[1] - lo[1]) / p[1]))
+    nx, ny = best
+    xs, ys = np.linspace(lo[0], hi[0], nx + 1), np.linspace(lo[1], hi[1], ny + 1)
+    ring = ([(x, lo[1]) for x in xs[:-1]] + [(hi[0], y) for y in ys[:-1]]
+            + [(x, hi[1]) for x in xs[::-1][:-1]] + [(lo[0], y) for y in ys[::-1][:-1]])
+    return [[round(float(x), 3), round(float(y), 3), 1.0] for x, y in ring[:n]]
+
+
 def _targets(m: int, rng: np.random.Generator, min_gap: float = 4.0) -> list[list[float]]:
     pts: list[np.ndarray] = []
     for _ in range(20000):
@@ -45,8 +64,28 @@ def _targets(m: int, rng: np.random.Generator, min_gap: float = 4.0) -> list[lis
         if all(np.linalg.norm(c - p) >= min_gap for p in pts):
             pts.append(c)
     if len(pts) < m:
-        raise ScenarioError(f"tower_family: cannot place {m} targets {min_gap} m apart around the tower")
+        pts = _lattice(m, rng, min_gap)
     return [list(map(float, np.round(p, 3))) for p in pts]
+
+
+def _lattice(m: int, rng: np.random.Generator, min_gap: float) -> list[np.ndarray]:
+    """m of the points of a staggered ring lattice (heights 6 to 20 m), for fleets that random placement cannot hold."""
+    for levels in range(2, 7):
+        z = np.linspace(6.0, 20.0, levels)
+        if levels > 1 and z[1] - z[0] < min_gap * 0.5:
+            break
+        per = int(np.ceil(m / levels))
+        chord = 2 * 5.0 * np.sin(np.pi / per)
+        if np.hypot(chord / 2, z[1] - z[0]) < min_gap or chord < min_gap * 0.9:
+            continue
+        phase = rng.uniform(0, 2 * np.pi)
+        pts = [np.array([CX + 5.0 * np.cos(a), CY + 5.0 * np.sin(a), zz])
+               for i, zz in enumerate(z) for a in phase + (np.arange(per) + 0.5 * (i % 2)) * 2 * np.pi / per]
+        gaps = [np.linalg.norm(p - q) for i, p in enumerate(pts) for q in pts[i + 1:]]
+        if min(gaps) >= 0.9 * min_gap and len(pts) >= m:
+            keep = np.sort(rng.choice(len(pts), size=m, replace=False))
+            return [pts[i] for i in keep]
+    raise ScenarioError(f"tower_family: cannot place {m} targets {min_gap} m apart around the tower")
 
 
 def tower_family(n_drones: int, n_targets: int | None = None, seed: int = 0, T: float = 60.0,

@@ -33,6 +33,7 @@ import numpy as np
 
 from towerbench.dynamics import Primitive, segment_extrema
 from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_map, to_dm
+from towerbench.methods.nlp import NLPBuilder
 from towerbench.scenarios import Scenario
 from towerbench.stl import Signal
 from towerbench.sim.reference import Reference, Segment
@@ -54,12 +55,14 @@ class ReplannerConfig:
     min_lead_s: float = 1.5  # a rejoin at least this long after the trigger
     lookahead: int = 3  # topic waypoints tried after the first
     knot_dt: float = 0.5  # longest segment of the replanned chain (s)
-    sample_dt: float = 0.1  # grid of the obstacle and separation constraints (s)
+    sample_dt: float = 0.2  # grid of the obstacle and separation constraints (s); the exact check is on Ts
     c: float = 20.0  # LSE scaling of the keep-out constraints
     margin_m: float = 0.2  # keep-out and separation margin of the constraints (m)
     track_weight: float = 1.0  # weight of the squared distance to the original plan
     robustness_weight: float = 10.0  # weight of the keep-out margin reached (per m and s of window)
-    max_iter: int = 60  # a reconnection needs 10 to 30; more is spent proving infeasibility
+    max_iter: int = 40  # a reconnection needs 10 to 30; more is spent proving infeasibility
+    tol: float = 1e-4  # IPOPT's tol (every segment is checked exactly before use, whatever IPOPT says)
+    mu_strategy: str = "adaptive"  # IPOPT's barrier update: adaptive or monotone
     prebuild: bool = True  # build every window's NLP before the flight
     # where a replanned segment starts: "measured" (position, velocity, acceleration: Sec. IV-B) or
     # "position" (measured position, the reference's velocity and acceleration: the controller keeps
@@ -95,6 +98,11 @@ class ReplannerConfig:
         h = cfg.hold_force_N
         if h is not None and (isinstance(h, bool) or not isinstance(h, (int, float)) or not math.isfinite(h) or h <= 0):
             raise ReplannerError(f"flight.replanner.hold_force_N must be a number > 0 or null (got {h!r})")
+        if cfg.mu_strategy not in ("adaptive", "monotone"):
+            raise ReplannerError("flight.replanner.mu_strategy must be 'adaptive' or 'monotone' "
+                                 f"(got {cfg.mu_strategy!r})")
+        if isinstance(cfg.tol, bool) or not isinstance(cfg.tol, (int, float)) or not (0 < cfg.tol < 1):
+            raise ReplannerError(f"flight.replanner.tol must be a number in (0, 1) (got {cfg.tol!r})")
         if cfg.start not in ("measured", "position"):
             raise ReplannerError(f"flight.replanner.start must be 'measured' or 'position' (got {cfg.start!r})")
         if not _multiple(cfg.T_e, Ts):
@@ -180,39 +188,43 @@ class Replanner:
         seg = np.minimum((s_all + 1e-9).astype(int), K - 2)
         Wp = to_dm(sample_map(1.0, s_all - seg, seg, K, "p"))
         nb = 3 * K
-        x = ca.SX.sym("x", 3 * nb)
-        r = ca.SX.sym("r")  # robustness margin reached on the window (obstacles, m)
-        pos = ca.horzcat(*[ca.mtimes(Wp, x[j * nb:(j + 1) * nb]) for j in range(3)])  # (M, 3)
         D = scn.n_drones
-        others = ca.SX.sym("others", max(D - 1, 0) * M * 3)
-        planned = ca.SX.sym("planned", M * 3)
-        weights = ca.SX.sym("weights", 3)  # jerk (1 / h^5), tracking (dt of a sample), robustness (window)
-        g = []
+        # the planner's machinery (towerbench.methods.nlp, towerbench.dynamics.knots), in SX: this small
+        # problem is solved many times, and SX evaluates faster than MX there
+        nlp = NLPBuilder(sym=ca.SX)
+        x = nlp.add_vars("knots", 3 * nb)  # bounds and start come per trigger
+        r = nlp.add_vars("margin", 1)  # robustness margin reached on the window (obstacles, m)
+        others = nlp.add_params("others", max(D - 1, 0) * M * 3)
+        planned = nlp.add_params("planned", M * 3)
+        weights = nlp.add_params("weights", 3)  # jerk (1 / h^5), tracking (dt of a sample), robustness (window)
+        pos = ca.horzcat(*[ca.mtimes(Wp, x[j * nb:(j + 1) * nb]) for j in range(3)])  # (M, 3)
         # Bernstein hull of dp/ds and d2p/ds2 (bounds v_max h and a_max h^2 come per call)
         Wh, kinds = hull_weights(1.0, 2)
         Hm = to_dm(per_segment(Wh, K))
         kinds = np.tile(kinds, K - 1)
-        g += [ca.mtimes(Hm, x[j * nb:(j + 1) * nb]) for j in range(3)]
+        for j in range(3):
+            nlp.add_constraints("hull", ca.mtimes(Hm, x[j * nb:(j + 1) * nb]), -np.inf, np.inf)
         inner = slice(1, M - 1)  # the ends are fixed states: measured and planned
         ws = scn.workspace
-        g.append(ca.vec(ca.repmat(ca.DM(ws.b).T, M - 2, 1) - ca.mtimes(pos[inner, :], ws.A.T)))
+        nlp.add_constraints("workspace", ca.vec(ca.repmat(ca.DM(ws.b).T, M - 2, 1) - ca.mtimes(pos[inner, :], ws.A.T)),
+                            0.0, np.inf)
         c = cfg.c
         for o in scn.obstacles:
             e = c * (ca.mtimes(pos[inner, :], o.A.T) - ca.repmat(ca.DM(o.b).T, M - 2, 1))  # (M-2, faces)
-            g.append(ca.log(ca.sum2(ca.exp(e))) / c - r)
+            nlp.add_constraints("keep_out", ca.log(ca.sum2(ca.exp(e))) / c - r, 0.0, np.inf)
         for k in range(D - 1):
             q = ca.reshape(others[k * M * 3:(k + 1) * M * 3], M, 3)
-            g.append(ca.sum2((pos[inner, :] - q[inner, :]) ** 2))
+            nlp.add_constraints("separation", ca.sum2((pos[inner, :] - q[inner, :]) ** 2), 0.0, np.inf)
         Jm = to_dm(per_segment(jerk_weights(1.0), K))  # integral of (d3p/ds3)^2; weights[0] = 1/h^5 scales it
-        jerk = sum(ca.sumsqr(ca.mtimes(Jm, x[j * nb:(j + 1) * nb])) for j in range(3))
-        track = ca.sumsqr(pos - ca.reshape(planned, M, 3))
-        f = weights[0] * jerk + weights[1] * track - weights[2] * r
-        nlp = {"x": ca.vertcat(x, r), "p": ca.vertcat(others, planned, weights), "f": f, "g": ca.vertcat(*g)}
+        nlp.add_cost("jerk", weights[0] * sum(ca.sumsqr(ca.mtimes(Jm, x[j * nb:(j + 1) * nb])) for j in range(3)))
+        nlp.add_cost("track", weights[1] * ca.sumsqr(pos - ca.reshape(planned, M, 3)))
+        nlp.add_cost("robustness", -weights[2] * r)
         # each waypoint gets an equal share of the trigger's budget: a hard case cannot hold the drone up
         share_s = cfg.budget_ms / 1e3 / (1 + cfg.lookahead)
         opts = {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": cfg.max_iter,
-                "ipopt.tol": 1e-6, "ipopt.mu_strategy": "adaptive", "ipopt.max_wall_time": share_s}
-        out = {"solver": ca.nlpsol(f"replan{n_seg}", "ipopt", nlp, opts), "K": K, "M": M, "s": s_all, "nb": nb,
+                "ipopt.tol": cfg.tol, "ipopt.mu_strategy": cfg.mu_strategy, "ipopt.max_wall_time": share_s}
+        solver, _ = nlp.solver(opts)
+        out = {"solver": solver, "K": K, "M": M, "s": s_all, "nb": nb,
                "kinds": kinds, "n_ws": (M - 2) * ws.b.size, "n_obs": (M - 2) * len(scn.obstacles),
                "n_sep": (M - 2) * (D - 1)}
         self._nlps[n_seg] = out

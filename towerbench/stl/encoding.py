@@ -275,7 +275,7 @@ class MissionEncoding:
         if blk.kind == MAX and witness is not None:
             offs = np.cumsum([0] + [ch.size() for ch in blk.chunks])
             ci = int(np.searchsorted(offs, witness[n], side="right") - 1)
-            asm.linear(*blk.chunks[ci].affine(asm, [witness[n] - offs[ci]]), z_col=zc)
+            asm.linear(*blk.chunks[ci].affine(asm, [witness[n] - offs[ci]]), z_col=zc, keys=[(n, "w")])
             return
         if blk.kind == MIN and (blk.epigraph or witness is not None):
             for ci, ch in enumerate(blk.chunks):
@@ -284,12 +284,14 @@ class MissionEncoding:
                     continue
                 if isinstance(ch, KeepOut):
                     idx = np.arange(ch.size()) if sel is None else sel
+                    keys = [(n, ci, int(e)) for e in idx]
                     if witness is None:
-                        asm.lse(ch.b.size, *ch.terms(asm, idx, zc), upper=False)
+                        asm.lse(ch.b.size, *ch.terms(asm, idx, zc), upper=False, keys=keys)
                     else:
-                        asm.linear(*ch.witness_affine(asm, idx, witness[(n, ci)]), z_col=zc)
+                        asm.linear(*ch.witness_affine(asm, idx, witness[(n, ci)]), z_col=zc, keys=keys)
                 else:
-                    asm.linear(*ch.affine(asm, sel), z_col=zc)
+                    idx = range(ch.size()) if sel is None else sel
+                    asm.linear(*ch.affine(asm, sel), z_col=zc, keys=[(n, ci, int(e)) for e in idx])
             return
         # one LSE row over every leaf: terms s c (leaf - z), s = +1 for max, -1 for min
         s = self.c if blk.kind == MAX else -self.c
@@ -300,7 +302,7 @@ class MissionEncoding:
             off += k0.size
         rows.append(np.arange(off)), cols.append(np.full(off, zc)), vals.append(np.full(off, -s))
         asm.lse(off, np.concatenate(rows), np.concatenate(cols), np.concatenate(vals), np.concatenate(const),
-                upper=blk.kind == MIN)
+                upper=blk.kind == MIN, keys=[(n, "lse")])
 
     # traversal -----------------------------------------------------------------------------------
     def _value(self, node: Formula, k: int):
@@ -421,6 +423,9 @@ class Affine:
         self.pairs: dict = {}
         self._lin: list = []
         self._lse: dict = {}
+        self._lin_keys: list = []
+        self._lse_keys: dict = {}
+        self.keys: list = []  # a name per row of ``build``'s g, in order (for warm starts)
 
     def p_col(self, drone: int, axis: int, ks) -> np.ndarray:
         return (drone * 3 + axis) * self.M + np.asarray(ks, int)
@@ -434,23 +439,26 @@ class Affine:
             self.pairs[key] = len(self.pairs)
         return self.n_p + self.n_z + self.pairs[key]
 
-    def linear(self, rows, cols, vals, const, z_col=None) -> None:
-        """Rows (affine leaf) - z >= 0 when ``z_col`` is given, else (affine) >= 0."""
+    def linear(self, rows, cols, vals, const, z_col=None, keys=None) -> None:
+        """Rows (affine leaf) - z >= 0 when ``z_col`` is given, else (affine) >= 0. ``keys`` name the rows."""
         n = const.size
+        self._lin_keys.extend(keys if keys is not None else [None] * n)
         if z_col is not None:
             rows = np.concatenate([rows, np.arange(n)])
             cols = np.concatenate([cols, np.full(n, z_col)])
             vals = np.concatenate([vals, -np.ones(n)])
         self._lin.append((rows, cols, vals, const))
 
-    def lse(self, m: int, rows, cols, vals, const, upper: bool) -> None:
-        """Rows log sum over m consecutive terms of exp(term); terms given as affine maps."""
+    def lse(self, m: int, rows, cols, vals, const, upper: bool, keys=None) -> None:
+        """Rows log sum over m consecutive terms of exp(term); terms given as affine maps. ``keys`` name the rows."""
         self._lse.setdefault((m, upper), []).append((rows, cols, vals, const))
+        self._lse_keys.setdefault((m, upper), []).extend(keys if keys is not None else [None] * (const.size // m))
 
     def build(self, p, z) -> tuple:
         """(g, lbg, ubg) on MX positions p (n_p,) and block values z (n_z,)."""
         import scipy.sparse
 
+        self.keys = []
         pairs = sorted(self.pairs, key=self.pairs.get)
         if pairs:
             i, j, k = (np.array([q[c] for q in pairs]) for c in range(3))
@@ -471,6 +479,7 @@ class Affine:
             A, a = _stack(self._lin, ne)
             g.append(ca.mtimes(_dm(A), e) + a)
             lb.append(np.zeros(a.size)), ub.append(np.full(a.size, np.inf))
+            self.keys.extend(self._lin_keys)
         for (m, upper), parts in sorted(self._lse.items()):
             A, a = _stack(parts, ne)
             u = ca.reshape(ca.mtimes(_dm(A), e) + a, m, a.size // m)
@@ -478,6 +487,7 @@ class Affine:
             r = a.size // m
             lb.append(np.full(r, -np.inf) if upper else np.zeros(r))
             ub.append(np.zeros(r) if upper else np.full(r, np.inf))
+            self.keys.extend(self._lse_keys[(m, upper)])
         if not g:
             return ca.MX(0, 1), np.zeros(0), np.zeros(0)
         return ca.vertcat(*g), np.concatenate(lb), np.concatenate(ub)
