@@ -54,7 +54,8 @@ def nnf(node: Formula, negate: bool = False) -> Formula:
         cls = (Or if isinstance(node, And) else And) if negate else type(node)
         out = cls(*phis)
     elif isinstance(node, (Always, Eventually)):
-        cls = (Eventually if isinstance(node, Always) else Always) if negate else type(node)
+        # Eventually subclasses Always: compare types, not isinstance
+        cls = (Eventually if type(node) is Always else Always) if negate else type(node)
         out = cls(nnf(node.phi, negate), node.a, node.b)
     elif isinstance(node, Until):
         if negate:
