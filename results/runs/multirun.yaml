@@ -10,9 +10,10 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      scenario: power_tower_4d8t
-      method: stl
-      flight: nominal,gusts
+      scenario: power_tower_2d4t,power_tower_2d4t_short
+      method: stl,rrtstar
+      flight: paper_disturbances
+      flight.replanner.hold_force_N: '3.0'
       seed: '0'
   help:
     app_name: ${hydra.job.name}
@@ -98,7 +99,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - experiment=flight_4d8t
+    - experiment=replanner_hold
   job:
     name: __main__
     chdir: false
@@ -137,7 +138,7 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      experiment: flight_4d8t
+      experiment: replanner_hold
       flight: none
       method: stl
       scenario: power_tower_2d4t
@@ -342,7 +343,7 @@ method:
   _target_: towerbench.methods.stl_planner.STLPlanner
   name: stl
   knot_dt: 1.0
-  eval_dt: 0.25
+  eval_dt: 0.5
   c: null
   min_encoding: epigraph
   fan_in: 16
@@ -354,11 +355,23 @@ method:
   guess_margin_m: 1.0
   max_iter: 1000
   max_wall_time_s: 300.0
-  tol: 1.0e-05
+  tol: 0.0001
   print_level: 0
   linear_solver: mumps
   mumps_pivot_order: 6
   fallback: true
+  lazy: true
+  lazy_margin_m: 1.0
+  hull_frac: 0.5
+  lazy_min_leaves: 64
+  lazy_rounds: 5
+  polish: true
+  trust_m: 0.5
+  exact_margin_m: 0.4
+  mu_strategy: adaptive
+  warm_duals: true
+  warm_mu_init: 0.0001
+  exact_tol: 1.0e-06
 flight:
   name: none
   enabled: false

@@ -197,6 +197,9 @@ method:
   range: 100.0
   check_dt_s: 0.05
   max_corridor_rounds: 4
+flight:
+  name: none
+  enabled: false
 seed: 1
 runs_dir: results/runs
 force: false

@@ -225,7 +225,7 @@ method:
   _target_: towerbench.methods.stl_planner.STLPlanner
   name: stl_energy
   knot_dt: 1.0
-  eval_dt: 0.25
+  eval_dt: 0.5
   c: null
   min_encoding: epigraph
   fan_in: 16
@@ -237,11 +237,26 @@ method:
   guess_margin_m: 1.0
   max_iter: 1000
   max_wall_time_s: 300.0
-  tol: 1.0e-05
+  tol: 0.0001
   print_level: 0
   linear_solver: mumps
   mumps_pivot_order: 6
   fallback: true
+  lazy: true
+  lazy_margin_m: 1.0
+  hull_frac: 0.5
+  lazy_min_leaves: 64
+  lazy_rounds: 5
+  polish: true
+  trust_m: 0.5
+  exact_margin_m: 0.4
+  mu_strategy: adaptive
+  warm_duals: true
+  warm_mu_init: 0.0001
+  exact_tol: 1.0e-06
+flight:
+  name: none
+  enabled: false
 seed: 0
 runs_dir: results/runs
 force: false
