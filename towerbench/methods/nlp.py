@@ -10,10 +10,12 @@ Lagrangian), which is most of the build time, so solvers are cached by the probl
   Two problems with one key are the same function, so a cached solver cannot give the plan of
   another problem; any change to a piece, a bound-free constant or an option is a new key.
   Bounds and start values are not part of the function (they are passed at each call).
-* where: in memory (per process, up to ``MEMORY_SLOTS`` solvers) and, unless the environment
-  sets ``TOWERBENCH_NLP_CACHE=off``, on disk in ``$TOWERBENCH_NLP_CACHE`` (default
-  ``~/.cache/towerbench/nlp``), one ``<key>.casadi`` file per solver written atomically (temporary
-  file, then rename). A file that does not load is deleted and rebuilt.
+* where: in memory (per process, up to ``MEMORY_SLOTS`` solvers), and on disk only when the
+  environment names a directory, ``TOWERBENCH_NLP_CACHE=DIR`` (``on`` means
+  ``~/.cache/towerbench/nlp``): one ``<key>.casadi`` file per solver, written atomically
+  (temporary file, then rename); a file that does not load is deleted and rebuilt. The disk
+  is off by default: a saved solver is 1 to 10 MB and, with the mission's rows as sparse MX
+  products, loads about as fast as it builds (2d4t: 0.12 s to load, 0.08 to 0.45 s to build).
 """
 
 from __future__ import annotations
@@ -34,11 +36,13 @@ _MEMORY: "OrderedDict[str, ca.Function]" = OrderedDict()
 
 
 def cache_dir() -> Path | None:
-    """The on-disk solver cache, or None when ``TOWERBENCH_NLP_CACHE=off``."""
-    v = os.environ.get("TOWERBENCH_NLP_CACHE", "")
-    if v.lower() in ("off", "0", "no", "false"):
+    """The on-disk solver cache named by ``TOWERBENCH_NLP_CACHE``, or None (unset, empty or ``off``)."""
+    v = os.environ.get("TOWERBENCH_NLP_CACHE", "").strip()
+    if v.lower() in ("", "off", "0", "no", "false"):
         return None
-    return Path(v).expanduser() if v else Path.home() / ".cache" / "towerbench" / "nlp"
+    if v.lower() in ("on", "1", "yes", "true"):
+        return Path.home() / ".cache" / "towerbench" / "nlp"
+    return Path(v).expanduser()
 
 
 @dataclass
