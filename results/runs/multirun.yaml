@@ -100,6 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
+    - runs_dir=/tmp/regen_runs
   job:
     name: __main__
     chdir: false
@@ -376,7 +377,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: results/runs
+runs_dir: /tmp/regen_runs
 force: false
 harness:
   isolate: true

@@ -201,7 +201,7 @@ flight:
   name: none
   enabled: false
 seed: 1
-runs_dir: results/runs
+runs_dir: /tmp/regen_runs
 force: false
 harness:
   isolate: true

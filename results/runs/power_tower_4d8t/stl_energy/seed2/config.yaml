@@ -258,7 +258,7 @@ flight:
   name: none
   enabled: false
 seed: 2
-runs_dir: results/runs
+runs_dir: /tmp/regen_runs
 force: false
 harness:
   isolate: true

@@ -220,7 +220,7 @@ flight:
     T_g: 2.0
     eta: 0.5
 seed: 2
-runs_dir: results/runs
+runs_dir: /tmp/regen_runs
 force: false
 harness:
   isolate: true

@@ -249,7 +249,7 @@ flight:
     budget_ms: 500
     hold_force_N: null
 seed: 0
-runs_dir: results/runs
+runs_dir: /tmp/regen_runs
 force: false
 harness:
   isolate: true

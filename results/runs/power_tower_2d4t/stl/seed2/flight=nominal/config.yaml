@@ -226,7 +226,7 @@ flight:
   replanner:
     enabled: false
 seed: 2
-runs_dir: results/runs
+runs_dir: /tmp/regen_runs
 force: false
 harness:
   isolate: true

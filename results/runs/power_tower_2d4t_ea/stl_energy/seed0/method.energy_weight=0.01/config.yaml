@@ -222,7 +222,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: results/runs
+runs_dir: /tmp/regen_runs
 force: false
 harness:
   isolate: true
