@@ -4,20 +4,16 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from test_stl import _all_formulas, _random_formula
+from test_stl import _all_formulas, _random_cases
 from towerbench.stl import Signal
 from towerbench.stl.encoding import Affine, EncodingError, MissionEncoding, nnf
 
 
 def test_exact_values_are_the_exact_robustness_on_random_formulas():
-    rng = np.random.default_rng(11)
     checked = 0
-    for _ in range(150):
-        phi = _random_formula(rng, 3, 8)
-        n = int(phi.horizon_s) + 3
-        pos = rng.uniform(-1.5, 3.5, size=(1, n, 3))
+    for phi, pos in _random_cases(11, 150):
         try:
-            enc = MissionEncoding(phi, 1.0, n, 5.0)
+            enc = MissionEncoding(phi, 1.0, pos.shape[1], 5.0)
         except EncodingError:  # a negated until, or a mission decided without the trajectory
             continue
         got = enc.values(pos, exact=True)[enc.root]
@@ -27,15 +23,12 @@ def test_exact_values_are_the_exact_robustness_on_random_formulas():
 
 
 def test_negation_normal_form_keeps_the_robustness():
-    rng = np.random.default_rng(5)
     checked = 0
-    for _ in range(100):
-        phi = _random_formula(rng, 3, 8)
+    for phi, pos in _random_cases(5, 100):
         try:
             psi = nnf(phi)
         except EncodingError:
             continue
-        pos = rng.uniform(-1.5, 3.5, size=(1, int(phi.horizon_s) + 3, 3))
         s = Signal(pos, 1.0)
         assert psi.robustness(s) == pytest.approx(phi.robustness(s), abs=1e-12), str(phi)
         assert "!" not in str(psi).replace("!(dist", "")  # negations only on separations

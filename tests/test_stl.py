@@ -159,14 +159,18 @@ def _to_stlpy(phi, neg=False):
     raise TypeError(phi)
 
 
+def _random_cases(seed: int, count: int):
+    """``count`` random formulas, each with a random one-drone signal 3 s longer than its horizon (Ts = 1 s)."""
+    rng = np.random.default_rng(seed)
+    for _ in range(count):
+        phi = _random_formula(rng, 3, 8)
+        yield phi, rng.uniform(-1.5, 3.5, size=(1, int(phi.horizon_s) + 3, 3))
+
+
 def test_exact_matches_stlpy_on_random_formulas():
     pytest.importorskip("stlpy")
-    rng = np.random.default_rng(7)
     checked = 0
-    for _ in range(120):
-        phi = _random_formula(rng, 3, 8)
-        n = int(phi.horizon_s) + 3
-        pos = rng.uniform(-1.5, 3.5, size=(1, n, 3))
+    for phi, pos in _random_cases(7, 120):
         ours = phi.robustness(Signal(pos, 1.0))
         theirs = _to_stlpy(phi).robustness(pos[0].T, 0)
         assert ours == pytest.approx(float(np.asarray(theirs).ravel()[0]), abs=1e-9), str(phi)

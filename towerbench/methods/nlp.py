@@ -23,7 +23,6 @@ from __future__ import annotations
 import hashlib
 import os
 import tempfile
-import time
 from collections import OrderedDict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -158,22 +157,18 @@ def cached_nlpsol(nlp: dict, options: dict) -> tuple[ca.Function, bool]:
             solver = None
     hit = solver is not None
     if solver is None:
-        t0 = time.perf_counter()
         solver = ca.nlpsol("stl", "ipopt", nlp, options)
-        if os.environ.get("TOWERBENCH_DEBUG_BUILD"):
-            print(f"nlpsol {time.perf_counter() - t0:.3f} s, {nlp['g'].numel()} rows", flush=True)
         if path is not None:
+            tmp = None
             try:
                 folder.mkdir(parents=True, exist_ok=True)
                 fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
                 os.close(fd)
                 solver.save(tmp)
                 os.replace(tmp, path)
-            except Exception:  # a read-only or full disk: the cache is an optimisation only
-                try:
-                    os.unlink(tmp)
-                except Exception:
-                    pass
+            except Exception:  # a read-only or full disk, or a solver CasADi cannot save: the cache is optional
+                if tmp is not None:
+                    Path(tmp).unlink(missing_ok=True)
     _MEMORY[key] = solver
     while len(_MEMORY) > MEMORY_SLOTS:
         _MEMORY.popitem(last=False)

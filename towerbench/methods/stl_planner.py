@@ -2,26 +2,22 @@
 
 Decision variables are knot states (position, velocity, acceleration per axis) every
 ``knot_dt`` seconds; between knots each axis follows the fixed-end jerk-optimal primitive, so
-every sampled position is a linear function of two neighbouring knots. The mission's smooth
-(LSE, Def. 2) robustness is evaluated on a grid of period ``eval_dt`` and encoded with one
-auxiliary variable z per min/max block and the constraint
-
-    min block:  sum_i exp(-c (x_i - z)) <= 1   (z <= LSE-min of the x_i)
-    max block:  sum_i exp(+c (x_i - z)) >= 1   (z <= LSE-max of the x_i)
-
-Robustness is monotone in every block, so at the optimum each z equals its block's smooth
-value; the Hessian stays sparse because each constraint is a sum of terms that touch only one
-segment. |v| <= v_max and |a| <= a_max hold on the whole trajectory, not only at knots: they
-are imposed on the Bernstein coefficients of each segment's velocity (degree 4) and
-acceleration (degree 3) polynomials, which bound the polynomial (convex-hull property), on
-``hull_splits`` sub-intervals per segment. The problem couples all axes and drones (polytope
-and separation predicates), so it is solved jointly, not per axis as eq. (3) suggests.
+every sampled position is a linear function of two neighbouring knots
+(``towerbench.dynamics.knots``). The mission is encoded by ``towerbench.stl.encoding``: one
+variable z per min/max block, kept below the block's value by exact epigraph rows (mins) or
+log-sum-exp rows (maxima, Def. 2). The problem is solved in two stages (``Problem``): the
+paper's smooth stage on the ``eval_dt`` grid, then an exact stage on the Ts grid with every max
+fixed to its witness. Rows that cannot be active wait outside the solve until an exact check of
+the solution finds them violated. |v| <= v_max and |a| <= a_max hold on the whole trajectory,
+not only at knots: they are imposed on the Bernstein coefficients of each segment's velocity
+(degree 4) and acceleration (degree 3) polynomials (convex-hull property), on ``hull_splits``
+sub-intervals per segment. The problem couples all axes and drones (polytope and separation
+predicates), so it is solved jointly, not per axis as eq. (3) suggests.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import os
 import math
 import time
 from dataclasses import dataclass
@@ -175,7 +171,6 @@ class STLPlanner:
                 cand_raw = str(stats.get("return_status", "unknown"))
                 iters += int(stats.get("iter_count", 0))
                 w = np.asarray(cand["x"]).ravel()
-                pieces = {"costs": [n for n, _ in nlp.costs], "rows_by_piece": nlp.constraint_sizes()}
                 rounds.append({"stage": stage, "build_s": round(t2 - t1, 4), "solve_s": round(time.perf_counter() - t2, 4),
                                "rows": int(bnd["lbg"].size), "variables": int(w.size),
                                "iterations": int(stats.get("iter_count", 0)), "status": cand_raw,
@@ -205,7 +200,8 @@ class STLPlanner:
         x = np.asarray(sol["x"]).ravel()
         info = {"n_variables": int(x.size), "n_constraints": rounds[-1]["rows"], "n_aux": len(prob.enc.blocks),
                 "n_candidate_rows": prob.n_candidates(), "rounds": rounds, "cached_solvers": hits,
-                "c": prob.c, "objective_smooth": -float(sol["f"]), "attempts": 1, **pieces}
+                "c": prob.c, "objective_smooth": -float(sol["f"]), "attempts": 1,
+                "costs": [n for n, _ in nlp.costs], "rows_by_piece": nlp.constraint_sizes()}
         if not np.all(np.isfinite(x)):
             return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
                               "solver returned NaN or inf", info)
@@ -284,10 +280,9 @@ class Problem:
         self.scn, self.cfg, self.stage = scn, cfg, stage
         self.exact = stage == "exact"
         self.c = float(cfg.c if cfg.c is not None else p.c)
-        self.knot_t, self.eval_t = cfg._grid(scn)
+        self.knot_t, smooth_t = cfg._grid(scn)
         dt = p.Ts if self.exact else cfg.eval_dt
-        if self.exact:
-            self.eval_t = np.linspace(0.0, p.T, p.n_steps)
+        self.eval_t = np.linspace(0.0, p.T, p.n_steps) if self.exact else smooth_t
         scn.mission.check(dt, p.T)
         K, M, D, h = self.knot_t.size, self.eval_t.size, scn.n_drones, cfg.knot_dt
         self.K, self.M, self.D = K, M, D
@@ -300,9 +295,9 @@ class Problem:
         self.Hm = scipy.sparse.kron(eye, per_segment(Wh, K), format="csc")
         self.hull_bound = np.tile(np.where(kinds == "v", p.v_max, p.a_max), (K - 1) * nb)
         self.Jm = scipy.sparse.kron(eye, per_segment(jerk_weights(h), K), format="csc")
-        if cfg.energy_weight > 0:
-            seg_e = np.minimum((self._energy_t() / h + 1e-9).astype(int), K - 2)
-            self.Wa = scipy.sparse.kron(eye, sample_map(h, self._energy_t() - self.knot_t[seg_e], seg_e, K, "a"),
+        if cfg.energy_weight > 0:  # eq. (4) on the smooth stage's grid in both stages: one objective
+            seg_e = np.minimum((smooth_t / h + 1e-9).astype(int), K - 2)
+            self.Wa = scipy.sparse.kron(eye, sample_map(h, smooth_t - self.knot_t[seg_e], seg_e, K, "a"),
                                         format="csc")
 
         if start is None:  # the timed route through each drone's targets
@@ -361,11 +356,6 @@ class Problem:
             return True
         return False
 
-    def _energy_t(self) -> np.ndarray:
-        """The grid of eq. (4)'s acceleration samples: the eval grid in both stages (one objective)."""
-        _, t = self.cfg._grid(self.scn)
-        return t
-
     def _reached(self) -> set[int]:
         """Blocks the root reaches when every max block follows its witness."""
         seen, todo = set(), [self.enc.root]
@@ -377,11 +367,9 @@ class Problem:
             blk = self.enc.blocks[n]
             ids = [i for ch in blk.chunks if isinstance(ch, Blocks) for i in ch.ids]
             if blk.kind == MAX:  # only the witness leaf; it is a block when past the atoms
-                offs = np.cumsum([0] + [ch.size() for ch in blk.chunks])
-                w = self.witness[n]
-                ci = int(np.searchsorted(offs, w, side="right") - 1)
+                ci, e = blk.locate(self.witness[n])
                 ch = blk.chunks[ci]
-                ids = [ch.ids[w - offs[ci]]] if isinstance(ch, Blocks) else []
+                ids = [ch.ids[e]] if isinstance(ch, Blocks) else []
             todo.extend(ids)
         return seen
 
@@ -422,18 +410,11 @@ class Problem:
                 out = np.ones(v.size, bool)
                 out[sel[ci]] = False
                 violated += int(np.count_nonzero(out & (v < z[n] - tol)))
-                if os.environ.get("TOWERBENCH_DEBUG_BUILD") and np.any(out & (v < z[n] - tol)):
-                    ch = self.enc.blocks[n].chunks[ci]
-                    print(f"  block {n} {type(ch).__name__} drone {getattr(ch, 'drone', getattr(ch, 'i', None))}: "
-                          f"{int(np.count_nonzero(out & (v < z[n] - tol)))} violated, worst {v[out].min() - z[n]:+.2f}")
                 plans.append((n, ci, np.nonzero(out & ((v < z[n] + self.margin) | last))[0]))
         hv = np.abs(self.Hm @ w[: self.n_x])
         hout = np.ones(hv.size, bool)
         hout[self.hull_sel] = False
-        hviol = int(np.count_nonzero(hout & (hv > self.hull_bound * (1 + 1e-9))))
-        if os.environ.get("TOWERBENCH_DEBUG_BUILD"):
-            print(f"{self.stage}: {violated} mission rows and {hviol} hull rows violated", flush=True)
-        violated += hviol
+        violated += int(np.count_nonzero(hout & (hv > self.hull_bound * (1 + 1e-9))))
         if violated == 0 and not last:
             return 0
         added = 0

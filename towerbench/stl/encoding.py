@@ -26,7 +26,9 @@ from dataclasses import dataclass, field
 
 import casadi as ca
 import numpy as np
+import scipy.sparse
 
+from towerbench.dynamics.knots import to_dm
 from towerbench.stl.formula import (MAX, MIN, Always, And, Eventually, Formula, Not, Or, Polytope, Separation,
                                     Until)
 
@@ -209,6 +211,14 @@ class Block:
     def leaf_values(self, P, z, exact: bool = False) -> list:
         return [ch.values(P, z, exact) if isinstance(ch, KeepOut) else ch.values(P, z) for ch in self.chunks]
 
+    def locate(self, i: int) -> tuple[int, int]:
+        """(chunk, element within it) of the block's leaf i, leaves counted chunk by chunk."""
+        for ci, ch in enumerate(self.chunks):
+            if i < ch.size():
+                return ci, i
+            i -= ch.size()
+        raise IndexError(f"leaf {i} past the block's {self.size()} leaves")
+
 
 class MissionEncoding:
     """The blocks of a mission at t = 0 on a grid of ``n_steps`` samples ``Ts`` apart.
@@ -274,9 +284,8 @@ class MissionEncoding:
         """
         blk, zc = self.blocks[n], asm.z_col(n)
         if blk.kind == MAX and witness is not None:
-            offs = np.cumsum([0] + [ch.size() for ch in blk.chunks])
-            ci = int(np.searchsorted(offs, witness[n], side="right") - 1)
-            asm.linear(*blk.chunks[ci].affine(asm, [witness[n] - offs[ci]]), z_col=zc, keys=[(n, "w")])
+            ci, e = blk.locate(witness[n])
+            asm.linear(*blk.chunks[ci].affine(asm, [e]), z_col=zc, keys=[(n, "w")])
             return
         if blk.kind == MIN and (blk.epigraph or witness is not None):
             for ci, ch in enumerate(blk.chunks):
@@ -457,8 +466,6 @@ class Affine:
 
     def build(self, p, z) -> tuple:
         """(g, lbg, ubg) on MX positions p (n_p,) and block values z (n_z,)."""
-        import scipy.sparse
-
         self.keys = []
         pairs = sorted(self.pairs, key=self.pairs.get)
         if pairs:
@@ -469,7 +476,7 @@ class Affine:
             Dm = scipy.sparse.csc_matrix((np.r_[np.ones(3 * n), -np.ones(3 * n)],
                                           (np.r_[np.arange(3 * n), np.arange(3 * n)], np.r_[a, b])),
                                          shape=(3 * n, self.n_p))
-            diff = ca.reshape(ca.mtimes(_dm(Dm), p), n, 3)
+            diff = ca.reshape(ca.mtimes(to_dm(Dm), p), n, 3)
             norms = ca.sqrt(ca.sum2(diff**2))
             e = ca.vertcat(p, z, norms)
         else:
@@ -478,12 +485,12 @@ class Affine:
         g, lb, ub = [], [], []
         if self._lin:
             A, a = _stack(self._lin, ne)
-            g.append(ca.mtimes(_dm(A), e) + a)
+            g.append(ca.mtimes(to_dm(A), e) + a)
             lb.append(np.zeros(a.size)), ub.append(np.full(a.size, np.inf))
             self.keys.extend(self._lin_keys)
         for (m, upper), parts in sorted(self._lse.items()):
             A, a = _stack(parts, ne)
-            u = ca.reshape(ca.mtimes(_dm(A), e) + a, m, a.size // m)
+            u = ca.reshape(ca.mtimes(to_dm(A), e) + a, m, a.size // m)
             g.append(ca.log(ca.sum1(ca.exp(u))).T)
             r = a.size // m
             lb.append(np.full(r, -np.inf) if upper else np.zeros(r))
@@ -495,8 +502,6 @@ class Affine:
 
 
 def _stack(parts, ne: int):
-    import scipy.sparse
-
     rows, cols, vals, const, off = [], [], [], [], 0
     for r, c, v, k in parts:
         rows.append(np.asarray(r) + off), cols.append(np.asarray(c)), vals.append(np.asarray(v, float))
@@ -505,11 +510,3 @@ def _stack(parts, ne: int):
     A = scipy.sparse.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(off, ne))
     return A, np.concatenate(const)
 
-
-def _dm(m) -> ca.DM:
-    import scipy.sparse
-
-    m = scipy.sparse.csc_matrix(m)
-    m.sum_duplicates()
-    m.sort_indices()
-    return ca.DM(ca.Sparsity(m.shape[0], m.shape[1], m.indptr.tolist(), m.indices.tolist()), m.data.tolist())
