@@ -5,7 +5,7 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
-RUN_DIR := runs/power_tower_2d4t/stl/seed0
+RUN := scenario=power_tower_2d4t method=stl seed=0
 
 .PHONY: run test smoke paper figures bench clean
 
@@ -16,8 +16,8 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/towerbench scenario=power_tower_2d4t method=stl seed=0
-	$(BIN)/python -m paper_figs.make_run_figs $(RUN_DIR)
+	$(BIN)/towerbench $(RUN)
+	$(BIN)/python -m paper_figs.make_run_figs "$$($(BIN)/python -m towerbench.locate $(RUN))"
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

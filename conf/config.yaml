@@ -18,14 +18,17 @@ harness:
   isolate: true       # plan in a child process: a crash or hang becomes a row, not a lost sweep
   timeout_s: 3600.0   # kill a plan that runs longer (status timeout)
 
-# Run directories: runs_dir/<scenario>/<method>/seed<seed>/[other overrides], so that runs
-# that differ in any other value (a method option, a scenario parameter) never share one.
+# Run directories are runs_dir/<scenario>/<method>/seed<seed>-<config hash>, chosen by the
+# harness (towerbench/rundir.py), not by Hydra: runs that differ in any value (a method option,
+# a scenario parameter, a flight) never share one, whatever the names. Hydra's own directories
+# are only where a sweep leaves multirun.yaml; override_dirname is recorded in the row as
+# `overrides` (the run's variant).
 hydra:
   run:
-    dir: ${runs_dir}/${scenario.name}/${method.name}/seed${seed}/${hydra.job.override_dirname}
+    dir: .
   sweep:
     dir: ${runs_dir}
-    subdir: ${scenario.name}/${method.name}/seed${seed}/${hydra.job.override_dirname}
+    subdir: .
   output_subdir: null   # the run writes its own composed config, atomically, after validation
   callbacks:
     sweep_progress:

@@ -14,7 +14,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from paper_figs import fig_disturbances, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
-from paper_figs.rundata import MissingRunError, load_flight, load_run
+from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
 from towerbench.collect import write_tables
 from towerbench.io import atomic_save_figure
 
@@ -34,7 +34,7 @@ FIGURES = [
 # Fig. 7 compares the two planners on the energy-aware scenario
 POWER = ("fig07_power.png", "power_tower_2d4t_ea", {"basic (eq. 3)": "stl", "energy-aware (eq. 4)": "stl_energy"})
 TRADEOFF = ("fig_energy_tradeoff.png", "power_tower_2d4t_ea")
-# flown runs: (file, scenario, {column label: method}, run-directory variant)
+# flown runs: (file, scenario, {column label: method}, variant: the runs' `overrides`)
 TRACKING = ("fig12_tracking.png", "power_tower_2d4t", {"kinodynamic RRT*": "rrtstar", "STL planner": "stl"},
             "flight=nominal")
 DISTURBANCES = [
@@ -47,20 +47,22 @@ DISTURBANCES = [
 
 def pick_flight(df: pd.DataFrame, scenario: str, method: str, variant) -> pd.Series | None:
     """The lowest-seed flown run of (scenario, method) whose plan is a checked success, made with ``variant``
-    (a run-directory name, or a tuple of equivalent ones)."""
+    (the runs' ``overrides``, or a tuple of equivalent ones)."""
     variants = (variant,) if isinstance(variant, str) else tuple(variant)
     if "flight_status" not in df:
         return None
-    g = df[(df["scenario"] == scenario) & (df["method"] == method)
-           & (df["run_dir"].astype(str).str.rstrip("/").str.split("/").str[-1].isin(variants))
+    g = df[(df["scenario"] == scenario) & (df["method"] == method) & (_overrides(df).isin(variants))
            & (df["flight_status"] == "flown") & (df["success"].astype(str).str.lower() == "true")]
     return g.sort_values("seed").iloc[0] if len(g) else None
 
 
+def _overrides(df: pd.DataFrame) -> pd.Series:
+    return df["overrides"].fillna("").astype(str) if "overrides" in df else pd.Series("", index=df.index)
+
+
 def _default_options(g: pd.DataFrame) -> pd.DataFrame:
-    """Runs made with the method's configured options (no extra overrides in the run directory)."""
-    parts = g["run_dir"].astype(str).str.rstrip("/").str.split("/")
-    return g[parts.str[-1].str.startswith("seed")]
+    """Runs made with the method's configured options (no overrides beyond scenario, method and seed)."""
+    return g[_overrides(g) == ""]
 
 
 def pick_run(df: pd.DataFrame, scenario: str, method: str) -> pd.Series | None:
@@ -74,68 +76,96 @@ def pick_run(df: pd.DataFrame, scenario: str, method: str) -> pd.Series | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Every figure it can make, then the tables; a damaged or missing run skips only its figure.
+
+    Exits 0 when every figure was made, 1 when some could not be (each named), 2 without data.
+    """
     argv = sys.argv[1:] if argv is None else argv
     root = Path(argv[0]) if argv else Path("results")
     csv = root / "runs.csv"
     if not csv.is_file():
         print(f"make_all: error: {csv} not found; run first: {FIRST}", file=sys.stderr)
         return 2
-    df = pd.read_csv(csv)
-    if df.empty:
-        print(f"make_all: error: {csv} has no rows; run first: {FIRST}", file=sys.stderr)
+    try:
+        df = pd.read_csv(csv)
+    except (pd.errors.EmptyDataError, pd.errors.ParserError, UnicodeDecodeError) as e:
+        print(f"make_all: error: {csv} is not a runs table ({e}); run first: {FIRST}", file=sys.stderr)
         return 2
-    made, missing = [], []
+    lack = [c for c in ("scenario", "method", "seed", "status", "run_dir") if c not in df.columns]
+    if df.empty or lack:
+        why = "has no rows" if not lack else f"lacks columns {', '.join(lack)}"
+        print(f"make_all: error: {csv} {why}; run first: {FIRST}", file=sys.stderr)
+        return 2
+    made, missing, failed = [], [], []
 
     def save(name: str, fig) -> Path:
         atomic_save_figure(root / "figures" / name, fig, dpi=130)
         plt.close(fig)
         return root / "figures" / name
 
+    def attempt(name: str, build) -> None:
+        """Make one figure; a run that is missing or damaged skips this figure only."""
+        try:
+            fig = build()
+        except (MissingRunError, DamagedRunError) as e:
+            failed.append(f"{name}: {e}")
+            return
+        if isinstance(fig, str):
+            missing.append(f"{name} ({fig})")
+        else:
+            made.append(save(name, fig))
+
     def several(labels: dict, pick, load) -> dict:
         """{label: loaded run} for every (label, method) whose run ``pick(method)`` finds."""
         rows = {label: pick(method) for label, method in labels.items()}
         return {label: load(root / row["run_dir"]) for label, row in rows.items() if row is not None}
+
     for name, mod, scenario, method in FIGURES:
-        row = pick_run(df, scenario, method)
-        if row is None:
-            missing.append(f"{name} (no successful {scenario}/{method} run)")
-            continue
-        try:
-            data = load_run(root / row["run_dir"])
-        except MissingRunError as e:
-            missing.append(f"{name} ({e})")
-            continue
-        made.append(save(name, mod.make(data)))
+        def one(mod=mod, scenario=scenario, method=method):
+            row = pick_run(df, scenario, method)
+            return f"no successful {scenario}/{method} run" if row is None else mod.make(load_run(root / row["run_dir"]))
+        attempt(name, one)
+
     name, scenario, labels = POWER
-    runs = several(labels, lambda m: pick_run(df, scenario, m), load_run)
-    if len(runs) == len(labels):
-        made.append(save(name, fig_power.make(runs)))
-    else:
-        missing.append(f"{name} (needs successful {scenario} runs of {', '.join(labels.values())})")
+
+    def power():
+        runs = several(labels, lambda m: pick_run(df, scenario, m), load_run)
+        return (fig_power.make(runs) if len(runs) == len(labels)
+                else f"needs successful {scenario} runs of {', '.join(labels.values())}")
+    attempt(name, power)
+
     name, scenario = TRADEOFF
-    sweep = df[(df["scenario"] == scenario) & (df["method"] == "stl_energy")
-               & df["run_dir"].astype(str).str.contains("energy_weight")]
-    if len(sweep) >= 2:
-        made.append(save(name, fig_tradeoff.make(sweep, pick_run(df, scenario, "stl"))))
-    else:
-        missing.append(f"{name} (needs the energy_tradeoff sweep)")
+
+    def tradeoff():
+        sweep = df[(df["scenario"] == scenario) & (df["method"] == "stl_energy")
+                   & _overrides(df).str.contains("energy_weight")]
+        return fig_tradeoff.make(sweep, pick_run(df, scenario, "stl")) if len(sweep) >= 2 else \
+            "needs the energy_tradeoff sweep"
+    attempt(name, tradeoff)
+
     name, scenario, labels, var = TRACKING
-    flights = several(labels, lambda m: pick_flight(df, scenario, m, var), load_flight)
-    if len(flights) == len(labels):
-        made.append(save(name, fig_tracking.make(flights)))
-    else:
-        missing.append(f"{name} (needs `towerbench experiment=flight`)")
+
+    def tracking():
+        flights = several(labels, lambda m: pick_flight(df, scenario, m, var), load_flight)
+        return fig_tracking.make(flights) if len(flights) == len(labels) else "needs `towerbench experiment=flight`"
+    attempt(name, tracking)
+
     for name, scenario, method, var, experiment in DISTURBANCES:
-        row = pick_flight(df, scenario, method, var)
-        if row is not None:
-            made.append(save(name, fig_disturbances.make(load_flight(root / row["run_dir"]))))
-        else:
-            missing.append(f"{name} (needs `towerbench experiment={experiment}`)")
+        def dist(scenario=scenario, method=method, var=var, experiment=experiment):
+            row = pick_flight(df, scenario, method, var)
+            return (f"needs `towerbench experiment={experiment}`" if row is None
+                    else fig_disturbances.make(load_flight(root / row["run_dir"])))
+        attempt(name, dist)
+
     made += write_tables(df, root)
     for m in made:
         print(f"wrote {m}")
     for m in missing:
         print(f"make_all: warning: skipped {m}", file=sys.stderr)
+    for m in failed:
+        print(f"make_all: error: {m}", file=sys.stderr)
+    if failed:
+        return 1
     return 0 if len(made) > 2 else 2
 
 

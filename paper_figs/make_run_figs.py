@@ -1,6 +1,7 @@
 """Rebuild the figures of one saved run: ``python -m paper_figs.make_run_figs RUN_DIR [OUT_DIR]``.
 
-Reads result.json, trajectory.csv and scenario.json; never plans. Writes scene.png (Fig. 3)
+Reads result.json, trajectory.csv and scenario.json, verified against the checksums in
+result.json (a damaged run is an error, exit 2); never plans. Writes scene.png (Fig. 3)
 and states.png (Figs. 10/11) into OUT_DIR (default RUN_DIR/figures); for a flown run (flown.csv,
 flight.json) also flight.png (Fig. 6: flown paths, disturbances, replanned segments) and
 tracking.png (Fig. 12: planned against flown positions).
@@ -14,7 +15,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 
 from paper_figs import fig_disturbances, fig_scene, fig_states, fig_tracking
-from paper_figs.rundata import MissingRunError, load_flight, load_run
+from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
 from towerbench.io import atomic_save_figure
 
 
@@ -25,13 +26,13 @@ def main(argv: list[str] | None = None) -> int:
         return 0 if argv else 2
     try:
         data = load_run(argv[0])
-    except MissingRunError as e:
+        flight = load_flight(data.path) if "flown.csv" in data.row["files"] else None
+    except (MissingRunError, DamagedRunError) as e:
         print(f"make_run_figs: error: {e}", file=sys.stderr)
         return 2
     out = Path(argv[1]) if len(argv) > 1 else data.path / "figures"
     figs = [("scene", lambda: fig_scene.make(data)), ("states", lambda: fig_states.make(data))]
-    if (data.path / "flown.csv").is_file():
-        flight = load_flight(data.path)
+    if flight is not None:
         figs += [("flight", lambda: fig_disturbances.make(flight)),
                  ("tracking", lambda: fig_tracking.make({data.row["method"]: flight}))]
     for name, make in figs:

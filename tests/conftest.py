@@ -38,3 +38,13 @@ def load_scenario(name: str):
 @pytest.fixture(scope="session")
 def tower():
     return load_scenario("power_tower_2d4t")
+
+
+def find_run(runs, scenario: str, method: str, seed: int = 0, overrides: str = "") -> Path:
+    """The one run directory of (scenario, method, seed) made with exactly ``overrides``."""
+    import json
+
+    hits = [p.parent for p in (Path(runs) / scenario / method).glob(f"seed{seed}-*/result.json")
+            if json.loads(p.read_text()).get("overrides", "") == overrides]
+    assert len(hits) == 1, f"{len(hits)} runs of {scenario}/{method}/seed{seed} with overrides {overrides!r}: {hits}"
+    return hits[0]

@@ -39,12 +39,32 @@ def _files(root):
     ("scenario.params.delta_min=-3", "scenario.params.delta_min must be > 0 (got -3.0)"),
     ("scenario.params.c=0", "scenario.params.c must be > 0 (got 0.0)"),
     ("method.knot_dt=0.7", "method.knot_dt must divide the horizon T = 60.0 (got 0.7)"),
-    ("+method.bogus=1", "method.bogus is not an option of STLPlanner (got 1)"),
-    ("seed=abc", "seed must be an integer (got 'abc')"),
+    ("+method.bogus=1", "method.bogus is not an option of STLPlanner (got 1; options: c, cruise_mps,"),
+    ("seed=abc", "seed must be an integer in 0..4294967295 (got 'abc')"),
+    # issue 14: typed values, options checked before anything runs, no tracebacks
+    ("method.lazy='false'", "method.lazy must be true or false (got 'false')"),
+    ("method.max_iter=2.5", "method.max_iter must be an integer (got 2.5)"),
+    ("flight=nominal flight.replanner.enabled='false'", "flight.replanner.enabled must be true or false (got 'false')"),
+    ("flight=nominal flight.replanner.enabled=maybe", "flight.replanner.enabled must be true or false (got 'maybe')"),
+    ("method.linear_solver=bogus", "method.linear_solver = 'bogus' cannot be used by this IPOPT"),
+    ("method=rrtstar seed=99999999999999999999", "seed must be an integer in 0..4294967295 (got 99999999999999999999)"),
+    ("seed=-1", "seed must be an integer in 0..4294967295 (got -1)"),
+    ("harness.timeout_s=-1", "harness.timeout_s must be a number of seconds in (0, 1e6] (got -1.0)"),
+    ("harness.isolate=yes", "harness.isolate must be true or false (got 'yes')"),
+    ("force=1", "force must be true or false (got 1)"),
+    ("scenario.params.T=1e308", "scenario.params.T / Ts must be at most 100000 samples (got T = 1e+308"),
+    ("scenario.params.Ts=0.0001", "scenario.params.T / Ts must be at most 100000 samples"),
+    ("scenario.targets.0.drone=inf", "scenario.targets.tr1.drone must be a drone id 1, 2, ... (got inf)"),
+    ("scenario.homes.0.window_s=[30.0]", "scenario.homes.home1.window_s must be [start, end] (got [30.0])"),
+    ("flight=paper_disturbances flight.disturbances.pushes=5", "flight.disturbances.pushes must be a list of pushes (got 5)"),
+    ("flight=nominal flight.rate_hz=20000", "flight.rate_hz must be a number in [100, 2000] (got 20000)"),
+    ("scenario.obstacles.0.prism.sides=100000", "region 'tower': prism sides must be an integer in 3..256 (got 100000)"),
+    ("scenario.mission.reach_tr1='" + "(" * 3000 + "in(tr1)" + ")" * 3000 + "'",
+     "scenario.mission.reach_tr1: 1:101: formula nested deeper than 100 levels"),
 ])
 def test_bad_value_is_rejected_and_nothing_is_lost(earlier_run, override, message):
     runs, before = earlier_run
-    proc = _app(override, f"runs_dir={runs}")
+    proc = _app(*override.split(" "), f"runs_dir={runs}")
     assert proc.returncode == 2, (proc.stdout, proc.stderr)
     assert message in proc.stderr
     assert proc.stderr.strip().count("\n") == 0  # one line

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, find_run
 from towerbench.dynamics import sample_piecewise
 from towerbench.methods.base import Trajectory
 from towerbench.metrics.energy import QuadrotorEnergyModel
@@ -181,8 +181,8 @@ def test_cli_flight_run_writes_flight_columns_and_files(tmp_path):
     r = _app("scenario=mini_flight", "method=stl", "flight=nominal", f"runs_dir={tmp_path}")
     assert r.returncode in (0, 3), r.stderr
     run = next(tmp_path.rglob("flown.csv")).parent
-    assert run.name == "flight=nominal"
     row = json.loads((run / "result.json").read_text())
+    assert row["overrides"] == "flight=nominal" and run.name == f"seed0-{row['config_hash']}"
     assert row["flight"] == "nominal" and row["flight_status"] == "flown"
     assert 0 < row["track_rms_m"] < 0.2 and isinstance(row["flown_robustness"], float)
     assert (run / "flight.json").is_file()
@@ -192,10 +192,11 @@ def test_cli_flight_run_writes_flight_columns_and_files(tmp_path):
     assert all((tmp_path / "figs" / f"{n}.png").stat().st_size > 10_000 for n in ("flight", "tracking"))
     from towerbench.schema import spec_of
 
-    assert [c for c in row if spec_of(c) is None] == ["solver_info"]
+    assert sorted(c for c in row if spec_of(c) is None) == ["files", "row_sha256", "solver_info"]
+    assert set(row["files"]) == {"config.yaml", "scenario.json", "trajectory.csv", "flown.csv", "flight.json"}
     plain = _app("scenario=mini_flight", "method=stl", f"runs_dir={tmp_path}")
     assert plain.returncode in (0, 3)
-    plain_row = json.loads(next(p for p in tmp_path.rglob("result.json") if p.parent.name == "seed0").read_text())
+    plain_row = json.loads((find_run(tmp_path, "mini_flight", "stl") / "result.json").read_text())
     assert plain_row["config_hash"] != row["config_hash"] and "flight" not in plain_row
 
 

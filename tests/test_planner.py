@@ -1,5 +1,6 @@
 """End to end: the STL planner on the reduced-horizon scenario, checked by the harness."""
 
+import hashlib
 import json
 import subprocess
 import sys
@@ -8,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import ROOT, load_scenario
+from conftest import ROOT, find_run, load_scenario
 from towerbench.methods.base import Status
 from towerbench.methods.stl_planner import STLPlanner
 from towerbench.metrics.checks import evaluate_plan
@@ -69,11 +70,15 @@ def test_app_writes_a_consistent_run_directory(tmp_path):
         [sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short", "method=stl", "seed=0",
          f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
-    run = tmp_path / "power_tower_2d4t_short" / "stl" / "seed0"
+    run = find_run(tmp_path, "power_tower_2d4t_short", "stl")
     assert "SUCCESS" in proc.stdout and str(run) in proc.stdout
     for f in ("config.yaml", "result.json", "trajectory.csv", "scenario.json"):
         assert (run / f).is_file(), f
     row = json.loads((run / "result.json").read_text())
+    assert run.name == f"seed0-{row['config_hash']}" and row["overrides"] == ""
+    # result.json vouches for every file by its SHA-256
+    assert row["files"] == {f: hashlib.sha256((run / f).read_bytes()).hexdigest()
+                            for f in ("config.yaml", "trajectory.csv", "scenario.json")}
     for key in ("scenario", "method", "seed", "status", "solver_status", "robustness", "git_sha", "v_casadi",
                 "host", "cpu", "p_scenario_T", "p_method_knot_dt", "runtime_s"):
         assert key in row, key

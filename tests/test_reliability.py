@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, find_run
 
 TEST_CONF = ROOT / "tests" / "conf"
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
@@ -32,7 +32,7 @@ def test_nan_output_is_invalid_output_with_nan_metrics(tmp_path):
     for key in ("robustness", "min_separation_m", "min_clearance_m", "energy_J", "max_abs_vx_mps"):
         assert row[key] is None, key  # NaN (null), never 0
     assert row["success"] is False and row["stl_satisfied"] is False
-    assert not (tmp_path / "power_tower_2d4t_short" / "nan_output" / "seed0" / "trajectory.csv").exists()
+    assert not list((tmp_path / "power_tower_2d4t_short" / "nan_output").glob("seed0-*/trajectory.csv"))
 
 
 def test_harness_timeout_kills_a_hanging_plan(tmp_path):
@@ -52,7 +52,8 @@ def test_solver_limits_are_their_own_status(tmp_path):
     assert row["status"] == "timeout" and row["solver_status"] == "Maximum_WallTime_Exceeded"
     assert row["success"] is False
     proc = _app("scenario=power_tower_2d4t_short", "method.max_iter=3", f"runs_dir={tmp_path}")
-    row = _row(tmp_path / "power_tower_2d4t_short" / "stl" / "seed0", "method.max_iter=3", "")
+    row = json.loads((find_run(tmp_path, "power_tower_2d4t_short", "stl", overrides="method.max_iter=3")
+                      / "result.json").read_text())
     assert row["status"] == "iteration_limit" and row["success"] is False
 
 
@@ -131,15 +132,18 @@ def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code)
     runs = tmp_path / "runs"
     cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "method=stl", "seed=0,1", f"runs_dir={runs}"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
-    first = runs / "power_tower_2d4t_short" / "stl" / "seed0" / "result.json"
     deadline = time.time() + 300
-    while not first.exists() and time.time() < deadline and proc.poll() is None:
+    while not list(runs.glob("power_tower_2d4t_short/stl/seed0-*/result.json")) and time.time() < deadline \
+            and proc.poll() is None:
         time.sleep(0.2)
+    first = next(runs.glob("power_tower_2d4t_short/stl/seed0-*/result.json"))
     time.sleep(1.0)  # into the second job's planning
     proc.send_signal(sig)
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == code, (out, err)
     assert [p for p in runs.rglob("*.tmp")] == []
+    assert list((runs / ".staging").iterdir()) == []  # the interrupted run's stage went with it
+    assert not list(runs.glob("power_tower_2d4t_short/stl/seed1-*"))  # nothing half-written in place
     json.loads(first.read_text())  # whole, parseable
     again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600, env=ENV)
     assert "2 runs: 1 cached, 1 to run" in again.stdout, again.stdout

@@ -50,7 +50,7 @@ def _run(tmp, seed, extra=()):
                            f"seed={seed}", "method.motion_checks_per_leg=600", f"runs_dir={tmp}", *extra],
                           cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode in (0, 3), proc.stderr[-2000:]
-    run = next((tmp / "power_tower_2d4t_short" / "rrtstar" / f"seed{seed}").rglob("trajectory.csv"))
+    run = next((tmp / "power_tower_2d4t_short" / "rrtstar").glob(f"seed{seed}-*/trajectory.csv"))
     return run.read_text(), run.parent
 
 

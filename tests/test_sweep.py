@@ -45,7 +45,7 @@ def test_joblib_sweep_then_cached_then_changed(tmp_path):
     assert "1 runs: 0 cached, 1 to run" in changed.stdout, changed.stdout
     df2 = _rows(runs)
     assert len(df2) == 7  # the changed run has a directory of its own; the others are kept
-    changed_row = df2[df2["run_dir"].str.contains("reg_weight")].iloc[0]
+    changed_row = df2[df2["overrides"].fillna("").str.contains("reg_weight")].iloc[0]
     assert float(changed_row["p_method_reg_weight"]) == pytest.approx(2e-4) and changed_row["seed"] == 0
 
 
@@ -80,7 +80,8 @@ def test_bad_value_in_a_sweep_is_an_error_row(tmp_path):
     rows = _rows(runs)
     assert sorted(rows["status"]) == ["error", "solved"]
     err = rows[rows.status == "error"].iloc[0]
-    assert "knot_dt" in err["run_dir"] and "must divide the horizon" in err["message"]
+    assert err["overrides"] == "method.knot_dt=0.7" and "must divide the horizon" in err["message"]
+    assert err["run_dir"] != rows[rows.status == "solved"].iloc[0]["run_dir"]
     # an error row is not a completed run: a re-run tries it again
     again = _app("-m", "scenario=power_tower_2d4t_short", "seed=0", "method.knot_dt=0.7,1.0", f"runs_dir={runs}")
     assert "2 runs: 1 cached, 1 to run" in again.stdout
@@ -91,16 +92,16 @@ def test_interrupted_sweep_resumes_without_repeating(tmp_path):
     cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "method=stl", "seed=0,1,2", f"runs_dir={runs}"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
-    first = runs / "power_tower_2d4t_short" / "stl" / "seed0" / "result.json"
     deadline = time.time() + 300
-    while not first.exists() and time.time() < deadline and proc.poll() is None:
+    while not list(runs.glob("power_tower_2d4t_short/stl/seed0-*/result.json")) and time.time() < deadline \
+            and proc.poll() is None:
         time.sleep(0.2)
-    assert first.exists()
+    assert list(runs.glob("power_tower_2d4t_short/stl/seed0-*/result.json"))
     os.killpg(proc.pid, signal.SIGINT)
     proc.communicate(timeout=120)
     leftovers = [p for p in runs.rglob("*.tmp")]
     assert leftovers == []
-    done_before = {p.parent.name for p in runs.rglob("result.json")}
+    done_before = {p.parent.name.split("-")[0] for p in runs.rglob("result.json")}
     assert "seed0" in done_before
     again = _app("experiment=smoke", "method=stl", "seed=0,1,2", f"runs_dir={runs}")
     assert again.returncode == 0, again.stderr
@@ -136,7 +137,7 @@ def test_collect_warns_on_corrupt_and_partial_and_fails_when_empty(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "towerbench.collect", str(tmp_path / "runs"), "--out",
                            str(tmp_path / "out")], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert proc.returncode != 0
-    assert f"{bad}: corrupt result.json" in proc.stderr
+    assert f"{bad}: result.json is not readable JSON" in proc.stderr
     assert f"{part}: no result.json" in proc.stderr
     assert not (tmp_path / "out" / "runs.csv").exists()
 

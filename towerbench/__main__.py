@@ -4,7 +4,8 @@ A single run exits 0 when the plan passed every check, 3 when the run finished a
 row but the plan is not a checked solution, and 2 on bad input (nothing written). Inside a
 sweep (``-m`` or an experiment) bad input becomes a row with status ``error`` instead, and
 the sweep goes on. A run already in ``runs_dir`` with the same config hash is not repeated
-(``force=true`` repeats it).
+(``force=true`` repeats it) and exits as that run did. Runs live in
+``runs_dir/<scenario>/<method>/seed<seed>-<config hash>`` (``towerbench.rundir``).
 """
 
 from __future__ import annotations
@@ -20,7 +21,8 @@ from hydra.core.hydra_config import HydraConfig  # noqa: E402
 from hydra.types import RunMode  # noqa: E402
 from omegaconf import DictConfig  # noqa: E402
 
-from towerbench.run import ConfigError, cached_row, config_hash, error_row, run, summary  # noqa: E402
+from towerbench.run import (ConfigError, cached_row, check_top, config_hash, error_row, harness_of,  # noqa: E402
+                            run, run_dir_of, summary)
 from towerbench.scenarios import ScenarioError  # noqa: E402
 
 CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf")
@@ -29,23 +31,33 @@ CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__
 @hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="config")
 def app(cfg: DictConfig) -> str:
     hc = HydraConfig.get()
-    run_dir = hc.runtime.output_dir
     multirun = hc.mode == RunMode.MULTIRUN
+    overrides = str(hc.job.override_dirname or "")
     try:
-        if not cfg.get("force") and isinstance(cfg.get("seed"), int):
-            row = cached_row(run_dir, config_hash(cfg))
+        check_top(cfg)
+        run_dir = run_dir_of(cfg)
+        if not cfg.force:
+            row = cached_row(run_dir, config_hash(cfg), harness_of(cfg).timeout_s)
             if row is not None:
-                print(f"cached (same config, force=true to repeat): {row['status']} -> {run_dir}")
+                print(f"cached (same config, force=true to repeat): {row['status']}"
+                      f"{'' if row.get('success') else ' (not a checked solution)'} -> {run_dir}")
+                if not multirun and not row.get("success"):
+                    sys.exit(3)
                 return f"cached:{row['status']}"
-        row = run(cfg, run_dir, isolate=bool(cfg.harness.isolate), timeout_s=float(cfg.harness.timeout_s))
-    except (ScenarioError, ConfigError, ValueError) as e:
+        out = run(cfg, overrides=overrides)
+    except (ScenarioError, ConfigError, ValueError, OverflowError, RecursionError) as e:
+        msg = str(e) if not isinstance(e, RecursionError) else "the config nests too deeply"
         if multirun:
-            error_row(cfg, run_dir, str(e))
-            print(f"towerbench: error (row written): {e}", file=sys.stderr)
+            _, where = error_row(cfg, msg, overrides)
+            print(f"towerbench: error (row written to {where}): {msg}", file=sys.stderr)
             return "error"
-        print(f"towerbench: error: {e}", file=sys.stderr)
+        print(f"towerbench: error: {msg}", file=sys.stderr)
         sys.exit(2)
-    print(summary(row, run_dir), flush=True)
+    row = out.row
+    print(summary(row, out.run_dir), flush=True)
+    if not out.kept:
+        print(f"towerbench: this attempt ended {row['status']}; the completed run already at {out.run_dir} is kept",
+              file=sys.stderr)
     if not multirun and not row.get("success"):
         sys.exit(3)
     return str(row["status"])

@@ -2,15 +2,15 @@
 
     python -m towerbench.collect [RUNS_DIR ...] [--out results]
 
-Every ``result.json`` under RUNS_DIR becomes one row. A directory with run files but no
-readable ``result.json`` (partial, interrupted, corrupt) is skipped with a warning naming
-it. Exits non-zero when no row was found.
+Every verified run directory under RUNS_DIR becomes one row (``towerbench.rundir``: the
+checksums in result.json match its files and itself). A directory with run files but no
+result.json, or one that does not match it (partial, interrupted, damaged, edited), is
+skipped with a warning naming it. Exits non-zero when no row was found.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import sys
@@ -19,34 +19,43 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from towerbench import rundir
 from towerbench.io import atomic_write_text
 from towerbench.schema import order, spec_of
 
-RUN_FILES = ("result.json", "config.yaml", "trajectory.csv", "scenario.json")
+def _hidden(path: Path, root: Path) -> bool:
+    """Staging directories, submitit's logs, sweep progress: anything under a dot-directory."""
+    return any(part.startswith(".") for part in path.relative_to(root).parts)
 
 
 def gather(roots: list[Path], out: Path) -> tuple[pd.DataFrame, list[str]]:
+    """One row per verified run directory under ``roots`` (each directory once, however the roots overlap).
+
+    A directory whose result.json is missing, unreadable or does not match its files
+    (checksums, column types) is skipped with a warning naming it.
+    """
     rows, warnings = [], []
-    dirs = set()
+    dirs: dict[Path, Path] = {}
     for root in roots:
         if not root.is_dir():
             warnings.append(f"{root}: not a directory, skipped")
             continue
-        for f in RUN_FILES:
-            dirs.update(p.parent for p in root.rglob(f) if ".submitit" not in p.parts and ".sweep" not in p.parts)
-    for d in sorted(dirs):
-        path = d / "result.json"
-        if not path.is_file():
+        for f in (*rundir.VOUCHED, "result.json"):
+            for p in root.rglob(f):
+                if not _hidden(p.parent, root):
+                    dirs.setdefault(p.parent.resolve(), p.parent)
+    for real in sorted(dirs):
+        d = dirs[real]
+        try:
+            row = rundir.read_row(d)
+        except rundir.MissingRunError:
             warnings.append(f"{d}: no result.json (partial or interrupted run), skipped")
             continue
-        try:
-            row = json.loads(path.read_text())
-            if not isinstance(row, dict) or not {"scenario", "method", "seed", "status"} <= set(row):
-                raise ValueError("missing keys scenario/method/seed/status")
-        except (OSError, ValueError) as e:
-            warnings.append(f"{d}: corrupt result.json ({e}), skipped")
+        except rundir.DamagedRunError as e:
+            warnings.append(f"{e}; skipped")
             continue
-        row.pop("solver_info", None)
+        for k in ("solver_info", "files", "row_sha256"):
+            row.pop(k, None)
         row["run_dir"] = os.path.relpath(d, out)
         unknown = sorted(c for c in row if spec_of(c) is None)
         if unknown:
@@ -64,16 +73,17 @@ def _num(df, col):
     return pd.to_numeric(df[col], errors="coerce") if col in df else pd.Series(np.nan, index=df.index)
 
 
-def variant(run_dir: str) -> str:
-    """The overrides a run was made with beyond scenario, method and seed ("" for none)."""
-    last = str(run_dir).rstrip("/").split("/")[-1]
-    return "" if last.startswith("seed") else last
+def variants(df: pd.DataFrame) -> pd.Series:
+    """The overrides each run was made with beyond scenario, method and seed ("" for none): its variant."""
+    if "overrides" not in df:
+        return pd.Series("", index=df.index)
+    return df["overrides"].fillna("").astype(str)
 
 
 def summarize(df: pd.DataFrame) -> pd.DataFrame:
     """Per scenario, method and variant: success rate, runtime median and IQR, robustness, energy, distances."""
     out = []
-    df = df.copy().assign(variant=df["run_dir"].map(variant) if "run_dir" in df else "")
+    df = df.copy().assign(variant=variants(df))
     for (scn, meth, var), g in df.groupby(["scenario", "method", "variant"], sort=True):
         succ = g["success"].fillna(False).astype(bool) if "success" in g else pd.Series(False, index=g.index)
         rt = _num(g, "runtime_s")
@@ -95,7 +105,7 @@ def summarize_flights(df: pd.DataFrame) -> pd.DataFrame:
     if "flight" not in df:
         return pd.DataFrame()
     df = df[df["flight"].notna()].copy()
-    df["variant"] = df["run_dir"].map(variant) if "run_dir" in df else ""
+    df["variant"] = variants(df)
     out = []
     for (scn, meth, var), g in df.groupby(["scenario", "method", "variant"], sort=True):
         flown = g[g["flight_status"] == "flown"]

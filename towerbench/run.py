@@ -1,40 +1,75 @@
-"""One run: build the scenario and method from a composed config, plan, check, write the run directory.
+"""One run: validate a composed config, plan, check, fly, and write the run directory whole.
 
-The run directory holds ``config.yaml`` (the composed config), ``result.json`` (one tidy row),
-``trajectory.csv`` and ``scenario.json``. Every file is written atomically, and only after the
-config has been validated, so bad input never touches what is already on disk.
+``run()`` validates everything in the calling process (bad input raises before anything is
+written), then runs ``execute()`` (plan, checks, flight, files) in a child process that the
+harness timeout covers whole and that dies with its parent. The child writes into a staging
+directory; the parent moves it into place (``towerbench.rundir``). A crash or a timeout
+becomes a row with its status, and never replaces a completed run.
 """
 
 from __future__ import annotations
 
+import ctypes
 import dataclasses
 import hashlib
 import json
 import math
-import pickle
+import os
+import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 import traceback
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
-from towerbench.io import atomic_write_json, atomic_write_text
+from towerbench import rundir
 from towerbench.methods.base import PlanResult, Status
 from towerbench.metrics.checks import evaluate_plan
 from towerbench.provenance import provenance
 from towerbench.scenarios import Scenario
+from towerbench.typed import check_fields
 
-TRAJECTORY_COLUMNS = ["t", "drone", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"]
+TRAJECTORY_COLUMNS = rundir.TRAJECTORY_COLUMNS
+SEED_MAX = 2**32 - 1  # OMPL's and numpy's seeds are 32-bit
+RETRIED = ("crashed", "error")  # rows that did not complete a run are run again
 
 
 class ConfigError(ValueError):
     """A config value that cannot be used; the message names the key and the value."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Harness:
+    """``harness.*``: how a run is executed (not part of what is planned, so not in the config hash)."""
+
+    isolate: bool = True  # plan, fly and check in a child process (needed for the timeout)
+    timeout_s: float = 3600.0  # the child is killed past this (plan, flight and checks together)
+
+
+def harness_of(cfg: DictConfig) -> Harness:
+    node = cfg.get("harness")
+    spec = OmegaConf.to_container(node, resolve=True) if node is not None else {}
+    h = Harness(**check_fields(Harness, dict(spec), "harness", ConfigError))
+    if not (math.isfinite(h.timeout_s) and 0 < h.timeout_s <= 1e6):
+        raise ConfigError(f"harness.timeout_s must be a number of seconds in (0, 1e6] (got {h.timeout_s!r})")
+    return h
+
+
+def check_top(cfg: DictConfig) -> None:
+    """seed, force and runs_dir: the keys of config.yaml itself."""
+    seed = cfg.get("seed")
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed <= SEED_MAX:
+        raise ConfigError(f"seed must be an integer in 0..{SEED_MAX} (got {seed!r})")
+    force = cfg.get("force", False)
+    if not isinstance(force, bool):
+        raise ConfigError(f"force must be true or false (got {force!r})")
+    runs = cfg.get("runs_dir")
+    if not isinstance(runs, str) or not runs.strip():
+        raise ConfigError(f"runs_dir must be a directory path (got {runs!r})")
 
 
 def _import(target: str):
@@ -43,7 +78,7 @@ def _import(target: str):
     mod, _, attr = target.rpartition(".")
     try:
         return getattr(importlib.import_module(mod), attr)
-    except (ImportError, AttributeError):
+    except (ImportError, AttributeError, ValueError):
         raise ConfigError(f"_target_ {target!r} cannot be imported") from None
 
 
@@ -57,21 +92,22 @@ def build_scenario_from_cfg(node: DictConfig) -> Scenario:
 
 
 def build_method_from_cfg(node: DictConfig):
+    """The method, its options checked against the class's typed fields (a string is no bool)."""
     kw = OmegaConf.to_container(node, resolve=True)
     target = kw.pop("_target_", None)
     if target is None:
         raise ConfigError("method._target_ is missing")
     cls = _import(target)
     if dataclasses.is_dataclass(cls):
-        known = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(kw) - known)
-        if unknown:
-            raise ConfigError(f"method.{unknown[0]} is not an option of {cls.__name__} (got {kw[unknown[0]]!r})")
-    return cls(**kw)
+        kw = check_fields(cls, kw, "method", ConfigError)
+    try:
+        return cls(**kw)
+    except TypeError as e:
+        raise ConfigError(f"method: {e}") from None
 
 
 def config_hash(cfg: DictConfig) -> str:
-    """Hash of the resolved scenario, method and seed: what makes two runs the same run."""
+    """Hash of the resolved scenario, method and seed (and flight, when flown): what makes two runs the same run."""
     data = {k: OmegaConf.to_container(cfg[k], resolve=True) for k in ("scenario", "method")}
     data["seed"] = int(cfg.seed)
     flight = cfg.get("flight")
@@ -80,13 +116,36 @@ def config_hash(cfg: DictConfig) -> str:
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
 
 
+def run_dir_of(cfg: DictConfig) -> Path:
+    """``runs_dir/<scenario>/<method>/seed<seed>-<config hash>``: the hash decides, the names are for people."""
+    return rundir.run_path(cfg.runs_dir, cfg.scenario.name, cfg.method.name, int(cfg.seed), config_hash(cfg))
+
+
+def _fallback_dir(cfg: DictConfig) -> Path:
+    """Where an error row goes when the config cannot even be hashed (its values do not resolve)."""
+    def sel(key):
+        try:
+            return OmegaConf.select(cfg, key, default="unknown", throw_on_resolution_failure=False)
+        except Exception:
+            return "unknown"
+
+    try:
+        chash = config_hash(cfg)
+    except Exception:
+        raw = {k: OmegaConf.to_container(cfg[k], resolve=False) for k in ("scenario", "method") if k in cfg}
+        raw["seed"] = str(cfg.get("seed")) if "seed" in cfg else None
+        chash = "x" + hashlib.sha256(json.dumps(raw, sort_keys=True, default=str).encode()).hexdigest()[:15]
+    return rundir.run_path(cfg.get("runs_dir") or "runs", sel("scenario.name"), sel("method.name"),
+                           cfg.get("seed", "unknown"), chash)
+
+
 def _params(prefix: str, d: dict) -> dict:
     return {f"{prefix}{k}": v for k, v in d.items() if k not in ("_target_", "name") and (
         v is None or isinstance(v, (int, float, str, bool)))}
 
 
 def result_row(cfg: DictConfig, scn: Scenario, result: PlanResult, status: Status, metrics: dict,
-               runtime_s: float) -> dict[str, Any]:
+               runtime_s: float, overrides: str = "") -> dict[str, Any]:
     """One tidy row: keys, parameters, outcome, metrics, provenance. Missing is NaN (null in JSON)."""
     sp = dataclasses.asdict(scn.params)
     sp.update(n_drones=scn.n_drones, n_targets=len(scn.targets), n_obstacles=len(scn.obstacles))
@@ -96,8 +155,10 @@ def result_row(cfg: DictConfig, scn: Scenario, result: PlanResult, status: Statu
         "method": str(cfg.method.name),
         "seed": int(cfg.seed),
         "config_hash": config_hash(cfg),
+        "overrides": overrides,
         **_params("p_scenario_", sp),
         **_params("p_method_", OmegaConf.to_container(cfg.method, resolve=True)),
+        "p_harness_timeout_s": harness_of(cfg).timeout_s,
         "status": status.value,
         "solver_status": result.solver_status,
         "message": result.message,
@@ -152,39 +213,6 @@ def fly_and_check(cfg: DictConfig, scn: Scenario, fc, result: PlanResult, status
     return {**cols, "flight_status": "flown", "flight_message": "", **metrics}, res
 
 
-def trajectory_csv(result: PlanResult) -> str:
-    tr = result.trajectory
-    lines = [",".join(TRAJECTORY_COLUMNS)]
-    for d in range(tr.n_drones):
-        block = np.column_stack([tr.t, np.full(tr.t.size, d + 1), tr.p[d], tr.v[d], tr.a[d]])
-        for r in block:
-            lines.append(f"{r[0]:.4f},{int(r[1])}," + ",".join(f"{x:.9g}" for x in r[2:]))
-    return "\n".join(lines) + "\n"
-
-
-FLOWN_COLUMNS = ["t", "drone", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az", "ref_x", "ref_y", "ref_z"]
-
-
-def flown_csv(flight) -> str:
-    """Flown states on the Ts grid beside the reference tracked (plan with replanned segments)."""
-    fl, rf = flight.flown, flight.reference
-    lines = [",".join(FLOWN_COLUMNS)]
-    for d in range(fl.n_drones):
-        block = np.column_stack([fl.p[d], fl.v[d], fl.a[d], rf.p[d]])
-        for t, r in zip(fl.t, block):
-            lines.append(f"{t:.4f},{d + 1}," + ",".join(f"{x:.9g}" for x in r))
-    return "\n".join(lines) + "\n"
-
-
-def flight_json(flight, row: dict) -> dict:
-    """Disturbances, triggers and the replanned segments (knots), for the figures."""
-    ref = flight.reference_ref
-    segs = [{"drone": d + 1, "knot_t": s.knot_t.tolist(), "knots": s.knots.tolist()}
-            for d in range(len(ref.segments)) for s in ref.segments[d] if s.knots is not None]
-    return {"flight": row.get("flight"), "disturbances": json.loads(row["p_flight_disturbances"]),
-            "triggers": [tr.to_json() for tr in flight.triggers], "segments": segs}
-
-
 def plan_and_check(scn: Scenario, method, seed: int) -> tuple[PlanResult, Status, dict, float]:
     """Time ``method.plan`` the same way for every method, then run the harness checks (in-process)."""
     result, runtime = _timed_plan(scn, method, seed)
@@ -202,55 +230,15 @@ def _timed_plan(scn: Scenario, method, seed: int) -> tuple[PlanResult, float]:
     return result, time.perf_counter() - t0
 
 
-def plan_in_child(cfg: DictConfig, seed: int, timeout_s: float) -> tuple[PlanResult, float]:
-    """Plan in a fresh interpreter (``towerbench.worker``): a native crash or a hang becomes a status.
-
-    A subprocess rather than multiprocessing, so it works the same under every launcher
-    (joblib's loky workers cannot spawn multiprocessing children), and a fresh process per
-    plan gives methods with process-wide state (OMPL's seed) a clean start.
-    """
-    job = {"scenario": OmegaConf.to_container(cfg.scenario, resolve=True),
-           "method": OmegaConf.to_container(cfg.method, resolve=True), "seed": seed}
-    with tempfile.TemporaryDirectory(prefix="towerbench-job-") as tmp:
-        jpath, out = Path(tmp) / "job.json", Path(tmp) / "out.pkl"
-        jpath.write_text(json.dumps(job))
-        t0 = time.perf_counter()
-        try:
-            proc = subprocess.run([sys.executable, "-m", "towerbench.worker", str(jpath), str(out)],
-                                  capture_output=True, text=True, timeout=timeout_s)
-        except subprocess.TimeoutExpired:
-            return (PlanResult(Status.TIMEOUT, None, "", message=f"harness timeout after {timeout_s:g} s"),
-                    time.perf_counter() - t0)
-        elapsed = time.perf_counter() - t0
-        if proc.returncode == 0 and out.is_file():
-            return pickle.loads(out.read_bytes())
-    code = proc.returncode
-    why = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
-    tail = " | ".join(proc.stderr.strip().splitlines()[-3:])
-    return PlanResult(Status.CRASHED, None, "", message=f"planner process {why}" + (f": {tail}" if tail else "")), elapsed
-
-
-RETRIED = ("crashed", "error")  # rows that did not complete a plan are run again
-
-
-def cached_row(run_dir: str | Path, chash: str) -> dict | None:
-    """The saved row of ``run_dir`` if it completed with this config hash, else None."""
-    try:
-        row = json.loads((Path(run_dir) / "result.json").read_text())
-    except (OSError, ValueError):
-        return None
-    ok = row.get("config_hash") == chash and row.get("status") and row["status"] not in RETRIED
-    return row if ok else None
-
-
 def validate(cfg: DictConfig):
-    """Build scenario, method and flight (None: not flown) from the config and check they fit.
+    """Check every value of the config and build scenario, method and flight (None: not flown).
 
-    Raises before anything is written.
+    Raises ``ConfigError`` / ``ScenarioError`` / ``ValueError`` naming the key, before anything
+    is written or run; a method's ``validate(scenario)`` checks what needs the scenario
+    (grids, an IPOPT linear solver that this build has).
     """
-    seed = cfg.get("seed")
-    if not isinstance(seed, int) or isinstance(seed, bool):
-        raise ConfigError(f"seed must be an integer (got {seed!r})")
+    check_top(cfg)
+    harness_of(cfg)
     scn = build_scenario_from_cfg(cfg.scenario)
     method = build_method_from_cfg(cfg.method)
     if hasattr(method, "validate"):
@@ -258,59 +246,208 @@ def validate(cfg: DictConfig):
     return scn, method, flight_of(cfg, scn)
 
 
-def run(cfg: DictConfig, run_dir: str | Path, *, isolate: bool = True, timeout_s: float = 3600.0) -> dict[str, Any]:
-    """Validate, plan, check and write one run directory; returns the result row.
+def cached_row(run_dir: str | Path, chash: str, timeout_s: float | None = None) -> dict | None:
+    """The saved row of ``run_dir`` if it is whole (checksums), made with this config hash and completed.
 
-    Raises ``ScenarioError`` / ``ConfigError`` / ``ValueError`` before anything is written.
-    With ``isolate`` the plan runs in a child process (``plan_in_child``).
+    A timeout row is not reused when the run now has a longer timeout than it had.
     """
+    try:
+        row = rundir.read_row(run_dir)
+    except rundir.MissingRunError:
+        return None
+    except rundir.DamagedRunError as e:
+        print(f"towerbench: {e}; running it again", file=sys.stderr)
+        return None
+    if row.get("config_hash") != chash or row["status"] in RETRIED:
+        return None
+    if row["status"] == "timeout" and timeout_s is not None:
+        before = row.get("p_harness_timeout_s")
+        if not isinstance(before, (int, float)) or before < timeout_s:
+            return None
+    return row
+
+
+def write_stage(cfg: DictConfig, stage: Path, scn: Scenario, result: PlanResult, status: Status, metrics: dict,
+                runtime: float, flight=None, overrides: str = "") -> dict[str, Any]:
+    """Write every file of the run into ``stage``, result.json (with the checksums) last."""
+    row = result_row(cfg, scn, result, status, metrics, runtime, overrides)
+    rundir.write_file(stage, "config.yaml", OmegaConf.to_yaml(cfg, resolve=True))
+    rundir.write_file(stage, "scenario.json", json.dumps(scn.to_json(), indent=2) + "\n")
+    if result.trajectory is not None and status is not Status.INVALID_OUTPUT:
+        rundir.write_file(stage, "trajectory.csv", rundir.trajectory_csv(result.trajectory))
+    if flight is not None:
+        rundir.write_file(stage, "flown.csv", rundir.flown_csv(flight))
+        rundir.write_file(stage, "flight.json", json.dumps(rundir.flight_json(flight, row), indent=2) + "\n")
+    info = {k: v for k, v in result.info.items() if isinstance(v, (int, float, str, bool)) or v is None}
+    return rundir.seal(stage, row, info)
+
+
+def execute(cfg: DictConfig, stage: Path, overrides: str = "") -> dict[str, Any]:
+    """Plan, check, fly and write the run into ``stage`` (the child process's whole job)."""
     scn, method, fc = validate(cfg)
-    if isolate:
-        result, runtime = plan_in_child(cfg, int(cfg.seed), timeout_s)
-    else:
-        result, runtime = _timed_plan(scn, method, int(cfg.seed))
+    result, runtime = _timed_plan(scn, method, int(cfg.seed))
     status, metrics = evaluate_plan(scn, result)
     flight = None
     if fc is not None:
         cols, flight = fly_and_check(cfg, scn, fc, result, status)
         metrics = {**metrics, **cols}
-    return write_run(cfg, Path(run_dir), scn, result, status, metrics, runtime, flight)
+    return write_stage(cfg, stage, scn, result, status, metrics, runtime, flight, overrides)
 
 
-def write_run(cfg: DictConfig, run_dir: Path, scn: Scenario, result: PlanResult, status: Status, metrics: dict,
-              runtime: float, flight=None) -> dict[str, Any]:
-    row = result_row(cfg, scn, result, status, metrics, runtime)
-    atomic_write_text(run_dir / "config.yaml", OmegaConf.to_yaml(cfg, resolve=True))
-    atomic_write_json(run_dir / "scenario.json", scn.to_json())
-    if result.trajectory is not None and status is not Status.INVALID_OUTPUT:
-        atomic_write_text(run_dir / "trajectory.csv", trajectory_csv(result))
+def _die_with_parent() -> None:  # pragma: no cover - runs in the child between fork and exec
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def _failed_stage(cfg: DictConfig, runs_dir: Path, status: Status, message: str, elapsed: float,
+                  overrides: str) -> tuple[Path, dict]:
+    """A fresh stage holding the row of a run that did not finish (timeout, crash)."""
+    scn, _, fc = validate(cfg)
+    result = PlanResult(status, None, "", message=message)
+    st, metrics = evaluate_plan(scn, result)
+    if fc is not None:
+        cols, _ = fly_and_check(cfg, scn, fc, result, st)
+        metrics = {**metrics, **cols}
+    stage = rundir.new_stage(runs_dir)
+    return stage, write_stage(cfg, stage, scn, result, st, metrics, elapsed, None, overrides)
+
+
+def execute_in_child(cfg: DictConfig, runs_dir: Path, timeout_s: float, overrides: str = "") -> tuple[Path, dict]:
+    """``execute`` in a fresh interpreter (``towerbench.worker``), killed past ``timeout_s`` or with its parent.
+
+    A subprocess rather than multiprocessing, so it works the same under every launcher
+    (joblib's loky workers cannot spawn multiprocessing children), and a fresh process per
+    run gives methods with process-wide state (OMPL's seed) a clean start.
+    """
+    stage = rundir.new_stage(runs_dir)
+    job = stage.with_name(stage.name + ".job.json")
+    job.write_text(json.dumps({"config": OmegaConf.to_container(cfg, resolve=True), "stage": str(stage),
+                               "overrides": overrides}))
+    t0 = time.perf_counter()
+    try:
+        proc = subprocess.Popen([sys.executable, "-m", "towerbench.worker", str(job)], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, start_new_session=True,
+                                preexec_fn=_die_with_parent)
+        try:
+            _, err = proc.communicate(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            _kill(proc)
+            elapsed = time.perf_counter() - t0
+            return _replace_stage(stage, cfg, runs_dir, Status.TIMEOUT,
+                                  f"harness timeout after {timeout_s:g} s (plan, flight and checks)", elapsed,
+                                  overrides)
+        except BaseException:  # Ctrl-C, SIGTERM: the child goes too, and its half-written stage
+            _kill(proc)
+            shutil.rmtree(stage, ignore_errors=True)
+            raise
+    finally:
+        job.unlink(missing_ok=True)
+    elapsed = time.perf_counter() - t0
+    if proc.returncode == 0:
+        try:
+            return stage, rundir.read_row(stage)
+        except (rundir.MissingRunError, rundir.DamagedRunError) as e:
+            err = f"{err}\n{e}"
+    code = proc.returncode
+    why = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
+    tail = " | ".join((err or "").strip().splitlines()[-3:])
+    return _replace_stage(stage, cfg, runs_dir, Status.CRASHED,
+                          f"run process {why}" + (f": {tail}" if tail else ""), elapsed, overrides)
+
+
+def _kill(proc: subprocess.Popen) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    proc.wait()
+
+
+def _replace_stage(stage, cfg, runs_dir, status, message, elapsed, overrides):
+    shutil.rmtree(stage, ignore_errors=True)
+    return _failed_stage(cfg, runs_dir, status, message, elapsed, overrides)
+
+
+def prepare_runs_dir(cfg: DictConfig) -> Path:
+    """``runs_dir``, created and writable, with stale staging directories of dead processes removed."""
+    runs = Path(cfg.runs_dir)
+    try:
+        runs.mkdir(parents=True, exist_ok=True)
+        probe = rundir.new_stage(runs)
+        probe.rmdir()
+    except OSError as e:
+        raise ConfigError(f"runs_dir = {str(runs)!r} cannot hold runs ({e.strerror or e})") from None
+    rundir.clean_stale(runs)
+    return runs
+
+
+@dataclasses.dataclass(frozen=True)
+class Outcome:
+    row: dict  # the row of this attempt
+    run_dir: Path
+    kept: bool  # False: the attempt failed and a completed run at run_dir was kept instead
+
+
+def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None) -> Outcome:
+    """Validate, then plan, check, fly and write one run directory whole.
+
+    Raises ``ScenarioError`` / ``ConfigError`` / ``ValueError`` before anything is written.
+    """
+    validate(cfg)
+    h = harness_of(cfg)
+    isolate = h.isolate if isolate is None else isolate
+    runs = prepare_runs_dir(cfg)
+    dest = run_dir_of(cfg)
+    if isolate:
+        stage, row = execute_in_child(cfg, runs, h.timeout_s, overrides)
     else:
-        (run_dir / "trajectory.csv").unlink(missing_ok=True)  # never leave a stale trajectory beside a new row
-    if flight is not None:
-        atomic_write_text(run_dir / "flown.csv", flown_csv(flight))
-        atomic_write_json(run_dir / "flight.json", flight_json(flight, row))
-    else:
-        for f in ("flown.csv", "flight.json"):
-            (run_dir / f).unlink(missing_ok=True)
-    info = {k: v for k, v in result.info.items() if isinstance(v, (int, float, str, bool)) or v is None}
-    # result.json last: its presence marks the run directory complete
-    atomic_write_json(run_dir / "result.json", {**row, "solver_info": info})
-    return row
+        stage = rundir.new_stage(runs)
+        try:
+            row = execute(cfg, stage, overrides)
+        except BaseException:
+            shutil.rmtree(stage, ignore_errors=True)
+            raise
+    return Outcome(row, dest, rundir.commit(stage, dest))
 
 
-def error_row(cfg: DictConfig, run_dir: Path, message: str) -> dict[str, Any]:
-    """Inside a sweep, bad input becomes a row with status ``error`` (the sweep goes on)."""
+def error_row(cfg: DictConfig, message: str, overrides: str = "") -> tuple[dict, Path | None]:
+    """Inside a sweep, bad input becomes a row with status ``error`` in a run directory of its own."""
     nan = math.nan
     seed = cfg.get("seed")
-    row = {"scenario": str(OmegaConf.select(cfg, "scenario.name", default="?")),
-           "method": str(OmegaConf.select(cfg, "method.name", default="?")),
-           "seed": seed if isinstance(seed, int) else nan,
-           "config_hash": config_hash(cfg) if isinstance(seed, int) else "",
+    dest = _fallback_dir(cfg)
+
+    def sel(key):
+        try:
+            return str(OmegaConf.select(cfg, key, default="?", throw_on_resolution_failure=False))
+        except Exception:
+            return "?"
+
+    try:
+        chash = config_hash(cfg)
+    except Exception:
+        chash = dest.name.split("-")[-1]
+    row = {"scenario": sel("scenario.name"), "method": sel("method.name"),
+           "seed": seed if isinstance(seed, int) and not isinstance(seed, bool) else nan,
+           "config_hash": chash, "overrides": overrides,
            "status": Status.ERROR.value, "solver_status": "", "message": message, "success": False,
            "stl_satisfied": False, "robustness": nan, "runtime_s": nan, **provenance()}
-    (Path(run_dir) / "trajectory.csv").unlink(missing_ok=True)
-    atomic_write_json(Path(run_dir) / "result.json", row)
-    return row
+    try:
+        runs = Path(str(cfg.get("runs_dir") or "runs"))
+        runs.mkdir(parents=True, exist_ok=True)
+        stage = rundir.new_stage(runs)
+        try:
+            text = OmegaConf.to_yaml(cfg, resolve=True)
+        except Exception:
+            text = OmegaConf.to_yaml(cfg, resolve=False)
+        rundir.write_file(stage, "config.yaml", text)
+        rundir.seal(stage, row)
+        rundir.commit(stage, dest)
+    except OSError as e:
+        print(f"towerbench: cannot write the error row to {dest}: {e}", file=sys.stderr)
+        return row, None
+    return row, dest
 
 
 def summary(row: dict, run_dir: str | Path) -> str:

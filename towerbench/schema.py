@@ -16,11 +16,14 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("method", "str", "method name (conf/method/<name>.yaml)"),
     ("seed", "int", "seed passed to plan()"),
     ("config_hash", "str", "hash of the resolved scenario, method and seed; equal hashes are the same run"),
+    ("overrides", "str", "the command-line overrides beyond scenario, method and seed, as Hydra states them "
+                         "(empty for none): the run's variant"),
     ("run_dir", "str", "run directory, relative to the folder holding runs.csv (added by collect)"),
     # parameters
     ("p_scenario_<key>", "float", "scenario parameter <key>: Ts, T (s), v_max (m/s), a_max (m/s^2), delta_min (m), "
                                   "c, dwell_s (s), n_drones, n_targets, n_obstacles"),
     ("p_method_<key>", "any", "method option <key>, as configured"),
+    ("p_harness_timeout_s", "float", "harness.timeout_s the run was made with: the limit on plan, flight and checks (s)"),
     # outcome
     ("status", "str", "the run's status: solved, acceptable, approximate (OMPL), iteration_limit, timeout, infeasible, invalid_output, "
                       "error, crashed"),
@@ -102,6 +105,29 @@ def spec_of(column: str) -> str | None:
         if rx.match(column):
             return name
     return None
+
+
+def _type_ok(kind: str, v) -> bool:
+    if v is None or kind == "any":
+        return True
+    if kind == "bool":
+        return isinstance(v, bool)
+    if kind == "str":
+        return isinstance(v, str)
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    return kind == "float" or float(v).is_integer()
+
+
+def type_errors(row: dict) -> list[str]:
+    """Values whose JSON type is not their column's (a string "False" where a bool belongs)."""
+    kinds = {name: kind for name, kind, _ in COLUMNS}
+    out = []
+    for col, v in row.items():
+        spec = spec_of(col)
+        if spec is not None and not _type_ok(kinds[spec], v):
+            out.append(f"column {col!r} must be {kinds[spec]} (got {v!r})")
+    return out
 
 
 def order(columns) -> list[str]:

@@ -1,7 +1,9 @@
 """Hydra callbacks for sweeps: what is cached before the sweep, progress as jobs end, statuses after.
 
 Jobs may run in other processes (joblib, submitit), so progress goes through an append-only
-file in the sweep directory: each job appends one JSON line when it ends.
+file in the sweep directory: each job appends one JSON line when it ends. Each sweep has its
+own file (``.sweep/<id>/``, the id passed to the jobs in ``TOWERBENCH_SWEEP_ID``), so two
+sweeps into one runs_dir do not count each other's jobs.
 """
 
 from __future__ import annotations
@@ -16,8 +18,12 @@ from typing import Any
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
-PROGRESS = ".sweep/progress.jsonl"
-START = ".sweep/start.json"
+SWEEP_ID = "TOWERBENCH_SWEEP_ID"
+
+
+def _files(root: Path, sweep_id: str) -> tuple[Path, Path]:
+    d = root / ".sweep" / sweep_id
+    return d / "progress.jsonl", d / "start.json"
 
 
 def _fmt(s: float) -> str:
@@ -42,14 +48,13 @@ def expand_jobs(config: DictConfig) -> list[list[str]]:
 def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
     from hydra import compose
 
-    from towerbench.run import cached_row, config_hash
+    from towerbench.run import cached_row, config_hash, harness_of, run_dir_of
 
     cached = 0
     for job in jobs:
         try:
-            cfg = compose(config_name="config", overrides=job, return_hydra_config=True)
-            run_dir = Path(cfg.hydra.sweep.dir) / str(cfg.hydra.sweep.subdir)
-            if not cfg.get("force") and cached_row(run_dir, config_hash(cfg)):
+            cfg = compose(config_name="config", overrides=job)
+            if not cfg.get("force") and cached_row(run_dir_of(cfg), config_hash(cfg), harness_of(cfg).timeout_s):
                 cached += 1
         except Exception:  # a job whose config does not compose will say why when it runs
             pass
@@ -58,7 +63,20 @@ def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
 
 class SweepProgress(Callback):
     def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        import secrets
+        import sys
+
+        from towerbench.run import ConfigError, prepare_runs_dir
+
         root = Path(config.hydra.sweep.dir)
+        try:
+            prepare_runs_dir(config)
+        except ConfigError as e:  # before Hydra's launcher tries to write into it
+            print(f"towerbench: error: {e}", file=sys.stderr)
+            sys.exit(2)
+        os.environ[SWEEP_ID] = f"{time.strftime('%Y%m%dT%H%M%S')}-{os.getpid()}-{secrets.token_hex(3)}"
+        self.sweep_id = os.environ[SWEEP_ID]
+        progress, start = _files(root, self.sweep_id)
         try:
             jobs = expand_jobs(config)
             cached, to_run = count_cached(config, jobs)
@@ -66,9 +84,9 @@ class SweepProgress(Callback):
         except Exception as e:  # progress is a courtesy; never stop a sweep for it
             jobs, cached, to_run = [], 0, 0
             print(f"sweep: could not pre-count the jobs ({type(e).__name__}: {e})", flush=True)
-        (root / ".sweep").mkdir(parents=True, exist_ok=True)
-        (root / PROGRESS).write_text("")
-        (root / START).write_text(json.dumps({"t0": time.time(), "total": len(jobs), "cached": cached}))
+        progress.parent.mkdir(parents=True, exist_ok=True)
+        progress.write_text("")
+        start.write_text(json.dumps({"t0": time.time(), "total": len(jobs), "cached": cached}))
 
     def on_job_end(self, config: DictConfig, job_return: Any, **kwargs: Any) -> None:
         from hydra.core.hydra_config import HydraConfig
@@ -78,18 +96,19 @@ class SweepProgress(Callback):
             if HydraConfig.get().mode != RunMode.MULTIRUN:
                 return
             root = Path(HydraConfig.get().sweep.dir)
+            progress, start_f = _files(root, os.environ[SWEEP_ID])
             try:
                 value = job_return.return_value
             except Exception as e:  # the job raised: Hydra keeps the exception
                 value = f"crashed:{type(e).__name__}"
             line = json.dumps({"status": str(value), "t": time.time()}) + "\n"
-            fd = os.open(root / PROGRESS, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+            fd = os.open(progress, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
             try:
                 os.write(fd, line.encode())
             finally:
                 os.close(fd)
-            start = json.loads((root / START).read_text())
-            done = [json.loads(x) for x in (root / PROGRESS).read_text().splitlines() if x.strip()]
+            start = json.loads(start_f.read_text())
+            done = [json.loads(x) for x in progress.read_text().splitlines() if x.strip()]
             ran = [d for d in done if not d["status"].startswith("cached")]
             elapsed = time.time() - start["t0"]
             total, to_run = start["total"], start["total"] - start["cached"]
@@ -102,7 +121,8 @@ class SweepProgress(Callback):
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         root = Path(config.hydra.sweep.dir)
         try:
-            done = [json.loads(x) for x in (root / PROGRESS).read_text().splitlines() if x.strip()]
+            progress, _ = _files(root, getattr(self, "sweep_id", os.environ.get(SWEEP_ID, "")))
+            done = [json.loads(x) for x in progress.read_text().splitlines() if x.strip()]
         except OSError:
             done = []
         counts = Counter(d["status"] for d in done)

@@ -1,16 +1,18 @@
-"""Child process of the harness: ``python -m towerbench.worker JOB.json OUT.pkl``.
+"""Child process of the harness: ``python -m towerbench.worker JOB.json``.
 
-Reads the resolved scenario and method configs and the seed, times ``plan()`` and writes
-``(PlanResult, runtime_s)`` as a pickle. A native crash here kills only this process; the
-harness turns it into a row with status ``crashed``.
+JOB.json holds the resolved config, the staging directory and the overrides. The child
+plans, checks, flies and writes the whole run into the staging directory
+(``towerbench.run.execute``); the parent moves it into place. A native crash here kills only
+this process, and the parent turns it into a row with status ``crashed``; the parent's
+timeout covers all of it.
 """
 
 from __future__ import annotations
 
 import json
 import os
-import pickle
 import sys
+from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
@@ -18,13 +20,10 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 def main(argv: list[str]) -> int:
     from omegaconf import OmegaConf
 
-    from towerbench.io import atomic_write_bytes
-    from towerbench.run import _timed_plan, build_method_from_cfg, build_scenario_from_cfg
+    from towerbench.run import execute
 
-    job = json.loads(open(argv[0]).read())
-    scn = build_scenario_from_cfg(OmegaConf.create(job["scenario"]))
-    method = build_method_from_cfg(OmegaConf.create(job["method"]))
-    atomic_write_bytes(argv[1], pickle.dumps(_timed_plan(scn, method, int(job["seed"]))))
+    job = json.loads(Path(argv[0]).read_text())
+    execute(OmegaConf.create(job["config"]), Path(job["stage"]), job.get("overrides", ""))
     return 0
 
 

@@ -30,7 +30,7 @@ from towerbench.dynamics import sample_piecewise
 from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_map, to_dm
 from towerbench.methods.base import PlanResult, Status, Trajectory
 from towerbench.methods.initial_guess import knot_guess
-from towerbench.methods.nlp import NLPBuilder
+from towerbench.methods.nlp import NLPBuilder, ipopt_rejects
 from towerbench.scenarios import Scenario
 from towerbench.stl.encoding import Affine, Blocks, MissionEncoding
 from towerbench.stl.formula import MAX
@@ -109,6 +109,10 @@ class STLPlanner:
         """Raise ValueError if this configuration cannot plan ``scenario`` (grids, intervals)."""
         self._grid(scenario)
         scenario.mission.check(self.eval_dt, scenario.params.T)
+        why = ipopt_rejects(self.linear_solver)
+        if why is not None:
+            raise ValueError(f"method.linear_solver = {self.linear_solver!r} cannot be used by this IPOPT ({why}); "
+                             f"mumps always can")
 
     def plan(self, scenario: Scenario, *, seed: int = 0) -> PlanResult:
         """Solve; if IPOPT fails (infeasible, error), try once more from a slower, wider route.

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import math
 
 from dataclasses import dataclass, field
 
@@ -12,6 +13,8 @@ from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
 
 _EPS = 1e-9
 
+
+MAX_FACES = 256  # faces or vertices of one region: more makes validation take minutes, not a better tower
 
 class GeometryError(ValueError):
     """A region that is not a bounded convex polytope with volume."""
@@ -82,8 +85,9 @@ class Region:
     @classmethod
     def from_prism(cls, name: str, center, apothem: float, sides: int, z) -> "Region":
         """Right prism with a regular ``sides``-gon section circumscribing a circle of radius ``apothem``."""
-        if int(sides) != sides or sides < 3:
-            raise GeometryError(f"region {name!r}: prism sides must be an integer >= 3 (got {sides})")
+        if isinstance(sides, bool) or not isinstance(sides, (int, float)) or not math.isfinite(sides) \
+                or int(sides) != sides or not 3 <= sides <= MAX_FACES:
+            raise GeometryError(f"region {name!r}: prism sides must be an integer in 3..{MAX_FACES} (got {sides!r})")
         if not (isinstance(apothem, (int, float)) and np.isfinite(apothem) and apothem > 0):
             raise GeometryError(f"region {name!r}: prism apothem must be > 0 (got {apothem})")
         try:
@@ -125,16 +129,25 @@ class Region:
             raise GeometryError(
                 f"region {name!r} needs exactly one of box, prism, A/b or vertices (got {sorted(spec)})"
             )
-        if "box" in spec:
-            return cls.from_box(name, spec["box"]["lo"], spec["box"]["hi"])
-        if "prism" in spec:
-            p = spec["prism"]
-            return cls.from_prism(name, p["center"], p["apothem"], p["sides"], p["z"])
-        if "A" in spec:
-            if "b" not in spec:
-                raise GeometryError(f"region {name!r}: A given without b")
-            return cls.from_halfspaces(name, spec["A"], spec["b"])
-        return cls.from_vertices(name, spec["vertices"])
+        kind = next(iter(keys))
+        try:
+            if kind == "box":
+                return cls.from_box(name, spec["box"]["lo"], spec["box"]["hi"])
+            if kind == "prism":
+                p = spec["prism"]
+                return cls.from_prism(name, p["center"], p["apothem"], p["sides"], p["z"])
+            if kind == "A":
+                if "b" not in spec:
+                    raise GeometryError(f"region {name!r}: A given without b")
+                if len(spec["A"]) > MAX_FACES:
+                    raise GeometryError(f"region {name!r}: at most {MAX_FACES} half-spaces (got {len(spec['A'])})")
+                return cls.from_halfspaces(name, spec["A"], spec["b"])
+            if len(spec["vertices"]) > MAX_FACES:
+                raise GeometryError(f"region {name!r}: at most {MAX_FACES} vertices (got {len(spec['vertices'])})")
+            return cls.from_vertices(name, spec["vertices"])
+        except (KeyError, TypeError, IndexError) as e:
+            raise GeometryError(f"region {name!r}: {kind} is malformed ({type(e).__name__}: {e}); see the README's "
+                                f"scenario format") from None
 
     # queries ---------------------------------------------------------------------------------
     def signed_distance_faces(self, points) -> np.ndarray:

@@ -14,6 +14,9 @@ from towerbench.stl.formula import to_steps
 from towerbench.stl.parse import Names, parse_parts
 
 
+MAX_STEPS = 100_000  # samples per drone on the Ts grid (2d4t has 1200): beyond this every check takes hours
+
+
 class ScenarioError(ValueError):
     """A scenario value that cannot be planned with; the message names the key and the value."""
 
@@ -37,6 +40,9 @@ class Params:
         if self.dwell_s < 0:
             raise ScenarioError(f"scenario.params.dwell_s must be >= 0 (got {self.dwell_s})")
         steps = self.T / self.Ts
+        if not math.isfinite(steps) or steps > MAX_STEPS:
+            raise ScenarioError(f"scenario.params.T / Ts must be at most {MAX_STEPS} samples (got T = {self.T}, "
+                                f"Ts = {self.Ts}: {steps:.3g})")
         if abs(steps - round(steps)) > 1e-6 * max(1.0, steps):
             raise ScenarioError(
                 f"scenario.params.T must be a whole multiple of Ts (got T = {self.T}, Ts = {self.Ts})"
@@ -254,12 +260,15 @@ def build_scenario(name: str, params: dict, workspace: dict, obstacles: list, ta
             start = np.asarray(h.get("start"), dtype=float) if h.get("start") is not None else None
             if start is None or start.shape != (3,) or not np.all(np.isfinite(start)):
                 raise ScenarioError(f"scenario.homes.{nm}.start must be a finite 3-vector (got {h.get('start')})")
-            win = h.get("window_s", [2 * prm.T / 3, prm.T])
+            win = _window(h, prm.T, "homes", [2 * prm.T / 3, prm.T])
             hms.append(Home(Region.from_config(nm, _strip(h, "drone", "window_s", "start")),
-                            _drone(f"scenario.homes.{nm}.drone", h), start, (float(win[0]), float(win[1]))))
+                            _drone(f"scenario.homes.{nm}.drone", h), start, win))
     except GeometryError as e:
         raise ScenarioError(str(e)) from None
-    return Scenario(name, prm, ws, obs, tgs, tuple(hms), description, dict(mission) if mission else None)
+    if mission is not None and (not isinstance(mission, dict) or not mission):
+        raise ScenarioError(f"scenario.mission must be a non-empty mapping of names to formulas, or left out for "
+                            f"the stated mission (got {mission!r})")
+    return Scenario(name, prm, ws, obs, tgs, tuple(hms), description, dict(mission) if mission is not None else None)
 
 
 def _allocated(params: dict, targets: list, homes: list, method: str, grid: float):
@@ -311,16 +320,17 @@ def _strip(spec, *keys) -> dict:
 
 def _drone(key: str, spec) -> int:
     d = spec.get("drone")
-    if isinstance(d, bool) or not isinstance(d, (int, float)) or d != int(d) or d < 1:
+    if isinstance(d, bool) or not isinstance(d, (int, float)) or not math.isfinite(d) or d != int(d) or d < 1:
         raise ScenarioError(f"{key} must be a drone id 1, 2, ... (got {d!r})")
     return int(d)
 
 
-def _window(spec, T: float) -> tuple[float, float]:
-    w = spec.get("window_s")
-    if w is None or len(w) != 2:
-        raise ScenarioError(f"scenario.targets.{spec.get('name')}.window_s must be [start, end] (got {w!r})")
-    return float(w[0]), float(w[1])
+def _window(spec, T: float, group: str = "targets", default=None) -> tuple[float, float]:
+    w = spec.get("window_s", default)
+    key = f"scenario.{group}.{spec.get('name')}.window_s"
+    if not isinstance(w, (list, tuple)) or len(w) != 2:
+        raise ScenarioError(f"{key} must be [start, end] (got {w!r})")
+    return _number(f"{key}[0]", w[0]), _number(f"{key}[1]", w[1])
 
 
 def _number(key: str, v) -> float:

@@ -95,9 +95,14 @@ class Disturbances:
             if k not in known:
                 raise DisturbanceError(f"flight.disturbances.{k} is not an option (options: {', '.join(sorted(known))})")
         wind = _vec3("flight.disturbances.steady_wind", spec.get("steady_wind") or [0, 0, 0])
+        for k in ("gusts", "pushes"):
+            if spec.get(k) is not None and not isinstance(spec[k], (list, tuple)):
+                raise DisturbanceError(f"flight.disturbances.{k} must be a list of {k} (got {spec[k]!r})")
         gusts = [_gust(f"flight.disturbances.gusts[{i}]", g, n_drones, T) for i, g in enumerate(spec.get("gusts") or [])]
         pushes = [_push(f"flight.disturbances.pushes[{i}]", p, n_drones, T)
                   for i, p in enumerate(spec.get("pushes") or [])]
+        if spec.get("random") is not None and not isinstance(spec["random"], dict):
+            raise DisturbanceError(f"flight.disturbances.random must be a mapping (got {spec['random']!r})")
         rnd = spec.get("random")
         if rnd:
             g2, p2 = _random(dict(rnd), n_drones, T, seed)

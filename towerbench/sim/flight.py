@@ -31,6 +31,9 @@ class FlightError(ValueError):
     """A flight option that cannot be used; the message names the key and the value."""
 
 
+MAX_RATE_HZ = 2000.0  # the controller's rate; above this a flight takes hours and the tracking does not change
+
+
 @dataclass(frozen=True)
 class FlightConfig:
     name: str = "none"
@@ -51,8 +54,11 @@ class FlightConfig:
         if not isinstance(enabled, bool):
             raise FlightError(f"flight.enabled must be true or false (got {enabled!r})")
         rate = spec.get("rate_hz", 100.0)
-        if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not math.isfinite(rate) or rate < 100:
-            raise FlightError(f"flight.rate_hz must be a number >= 100 (got {rate!r})")
+        if (isinstance(rate, bool) or not isinstance(rate, (int, float)) or not math.isfinite(rate)
+                or not 100 <= rate <= MAX_RATE_HZ):
+            raise FlightError(f"flight.rate_hz must be a number in [100, {MAX_RATE_HZ:g}] (got {rate!r})")
+        if not enabled:  # an unflown run: nothing below constrains it
+            return cls(str(spec.get("name", "none")), False, float(rate), Disturbances(), ReplannerConfig(enabled=False))
         Ts = scn.params.Ts
         per = Ts * rate
         if abs(per - round(per)) > 1e-6:

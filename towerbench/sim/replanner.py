@@ -77,12 +77,9 @@ class ReplannerConfig:
 
     @classmethod
     def from_config(cls, spec: dict | None, Ts: float) -> "ReplannerConfig":
-        spec = dict(spec or {})
-        known = set(cls.__dataclass_fields__)
-        for k in spec:
-            if k not in known:
-                raise ReplannerError(f"flight.replanner.{k} is not an option (options: {', '.join(sorted(known))})")
-        cfg = cls(**spec)
+        from towerbench.typed import check_fields
+
+        cfg = cls(**check_fields(cls, dict(spec or {}), "flight.replanner", ReplannerError))
         for k in ("T_e", "T_g", "eta", "knot_dt", "sample_dt", "c", "budget_ms"):
             v = getattr(cfg, k)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:

@@ -29,6 +29,9 @@ from towerbench.stl.formula import And, Or, G, F
 _TOKEN = re.compile(r"\s*(?:(?P<num>-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)|(?P<op>>=|[()\[\],&|!]))")
 
 
+MAX_DEPTH = 100  # nesting of (), !, G and F: every semantics walks the tree recursively
+
+
 class MissionSyntaxError(ValueError):
     """A mission text that does not parse; the message starts with line:column."""
 
@@ -80,6 +83,7 @@ class _Parser:
         self.text, self.names = text, names
         self.toks = _tokens(text)
         self.i = 0
+        self.depth = 0
 
     # helpers ---------------------------------------------------------------------------------
     @property
@@ -158,6 +162,15 @@ class _Parser:
         return a, b
 
     def unary(self) -> Formula:
+        self.depth += 1
+        try:
+            if self.depth > MAX_DEPTH:
+                self.err(f"formula nested deeper than {MAX_DEPTH} levels")
+            return self._unary()
+        finally:
+            self.depth -= 1
+
+    def _unary(self) -> Formula:
         t = self.tok
         if t.text == "!":
             self.i += 1
