@@ -1,7 +1,8 @@
 """Hydra app: ``towerbench scenario=power_tower_2d4t method=stl seed=0`` (or ``python -m towerbench``).
 
 A single run exits 0 when the plan passed every check, 3 when the run finished and wrote its
-row but the plan is not a checked solution, and 2 on bad input (nothing written). Inside a
+row but the plan is not a checked solution, 2 on bad input (nothing written), and 1 when the
+run could not be written (a full disk; what was on disk is unchanged). Inside a
 sweep (``-m`` or an experiment) bad input becomes a row with status ``error`` instead, and
 the sweep goes on. A run already in ``runs_dir`` with the same config hash is not repeated
 (``force=true`` repeats it) and exits as that run did. Runs live in
@@ -53,6 +54,12 @@ def app(cfg: DictConfig) -> str:
             return "error"
         print(f"towerbench: error: {msg}", file=sys.stderr)
         sys.exit(2)
+    except OSError as e:  # a full disk, a vanished directory: what was on disk is whole, this run is not written
+        print(f"towerbench: error: the run could not be written ({e}); runs already on disk are unchanged",
+              file=sys.stderr)
+        if multirun:
+            return "error"
+        sys.exit(1)
     row = out.row
     print(summary(row, out.run_dir), flush=True)
     if not out.kept:

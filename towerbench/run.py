@@ -311,7 +311,11 @@ def _failed_stage(cfg: DictConfig, runs_dir: Path, status: Status, message: str,
         cols, _ = fly_and_check(cfg, scn, fc, result, st)
         metrics = {**metrics, **cols}
     stage = rundir.new_stage(runs_dir)
-    return stage, write_stage(cfg, stage, scn, result, st, metrics, elapsed, None, overrides)
+    try:
+        return stage, write_stage(cfg, stage, scn, result, st, metrics, elapsed, None, overrides)
+    except BaseException:  # a full disk: no half-written stage stays behind
+        shutil.rmtree(stage, ignore_errors=True)
+        raise
 
 
 def execute_in_child(cfg: DictConfig, runs_dir: Path, timeout_s: float, overrides: str = "") -> tuple[Path, dict]:

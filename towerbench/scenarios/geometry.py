@@ -14,6 +14,7 @@ from scipy.spatial import ConvexHull, HalfspaceIntersection, QhullError
 _EPS = 1e-9
 
 
+MAX_COORD_M = 1e5  # 100 km: a tower inspection scene; beyond it the LPs and qhull lose their precision
 MAX_FACES = 256  # faces or vertices of one region: more makes validation take minutes, not a better tower
 
 class GeometryError(ValueError):
@@ -48,6 +49,9 @@ class Region:
         if np.any(norms < _EPS):
             raise GeometryError(f"region {name!r}: row {int(np.argmin(norms))} of A is zero")
         A, b = A / norms[:, None], b / norms
+        if np.max(np.abs(b)) > MAX_COORD_M:
+            raise GeometryError(f"region {name!r}: every face must lie within {MAX_COORD_M:g} m of the origin "
+                                f"(got {np.max(np.abs(b)):.3g} m)")
         center, radius = chebyshev_center(A, b)
         if center is None:
             raise GeometryError(f"region {name!r} is empty (its half-spaces have no common point)")
@@ -63,7 +67,8 @@ class Region:
         try:
             hs = HalfspaceIntersection(np.hstack([A, -b[:, None]]), center)
         except QhullError as e:  # pragma: no cover - guarded by the checks above
-            raise GeometryError(f"region {name!r}: vertex enumeration failed ({e})") from None
+            first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+            raise GeometryError(f"region {name!r}: vertex enumeration failed ({first})") from None
         verts = _unique_rows(hs.intersections)
         return cls(name, A, b, verts, box)
 

@@ -89,11 +89,12 @@ class Scenario:
             raise ScenarioError(f"scenario.mission must be a mapping of names to formulas (got {self.mission_text!r})")
         parts = parse_parts(self.mission_text, self.names(),
                             lambda name, msg: ScenarioError(f"scenario.mission.{name}: {msg}"))
+        for name, part in zip(self.mission_text, parts):
+            try:
+                part.check(self.params.Ts, self.params.T)
+            except ValueError as e:
+                raise ScenarioError(f"scenario.mission.{name}: {e}") from None
         object.__setattr__(self, "mission", conjunction(parts))
-        try:
-            self.mission.check(self.params.Ts, self.params.T)
-        except ValueError as e:
-            raise ScenarioError(f"scenario.mission: {e}") from None
 
     def names(self) -> Names:
         """What the mission language's names resolve to in this scenario."""
@@ -241,6 +242,7 @@ def build_scenario(name: str, params: dict, workspace: dict, obstacles: list, ta
     ``drone`` or ``window_s``: both are computed, on a ``window_grid_s`` grid, together with each
     home's window, and the mission is the stated one for that allocation.
     """
+    _shape(name, params, workspace, obstacles, targets, homes)
     if allocation is not None:
         targets, homes = _allocated(params, targets, homes, str(allocation), float(window_grid_s))
     try:
@@ -269,6 +271,21 @@ def build_scenario(name: str, params: dict, workspace: dict, obstacles: list, ta
         raise ScenarioError(f"scenario.mission must be a non-empty mapping of names to formulas, or left out for "
                             f"the stated mission (got {mission!r})")
     return Scenario(name, prm, ws, obs, tgs, tuple(hms), description, dict(mission) if mission is not None else None)
+
+
+def _shape(name, params, workspace, obstacles, targets, homes) -> None:
+    """The config's structure before its values: mappings where mappings belong, lists of mappings."""
+    if not isinstance(name, str) or not name:
+        raise ScenarioError(f"scenario.name must be a non-empty string (got {name!r})")
+    for key, v in (("params", params), ("workspace", workspace)):
+        if not isinstance(v, dict):
+            raise ScenarioError(f"scenario.{key} must be a mapping (got {v!r})")
+    for key, v in (("obstacles", obstacles), ("targets", targets), ("homes", homes)):
+        if not isinstance(v, (list, tuple)):
+            raise ScenarioError(f"scenario.{key} must be a list (got {v!r})")
+        for i, item in enumerate(v):
+            if not isinstance(item, dict):
+                raise ScenarioError(f"scenario.{key}[{i}] must be a mapping with a name (got {item!r})")
 
 
 def _allocated(params: dict, targets: list, homes: list, method: str, grid: float):
