@@ -167,7 +167,7 @@ def test_overrides_validate_or_give_a_named_error(compose, flight, method, overr
     from towerbench.run import validate
 
     _count("overrides")
-    args = [f"scenario=power_tower_2d4t_short", f"method={method}", f"flight={flight}",
+    args = ["scenario=power_tower_2d4t_short", f"method={method}", f"flight={flight}",
             *(f"{k}={v}" for k, v in dict(overrides).items())]
     try:
         cfg = compose(config_name="config", overrides=args)
