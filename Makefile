@@ -29,11 +29,10 @@ smoke: $(STAMP)
 	$(BIN)/python -m towerbench.collect runs/smoke --out runs/smoke/tables
 	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 7 --must-succeed stl,stl_energy
 
-# the paper sweep (one job at a time, so that runtimes are not shared), its tables and figures
+# every committed experiment, from scratch, at one clean commit (scripts/make_paper.sh), then
+# runs.csv, the tables and the figures
 paper: $(STAMP)
-	$(BIN)/towerbench experiment=paper
-	$(BIN)/python -m towerbench.collect results/runs --out results
-	$(BIN)/python -m paper_figs.make_all results
+	scripts/make_paper.sh
 
 figures: $(STAMP)
 	$(BIN)/python -m paper_figs.make_all results
