@@ -4,7 +4,7 @@ import time
 
 import numpy as np
 
-from towerbench.methods.base import PlanResult, Status, Trajectory
+from towerbench.contract import PlanResult, Status, Trajectory
 
 
 class NaNMethod:
@@ -12,6 +12,9 @@ class NaNMethod:
 
     def __init__(self, name: str = "nan"):
         self.name = name
+
+    def validate(self, scenario):
+        pass
 
     def plan(self, scenario, *, seed: int):
         t = np.linspace(0, scenario.params.T, scenario.params.n_steps)
@@ -25,5 +28,23 @@ class SleepMethod:
     def __init__(self, name: str = "sleep"):
         self.name = name
 
+    def validate(self, scenario):
+        pass
+
     def plan(self, scenario, *, seed: int):
         time.sleep(3600)
+
+
+class HoverMethod:
+    """Ignores its seed: every drone holds its start. Seeds of it are one sample, not replicates."""
+
+    def __init__(self, name: str = "hover"):
+        self.name = name
+
+    def validate(self, scenario):
+        pass
+
+    def plan(self, scenario, *, seed: int):
+        t = np.linspace(0, scenario.params.T, scenario.params.n_steps)
+        p = np.repeat(scenario.starts[:, None, :], t.size, axis=1)
+        return PlanResult(Status.SOLVED, Trajectory(t, p, np.zeros_like(p), np.zeros_like(p)), "held", 0, 0.0, 0.0)

@@ -59,7 +59,7 @@ def _files(root):
     ("flight=paper_disturbances flight.disturbances.pushes=5", "flight.disturbances.pushes must be a list of pushes (got 5)"),
     ("flight=nominal flight.rate_hz=20000", "flight.rate_hz must be a number in [100, 2000] (got 20000)"),
     ("scenario.obstacles.0.prism.sides=100000", "region 'tower': prism sides must be an integer in 3..256 (got 100000)"),
-    ("scenario.mission.reach_tr1='" + "(" * 3000 + "in(tr1)" + ")" * 3000 + "'",
+    ("+scenario.mission.reach_tr1='" + "(" * 3000 + "in(tr1)" + ")" * 3000 + "'",
      "scenario.mission.reach_tr1: 1:101: formula nested deeper than 100 levels"),
 ])
 def test_bad_value_is_rejected_and_nothing_is_lost(earlier_run, override, message):

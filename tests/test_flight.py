@@ -10,7 +10,7 @@ import pytest
 
 from conftest import ROOT, find_run
 from towerbench.dynamics import sample_piecewise
-from towerbench.methods.base import Trajectory
+from towerbench.contract import Trajectory
 from towerbench.metrics.energy import QuadrotorEnergyModel
 from towerbench.sim import F450, Disturbances, FlightConfig, fly, flight_metrics
 from towerbench.sim.disturbance import DisturbanceError

@@ -81,13 +81,50 @@ def test_scenario_states_its_mission_and_exports_it(tower):
 def test_bad_mission_in_a_scenario(part, text, message):
     cfg = scenario_cfg("power_tower_2d4t")
     cfg.pop("_target_")
-    cfg["mission"][part] = text
+    cfg["mission"] = {part: text}
     with pytest.raises(ScenarioError) as e:
         build_scenario(**cfg)
     assert message in str(e.value)
 
 
 def test_every_paper_scenario_mission_matches_the_stated_one():
-    for name in ("power_tower_2d4t", "power_tower_2d4t_short", "power_tower_2d4t_ea"):
+    for name in ("power_tower_2d4t", "power_tower_2d4t_short", "power_tower_2d4t_ea", "power_tower_4d8t"):
         s = load_scenario(name)
         assert s.mission_text == s.stated_mission_text(), name
+        assert "mission" not in scenario_cfg(name), name  # one source of truth: generated, not restated
+
+
+def test_missions_name_the_scenario_params_instead_of_restating_them(tower):
+    import dataclasses
+
+    s = dataclasses.replace(tower, mission_text={
+        "home": "F[2*T/3, T](in(home1))", "sep": "G[0,T](dist(d1, d2) >= delta_min)",
+        "reach": "F[0, 20 - dwell_s](G[0, dwell_s](in(tr1)))", "neg": "F[T - (T - 1), 2](in(tr1))"})
+    assert str(s.mission) == ("(F[40,60](in(home1, d1)) & G[0,60](dist(d1, d2) >= 3) & F[0,19](G[0,1](in(tr1, d1))) "
+                              "& F[1,2](in(tr1, d1)))")
+    with pytest.raises(ScenarioError, match=r"scenario.mission.sep: dist\(d1, d2\) >= 2 disagrees with "
+                                            r"scenario.params.delta_min = 3; write '>= delta_min'"):
+        dataclasses.replace(tower, mission_text={"sep": "G[0,60](dist(d1, d2) >= 2)"})
+    with pytest.raises(ScenarioError, match="scenario.mission.x: 1:7: division by zero"):
+        dataclasses.replace(tower, mission_text={"x": "F[0,1/0](in(tr1))"})
+    with pytest.raises(ScenarioError, match="expected a number or T, Ts, delta_min, dwell_s, got 'v_max'"):
+        dataclasses.replace(tower, mission_text={"x": "F[0,v_max](in(tr1))"})
+
+
+def test_the_mission_ends_at_home_and_stays():
+    """Issue 12: once back inside its home region in [2T/3, T], a drone stays there until T."""
+    from towerbench.stl import Signal
+
+    s = load_scenario("power_tower_2d4t_short")
+    home = s.home_of(1)
+    T, Ts = s.params.T, s.params.Ts
+    t = np.arange(s.params.n_steps) * Ts
+    inside, outside = home.start, home.start + np.array([0.0, 0.0, 3.0])  # 2 m above the home box
+    stay = np.where((t >= 30)[:, None], inside, outside)
+    leave = np.where(((t >= 26) & (t < 30))[:, None], inside, outside)  # touches home, then hovers above
+    h = s.mission_text["home_d1"]
+    for p, ok in ((stay, True), (leave, False)):
+        sig = Signal(np.stack([p, np.repeat(s.home_of(2).start[None], t.size, axis=0)]), Ts)
+        rho = s.mission.named_robustness(sig)["home_d1"]
+        assert (rho > 0) is ok, (h, rho)
+    assert h.startswith(f"G[{home.window_s[0]:g},{T:g}](in(home1)) | G[25,36]") and h.endswith("G[36,36](in(home1))")

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT, find_run, load_scenario
-from towerbench.methods.base import Status
+from towerbench.contract import Status
 from towerbench.methods.stl_planner import STLPlanner
 from towerbench.metrics.checks import evaluate_plan
 from towerbench.scenarios import scenario_from_json
@@ -65,6 +65,31 @@ def test_smooth_objective_is_not_the_verdict(short, planned):
     assert exact != pytest.approx(planned.info["objective_smooth"], abs=1e-6)
 
 
+def test_bounds_are_judged_on_what_the_positions_imply(short, planned):
+    """Issue 12: a trajectory whose v and a its positions do not have fails a named check."""
+    import dataclasses
+
+    from towerbench.metrics.checks import evaluate_plan
+
+    tr = planned.trajectory
+    status, m = evaluate_plan(short, planned)
+    assert m["success"] and m["consistent"] and m["within_bounds"]
+    assert m["max_fd_v_mps"] <= max(m[f"max_abs_v{a}_mps"] for a in "xyz") + 1e-3  # averages of the true v
+    # the same positions with velocities claimed zero: every other check still passes
+    still = dataclasses.replace(planned, trajectory=dataclasses.replace(tr, v=np.zeros_like(tr.v)))
+    _, m = evaluate_plan(short, still)
+    assert m["stl_satisfied"] and m["collision_free"] and m["separated"] and m["within_bounds"]
+    assert not m["consistent"] and not m["success"] and m["consistency_p_m"] > 0.05
+    # a stop from cruise in one step (RRT*'s defect in issue 12) while the exported v and a stay in bounds
+    k = int(np.argmax(np.linalg.norm(tr.v[0], axis=1)))
+    p = tr.p.copy()
+    p[0, k:] = p[0, k]
+    _, m = evaluate_plan(short, dataclasses.replace(planned, trajectory=dataclasses.replace(tr, p=p)))
+    assert max(m[f"max_abs_a{a}_mps2"] for a in "xyz") <= short.params.a_max  # the exports say nothing
+    assert m["max_fd_a_mps2"] > 10 * short.params.a_max and not m["within_bounds"]
+    assert not m["consistent"] and not m["success"]
+
+
 def test_app_writes_a_consistent_run_directory(tmp_path):
     proc = subprocess.run(
         [sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short", "method=stl", "seed=0",
@@ -108,3 +133,25 @@ def test_iteration_limit_is_its_own_status_and_not_a_solution(short):
     status, m = evaluate_plan(short, res)
     assert status is Status.ITERATION_LIMIT and not m["success"]
     assert res.info["attempts"] == 1  # limits are not retried
+
+
+@pytest.mark.parametrize("override, check", [
+    ("scenario.params.delta_min=5", "sep"),
+    ("scenario.params.T=45", "horizon"),
+])
+def test_a_param_changed_at_the_entry_point_moves_the_plan_and_the_score(tmp_path, override, check):
+    """Issue 12: the mission is a function of the scenario, so one override changes what is planned and judged."""
+    proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t", override,
+                           f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    row = json.loads(next(tmp_path.rglob("result.json")).read_text())
+    scn = scenario_from_json(json.loads(next(tmp_path.rglob("scenario.json")).read_text()))
+    if check == "sep":
+        assert row["p_scenario_delta_min"] == 5.0 and row["separated"] and row["min_separation_m"] >= 5.0
+        # the separation conjunct is scored against 5 m: its robustness is the margin over 5
+        assert row["robustness_sep_d1_d2"] == pytest.approx(row["min_separation_m"] - 5.0, abs=1e-9)
+        assert "dist(d1, d2) >= 5" in scn.mission_text["sep_d1_d2"]
+    else:
+        assert row["p_scenario_T"] == 45.0 and row["success"]
+        assert scn.mission_text["safe_d1"] == "G[0,45](safe(d1))"
+        assert scn.mission_text["home_d1"].startswith("G[30,45](in(home1))")

@@ -81,8 +81,14 @@ def test_fcl_objects_are_volumetric_and_exact(region):
 
 
 def _cfg():
+    """power_tower_2d4t with its allocation written out (drone and window_s per target and home)."""
     cfg = scenario_cfg("power_tower_2d4t")
     cfg.pop("_target_")
+    assert cfg.pop("allocation") == "paper"
+    for t, (d, w) in zip(cfg["targets"], [(1, [0.0, 20.0]), (1, [20.0, 40.0]), (2, [0.0, 20.0]), (2, [20.0, 40.0])]):
+        t.update(drone=d, window_s=w)
+    for h in cfg["homes"]:
+        h["window_s"] = [40.0, 60.0]
     return cfg
 
 
@@ -142,7 +148,7 @@ def test_scenario_json_round_trip(tower):
 def test_mission_reads_as_the_stated_mission(tower):
     text = str(tower.mission)
     assert "F[0,19](G[0,1](in(tr1, d1)))" in text and "F[20,39](G[0,1](in(tr3, d1)))" in text
-    assert "F[40,60](in(home2, d2))" in text and "G[0,60](dist(d1, d2) >= 3)" in text
+    assert "G[40,60](in(home2, d2)) | G[41,60](in(home2, d2))" in text and "G[0,60](dist(d1, d2) >= 3)" in text
     assert "out(tower, d1)" in text and "in(workspace, d2)" in text
 
 

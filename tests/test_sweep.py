@@ -148,3 +148,20 @@ def test_make_all_without_results_says_what_to_run(tmp_path):
     assert proc.returncode == 2
     assert "towerbench experiment=paper" in proc.stderr
     assert not (tmp_path / "figures").exists()
+
+
+def test_seeds_that_plan_the_same_trajectory_are_one_replicate(tmp_path):
+    """Issue 12: identical runs are one sample, however many seeds they carry."""
+    runs = tmp_path / "runs"
+    proc = _app("-m", "--config-dir", str(ROOT / "tests" / "conf"), "scenario=power_tower_2d4t_short",
+                "method=hover", "seed=0,1,2", f"runs_dir={runs}", env_extra={"PYTHONPATH": str(ROOT / "tests")})
+    assert proc.returncode == 0, proc.stderr
+    stl = _app("-m", "scenario=power_tower_2d4t_short", "method=stl", "seed=0,1", f"runs_dir={runs}")
+    assert stl.returncode == 0, stl.stderr
+    df = _rows(runs)
+    assert df.groupby("method")["trajectory_sha256"].nunique().to_dict() == {"hover": 1, "stl": 2}
+    summary = (runs / "tables" / "summary.md").read_text()
+    line = next(r for r in summary.splitlines() if "| hover |" in r)
+    assert line.split("|")[4:6] == [" 3 ", " 1 "]  # runs 3, replicates 1
+    line = next(r for r in summary.splitlines() if "| stl |" in r)
+    assert line.split("|")[4:6] == [" 2 ", " 2 "]

@@ -54,6 +54,7 @@ def gather(roots: list[Path], out: Path) -> tuple[pd.DataFrame, list[str]]:
         except rundir.DamagedRunError as e:
             warnings.append(f"{e}; skipped")
             continue
+        row["trajectory_sha256"] = row.get("files", {}).get("trajectory.csv")
         for k in ("solver_info", "files", "row_sha256"):
             row.pop(k, None)
         row["run_dir"] = os.path.relpath(d, out)
@@ -80,18 +81,37 @@ def variants(df: pd.DataFrame) -> pd.Series:
     return df["overrides"].fillna("").astype(str)
 
 
+def replicates(g: pd.DataFrame) -> pd.DataFrame:
+    """The rows of one group that are distinct samples: a trajectory equal to an earlier seed's is the same sample.
+
+    Rows without a trajectory (errors, timeouts) each count once.
+    """
+    if "trajectory_sha256" not in g:
+        return g
+    sha = g["trajectory_sha256"]
+    return g[sha.isna() | ~sha.duplicated(keep="first")]
+
+
 def summarize(df: pd.DataFrame) -> pd.DataFrame:
-    """Per scenario, method and variant: success rate, runtime median and IQR, robustness, energy, distances."""
+    """Per scenario, method and variant, over its distinct replicates: success rate, median / IQR / min.
+
+    ``runs`` counts rows; ``replicates`` the distinct ones (seeds that planned the same
+    trajectory are one sample, and every statistic is over the replicates).
+    """
     out = []
     df = df.copy().assign(variant=variants(df))
-    for (scn, meth, var), g in df.groupby(["scenario", "method", "variant"], sort=True):
+    for (scn, meth, var), rows in df.groupby(["scenario", "method", "variant"], sort=True):
+        g = replicates(rows)
         succ = g["success"].fillna(False).astype(bool) if "success" in g else pd.Series(False, index=g.index)
         rt = _num(g, "runtime_s")
         statuses = ", ".join(f"{k} {v}" for k, v in g["status"].value_counts().sort_index().items())
+        rob = _num(g, "robustness")
         out.append({
-            "scenario": scn, "method": meth, "variant": var or "-", "runs": len(g), "success_rate": succ.mean(),
+            "scenario": scn, "method": meth, "variant": var or "-", "runs": len(rows), "replicates": len(g),
+            "success_rate": succ.mean(),
             "runtime_median_s": rt.median(), "runtime_iqr_s": rt.quantile(0.75) - rt.quantile(0.25),
-            "robustness_median": _num(g, "robustness").median(), "robustness_min": _num(g, "robustness").min(),
+            "robustness_median": rob.median(), "robustness_iqr": rob.quantile(0.75) - rob.quantile(0.25),
+            "robustness_min": rob.min(),
             "energy_proxy_median": _num(g, "energy_proxy_m2ps3").median(),
             "energy_J_median": _num(g, "energy_J").median(),
             "min_separation_m": _num(g, "min_separation_m").min(),
@@ -150,7 +170,9 @@ def to_latex(t: pd.DataFrame) -> str:
 def write_tables(df: pd.DataFrame, out: Path) -> list[Path]:
     t = summarize(df)
     md = ("# Summary per scenario, method and variant\n\nFrom `runs.csv`; runtime is the wall time of plan(); "
-          "variant is the extra overrides of the runs (- for none).\n\n" + to_markdown(t))
+          "variant is the extra overrides of the runs (- for none). `runs` counts rows, `replicates` the distinct "
+          "trajectories among them: seeds that planned the same trajectory are one sample, and every statistic is "
+          "over the replicates.\n\n" + to_markdown(t))
     tex = to_latex(t)
     f = summarize_flights(df)
     if len(f):

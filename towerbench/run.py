@@ -27,7 +27,7 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from towerbench import rundir
-from towerbench.methods.base import PlanResult, Status
+from towerbench.contract import PlanResult, Status
 from towerbench.metrics.checks import evaluate_plan
 from towerbench.provenance import provenance
 from towerbench.scenarios import Scenario
@@ -241,8 +241,7 @@ def validate(cfg: DictConfig):
     harness_of(cfg)
     scn = build_scenario_from_cfg(cfg.scenario)
     method = build_method_from_cfg(cfg.method)
-    if hasattr(method, "validate"):
-        method.validate(scn)
+    method.validate(scn)  # the Method protocol (towerbench.contract)
     return scn, method, flight_of(cfg, scn)
 
 

@@ -19,6 +19,8 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("overrides", "str", "the command-line overrides beyond scenario, method and seed, as Hydra states them "
                          "(empty for none): the run's variant"),
     ("run_dir", "str", "run directory, relative to the folder holding runs.csv (added by collect)"),
+    ("trajectory_sha256", "str", "SHA-256 of the run's trajectory.csv (added by collect): rows with equal values "
+                                 "planned the same trajectory and are one sample, not replicates"),
     # parameters
     ("p_scenario_<key>", "float", "scenario parameter <key>: Ts, T (s), v_max (m/s), a_max (m/s^2), delta_min (m), "
                                   "c, dwell_s (s), n_drones, n_targets, n_obstacles"),
@@ -29,12 +31,16 @@ COLUMNS: list[tuple[str, str, str]] = [
                       "error, crashed"),
     ("solver_status", "str", "the solver's own words, as returned (IPOPT return_status)"),
     ("message", "str", "what went wrong, when something did"),
-    ("success", "bool", "status solved/acceptable and every check below passed"),
+    ("success", "bool", "status solved/acceptable and every check below passed (stl_satisfied, collision_free, "
+                        "in_workspace, separated, within_bounds, consistent)"),
     ("stl_satisfied", "bool", "exact mission robustness > 0"),
     ("collision_free", "bool", "FCL signed distance to every obstacle > 0 at every sample"),
     ("in_workspace", "bool", "every sample inside the workspace"),
     ("separated", "bool", "every pair of drones at least delta_min apart at every sample"),
-    ("within_bounds", "bool", "|v| <= v_max and |a| <= a_max per axis at every sample"),
+    ("within_bounds", "bool", "|v| <= v_max and |a| <= a_max per axis at every sample, both as exported and as the "
+                              "positions' finite differences imply (max_fd_v_mps, max_fd_a_mps2)"),
+    ("consistent", "bool", "positions, velocities and accelerations describe one motion: on every Ts step the "
+                           "trapezoid rule explains dp within Ts^2 a_max / 4 and dv within Ts a_max, per axis"),
     # metrics
     ("robustness", "float", "exact STL robustness of the mission at t = 0 (m), from the trajectory"),
     ("robustness_<name>", "float", "exact robustness of the named sub-formula <name> (m)"),
@@ -44,6 +50,11 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("min_workspace_margin_m", "float", "smallest distance inside the workspace faces (m, negative outside)"),
     ("max_abs_v<axis>_mps", "float", "largest |v| along <axis> in x, y, z (m/s)"),
     ("max_abs_a<axis>_mps2", "float", "largest |a| along <axis> in x, y, z (m/s^2)"),
+    ("max_fd_v_mps", "float", "largest |p[k+1] - p[k]| / Ts on any axis: the velocity the positions imply (m/s)"),
+    ("max_fd_a_mps2", "float", "largest |p[k+1] - 2 p[k] + p[k-1]| / Ts^2 on any axis: the acceleration the "
+                               "positions imply (m/s^2)"),
+    ("consistency_p_m", "float", "largest |p[k+1] - p[k] - Ts (v[k] + v[k+1]) / 2| on any axis (m)"),
+    ("consistency_v_mps", "float", "largest |v[k+1] - v[k] - Ts (a[k] + a[k+1]) / 2| on any axis (m/s)"),
     ("energy_proxy_m2ps3", "float", "sum over drones of the integral of ||a||^2 dt (m^2/s^3)"),
     ("energy_J", "float", "rotor energy of all drones (J): momentum-theory model of a DJI F450-class quadrotor "
                           "(towerbench/metrics/energy.py)"),
@@ -51,6 +62,7 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("peak_power_W", "float", "largest rotor power of any drone at any sample (W)"),
     ("path_length_m", "float", "sum over drones of the path length (m)"),
     ("mission_time_s", "float", "time by which every drone has visited its targets and is home (s)"),
+    ("end_speed_mps", "float", "largest speed of any drone at T: the mission ends at rest (m/s)"),
     # effort
     ("iterations", "int", "solver iterations"),
     ("runtime_s", "float", "wall time of plan(), measured by the harness (s)"),

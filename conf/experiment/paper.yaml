@@ -10,4 +10,4 @@ hydra:
     params:
       scenario: power_tower_2d4t,power_tower_4d8t
       method: stl,stl_energy,rrtstar
-      seed: 0,1,2
+      seed: range(0,10)

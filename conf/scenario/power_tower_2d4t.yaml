@@ -2,17 +2,31 @@
 # Exact coordinates are not published; these are ours, fixed, and every number in our
 # tables depends on them. Table I parameters (PT column).
 #
-# Mission (stated mission of Sec. V-A; eq. (5) as printed conjoins "in tr1" and "in tr3" at
-# one instant and cannot be satisfied). For each drone d:
+# One source of truth: the mission is not written here. It is generated from the targets,
+# homes, allocation and params (Scenario.stated_mission_text), so T, delta_min and dwell_s
+# are stated once, and a variant (power_tower_2d4t_short: T = 36 s) is a params override.
+#
+# The paper's text (Sec. V-A): "reach target regions within the time interval [0, 2T/3]
+# while staying within the workspace, avoiding possible collisions with the power tower and
+# the obstacles along the path, and maintaining a safe distance (delta_min) between drones.
+# The mission ends with the drones returning to the initial position within the time
+# interval [2T/3, T]." Generated, for each drone d:
 #   G[0,T](in(workspace) & out(every obstacle))
-#   & F[a_k, b_k - dwell](G[0,dwell](in(target_k)))   for each target k of d's cluster,
-#                                                      windows in navigation order
-#   & F[2T/3, T](in(home_d))
+#   & F[a_k, b_k - dwell_s](G[0,dwell_s](in(target_k)))   for each target k of d's cluster,
+#                                                          windows in navigation order
+#   & (G[t1,T](in(home_d)) | G[t2,T](in(home_d)) | ... )   t1 = 2T/3, t2, ... every 1 s, up to T
 # and for each pair: G[0,T](dist(d_i, d_j) >= delta_min).
-# Differences from eq. (5): targets get their own consecutive windows inside [0, 2T/3]
-# (tr1 then tr3 for drone 1, tr2 then tr4 for drone 2), which encodes the navigation order
-# and lets the regions be disjoint; a dwell of dwell_s seconds models image collection; the
-# return home is F[2T/3, T] instead of an until.
+# Departures from that text and from eq. (5) (which conjoins "in tr1" and "in tr3" at one
+# instant and cannot be satisfied):
+# - the targets of a cluster get their own consecutive windows inside [0, 2T/3] (tr1 then
+#   tr3 for drone 1, tr2 then tr4 for drone 2: allocation "paper"), which encodes the
+#   navigation order and lets the regions be disjoint;
+# - a dwell of dwell_s seconds inside a target models image collection;
+# - "returning to the initial position" is being inside the home region (a 2 m box around
+#   the start) from the return until T: a drone may not touch home and leave. The return
+#   time is chosen on a 1 s grid (STL's intervals are fixed), so a drone back at 30.3 s is
+#   judged from 31 s on. "At rest" is not a position predicate: the STL planners end with
+#   v = a = 0 (method.rest_at_end), and the row's end_speed_mps reports it for every method.
 _target_: towerbench.scenarios.build_scenario
 name: power_tower_2d4t
 description: "2 drones, 4 targets around a 20 m observation tower (paper Fig. 3)"
@@ -39,24 +53,15 @@ obstacles:
     box: {lo: [3.0, 3.5, 0.0], hi: [4.0, 4.5, 12.0]}
   - name: shed
     box: {lo: [9.5, 12.5, 0.0], hi: [12.5, 14.0, 4.0]}
+# the paper's clustering: the targets in this order split into consecutive clusters, one per
+# drone (tr1, tr3 for drone 1; tr2, tr4 for drone 2), with consecutive windows over [0, 2T/3]
+# on a 0.25 s grid and the home window [2T/3, T] (towerbench/scenarios/allocation.py)
+allocation: paper
 targets:
-  - {name: tr1, drone: 1, window_s: [0.0, 20.0], box: {lo: [6.0, 3.0, 19.5], hi: [8.0, 5.0, 21.5]}}
-  - {name: tr3, drone: 1, window_s: [20.0, 40.0], box: {lo: [1.5, 8.0, 16.0], hi: [3.5, 10.0, 18.0]}}
-  - {name: tr2, drone: 2, window_s: [0.0, 20.0], box: {lo: [6.0, 13.0, 19.5], hi: [8.0, 15.0, 21.5]}}
-  - {name: tr4, drone: 2, window_s: [20.0, 40.0], box: {lo: [10.5, 8.0, 16.0], hi: [12.5, 10.0, 18.0]}}
+  - {name: tr1, box: {lo: [6.0, 3.0, 19.5], hi: [8.0, 5.0, 21.5]}}
+  - {name: tr3, box: {lo: [1.5, 8.0, 16.0], hi: [3.5, 10.0, 18.0]}}
+  - {name: tr2, box: {lo: [6.0, 13.0, 19.5], hi: [8.0, 15.0, 21.5]}}
+  - {name: tr4, box: {lo: [10.5, 8.0, 16.0], hi: [12.5, 10.0, 18.0]}}
 homes:
-  - {name: home1, drone: 1, start: [2.0, 2.0, 1.0], window_s: [40.0, 60.0], box: {lo: [1.0, 1.0, 0.0], hi: [3.0, 3.0, 2.0]}}
-  - {name: home2, drone: 2, start: [12.0, 16.0, 1.0], window_s: [40.0, 60.0], box: {lo: [11.0, 15.0, 0.0], hi: [13.0, 17.0, 2.0]}}
-# The mission in the mission language (towerbench/stl/parse.py): named conjuncts. safe(dK) is
-# in(workspace, dK) & out(every obstacle, dK); in(tr1) means tr1's cluster drone. The windows
-# above (window_s) seed the initial guess and the figures; this text is what is planned and judged.
-mission:
-  safe_d1: "G[0,60](safe(d1))"
-  reach_tr1: "F[0,19](G[0,1](in(tr1)))"
-  reach_tr3: "F[20,39](G[0,1](in(tr3)))"
-  home_d1: "F[40,60](in(home1))"
-  safe_d2: "G[0,60](safe(d2))"
-  reach_tr2: "F[0,19](G[0,1](in(tr2)))"
-  reach_tr4: "F[20,39](G[0,1](in(tr4)))"
-  home_d2: "F[40,60](in(home2))"
-  sep_d1_d2: "G[0,60](dist(d1, d2) >= 3)"
+  - {name: home1, drone: 1, start: [2.0, 2.0, 1.0], box: {lo: [1.0, 1.0, 0.0], hi: [3.0, 3.0, 2.0]}}
+  - {name: home2, drone: 2, start: [12.0, 16.0, 1.0], box: {lo: [11.0, 15.0, 0.0], hi: [13.0, 17.0, 2.0]}}

@@ -14,7 +14,6 @@ defaults:
 name: power_tower_4d8t
 description: "4 drones, 8 targets around the tower (paper Fig. 4)"
 allocation: balanced
-mission: null
 targets:
   - {name: tr1, box: {lo: [6.0, 3.0, 19.5], hi: [8.0, 5.0, 21.5]}}    # -y, upper
   - {name: tr2, box: {lo: [6.0, 13.0, 19.5], hi: [8.0, 15.0, 21.5]}}  # +y, upper

@@ -1,5 +1,1 @@
-"""Planning methods. Each has ``plan(scenario, *, seed) -> PlanResult`` and never grades itself."""
-
-from towerbench.methods.base import Method, PlanResult, Status, Trajectory
-
-__all__ = ["Method", "PlanResult", "Status", "Trajectory"]
+"""Planning methods. Each follows ``towerbench.contract.Method``: validate, then plan, and never grades itself."""

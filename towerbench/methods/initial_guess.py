@@ -63,13 +63,33 @@ def detour(scn: Scenario, a: np.ndarray, b: np.ndarray, margin: float, depth: in
     return best[1] if best else [a, b]
 
 
-def timed_route(scn: Scenario, drone: int, *, cruise_mps: float, margin_m: float, hold_extra_s: float = 2.0):
-    """Timed path nodes (times (n,), points (n, 3)) for ``drone`` (1-based)."""
+def _jittered(region, rng, jitter_m: float) -> np.ndarray:
+    """The region's centre moved by a seeded offset of up to ``jitter_m`` per axis, kept 0.2 m inside."""
+    c = region.center
+    if rng is None or jitter_m <= 0:
+        return c
+    off = rng.uniform(-jitter_m, jitter_m, 3)
+    for _ in range(6):
+        if region.contains((c + off)[None], margin=0.2)[0]:
+            return c + off
+        off = off / 2
+    return c
+
+
+def timed_route(scn: Scenario, drone: int, *, cruise_mps: float, margin_m: float, hold_extra_s: float = 2.0,
+                rng: np.random.Generator | None = None, jitter_m: float = 0.0):
+    """Timed path nodes (times (n,), points (n, 3)) for ``drone`` (1-based).
+
+    With ``rng`` the route is a seeded variant: each target is aimed at a point up to
+    ``jitter_m`` from its centre, and the cruise speed is scaled by a factor in [0.8, 1.2].
+    """
     p = scn.params
     pos = scn.home_of(drone).start.astype(float)
     times, pts = [0.0], [pos]
     t = 0.0
-    stops = [(tg.region.center, tg.window_s, p.dwell_s + hold_extra_s) for tg in scn.route(drone)]
+    if rng is not None:
+        cruise_mps = cruise_mps * rng.uniform(0.8, 1.2)
+    stops = [(_jittered(tg.region, rng, jitter_m), tg.window_s, p.dwell_s + hold_extra_s) for tg in scn.route(drone)]
     home = scn.home_of(drone)
     stops.append((home.start.astype(float), home.window_s, np.inf))
     for goal, (wa, wb), hold in stops:
@@ -96,14 +116,20 @@ def timed_route(scn: Scenario, drone: int, *, cruise_mps: float, margin_m: float
     return times, pts
 
 
-def knot_guess(scn: Scenario, knot_t: np.ndarray, *, cruise_mps: float, margin_m: float) -> np.ndarray:
-    """Knot states (n_drones, 3 axes, 3 [p, v, a], K) from the timed routes."""
+def knot_guess(scn: Scenario, knot_t: np.ndarray, *, cruise_mps: float, margin_m: float, seed: int = 0,
+               jitter_m: float = 0.0) -> np.ndarray:
+    """Knot states (n_drones, 3 axes, 3 [p, v, a], K) from the timed routes.
+
+    Seed 0 is the plain route; any other seed a seeded variant of it (``timed_route``), so the
+    optimizer starts elsewhere and the seeds of a sweep are replicates of the method.
+    """
     K = knot_t.size
     out = np.zeros((scn.n_drones, 3, 3, K))
     dt = knot_t[1] - knot_t[0]
     vlim, alim = 0.9 * scn.params.v_max, 0.9 * scn.params.a_max
+    rng = np.random.default_rng(seed) if seed else None
     for d in range(scn.n_drones):
-        times, pts = timed_route(scn, d + 1, cruise_mps=cruise_mps, margin_m=margin_m)
+        times, pts = timed_route(scn, d + 1, cruise_mps=cruise_mps, margin_m=margin_m, rng=rng, jitter_m=jitter_m)
         for j in range(3):
             pj = np.interp(knot_t, times, pts[:, j])
             vj = np.clip(np.gradient(pj, dt), -vlim, vlim)

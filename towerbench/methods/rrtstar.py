@@ -35,7 +35,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from towerbench.dynamics import double_integrator as di
-from towerbench.methods.base import PlanResult, Status, Trajectory
+from towerbench.contract import PlanResult, Status, Trajectory
 from towerbench.scenarios import Scenario
 
 
@@ -107,6 +107,9 @@ class KinodynamicRRTStar:
                 raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
         if not isinstance(self.motion_checks_per_leg, int) or self.motion_checks_per_leg < 10:
             raise ValueError(f"method.motion_checks_per_leg must be an integer >= 10 (got {self.motion_checks_per_leg!r})")
+
+    def validate(self, scenario: Scenario) -> None:
+        """Every option is checked when the method is built; none depends on the scenario."""
 
     # ---------------------------------------------------------------------------------------
     def plan(self, scenario: Scenario, *, seed: int) -> PlanResult:

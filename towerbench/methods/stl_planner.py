@@ -28,7 +28,7 @@ import scipy.sparse
 
 from towerbench.dynamics import sample_piecewise
 from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_map, to_dm
-from towerbench.methods.base import PlanResult, Status, Trajectory
+from towerbench.contract import PlanResult, Status, Trajectory
 from towerbench.methods.initial_guess import knot_guess
 from towerbench.methods.nlp import NLPBuilder, ipopt_rejects
 from towerbench.scenarios import Scenario
@@ -61,6 +61,7 @@ class STLPlanner:
     rest_at_end: bool = True
     cruise_mps: float = 1.5
     guess_margin_m: float = 1.0
+    guess_jitter_m: float = 0.5  # seeds other than 0 aim the initial route up to this far from each target's centre
     max_iter: int = 1000
     max_wall_time_s: float = 300.0
     tol: float = 1e-4  # the smooth stage's; the exact stage has exact_tol
@@ -94,7 +95,7 @@ class STLPlanner:
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, int) or v < lo:
                 raise ValueError(f"method.{key} must be an integer >= {lo} (got {v!r})")
-        for key in ("reg_weight", "energy_weight"):
+        for key in ("reg_weight", "energy_weight", "guess_jitter_m"):
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
                 raise ValueError(f"method.{key} must be a finite number >= 0 (got {v!r})")
@@ -117,15 +118,17 @@ class STLPlanner:
     def plan(self, scenario: Scenario, *, seed: int = 0) -> PlanResult:
         """Solve; if IPOPT fails (infeasible, error), try once more from a slower, wider route.
 
-        Iteration and time limits are the user's budget and are not retried. The seed is
-        unused: the problem and the solver are deterministic.
+        Iteration and time limits are the user's budget and are not retried. The seed chooses
+        the initial guess: 0 the plain timed route, any other a seeded variant of it (targets
+        aimed up to ``guess_jitter_m`` from their centres, cruise speed scaled by 0.8-1.2), so
+        seeds are replicates of where the optimizer starts; the solve itself is deterministic.
         """
-        first = self._solve(scenario, self)
+        first = self._solve(scenario, self, seed)
         if not self.fallback or first.status not in (Status.INFEASIBLE, Status.ERROR, Status.INVALID_OUTPUT):
             return first
         slower = dataclasses.replace(self, cruise_mps=0.6 * self.cruise_mps, guess_margin_m=1.5 * self.guess_margin_m,
                                      fallback=False)
-        second = self._solve(scenario, slower)
+        second = self._solve(scenario, slower, seed)
         info = dict(second.info, attempts=2, first_solver_status=first.solver_status)
         return dataclasses.replace(
             second, info=info,
@@ -134,10 +137,10 @@ class STLPlanner:
             message=f"first attempt: {first.solver_status}; retried from a slower initial route")
 
     @staticmethod
-    def _solve(scenario: Scenario, cfg: "STLPlanner") -> PlanResult:
+    def _solve(scenario: Scenario, cfg: "STLPlanner", seed: int = 0) -> PlanResult:
         """Solve on a working set of rows, check every row exactly, add the violated ones, re-solve warm."""
         t0 = time.perf_counter()
-        prob = Problem(scenario, cfg)
+        prob = Problem(scenario, cfg, seed=seed)
         build_s, solve_s, iters, rounds, hits = time.perf_counter() - t0, 0.0, 0, [], 0
         sol, raw = None, "not solved"
         stages = ("smooth", "exact") if cfg.polish else ("smooth",)
@@ -279,7 +282,7 @@ class Problem:
     """
 
     def __init__(self, scn: Scenario, cfg: "STLPlanner", stage: str = "smooth", start: np.ndarray | None = None,
-                 r_hint: float = 0.0):
+                 r_hint: float = 0.0, seed: int = 0):
         p = scn.params
         self.scn, self.cfg, self.stage = scn, cfg, stage
         self.exact = stage == "exact"
@@ -305,7 +308,8 @@ class Problem:
                                         format="csc")
 
         if start is None:  # the timed route through each drone's targets
-            start = knot_guess(scn, self.knot_t, cruise_mps=cfg.cruise_mps, margin_m=cfg.guess_margin_m).reshape(-1)
+            start = knot_guess(scn, self.knot_t, cruise_mps=cfg.cruise_mps, margin_m=cfg.guess_margin_m, seed=seed,
+                               jitter_m=cfg.guess_jitter_m).reshape(-1)
         self.x0 = np.array(start, float)  # (D, 3 axes, 3 comps, K): the variable layout
         self.lbx, self.ubx = np.full(self.x0.size, -np.inf), np.full(self.x0.size, np.inf)
         for d in range(D):

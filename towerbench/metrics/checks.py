@@ -10,12 +10,39 @@ import math
 
 import numpy as np
 
-from towerbench.methods.base import PlanResult, Status, Trajectory
+from towerbench.contract import PlanResult, Status, Trajectory
 from towerbench.metrics.energy import energy_profile
 from towerbench.scenarios import Scenario
 from towerbench.stl import Signal
 
 BOUND_TOL = 1e-6  # m/s or m/s^2: float round-off allowed on the bounds
+FD_TOL = 1e-4  # m/s or m/s^2 on the finite differences: 9-digit positions differenced twice over Ts^2
+
+
+def consistency(traj: Trajectory, a_max: float) -> dict:
+    """Do the positions, velocities and accelerations describe one motion? (finite differences on the Ts grid)
+
+    On each step k -> k+1 of length Ts the trapezoid rule must explain the change:
+    ``|p[k+1] - p[k] - Ts (v[k] + v[k+1]) / 2| <= Ts^2 a_max / 4`` (the most a velocity with
+    |dv/dt| <= a_max can leave) and ``|v[k+1] - v[k] - Ts (a[k] + a[k+1]) / 2| <= Ts a_max``
+    (the most one jump of the acceleration inside a step can leave), per axis. The bounds are
+    judged on the positions too: |p[k+1] - p[k]| / Ts is an average velocity and
+    |p[k+1] - 2 p[k] + p[k-1]| / Ts^2 an average acceleration, so neither can exceed a true
+    bound. A method that exports v and a its positions do not have fails ``consistent``.
+    """
+    p, v, a, Ts = traj.p, traj.v, traj.a, traj.Ts
+    dp = np.diff(p, axis=1)
+    rp = np.abs(dp - Ts / 2 * (v[:, 1:] + v[:, :-1]))
+    rv = np.abs(np.diff(v, axis=1) - Ts / 2 * (a[:, 1:] + a[:, :-1]))
+    fd_v = np.abs(dp / Ts)
+    fd_a = np.abs(np.diff(p, n=2, axis=1) / Ts**2) if p.shape[1] > 2 else np.zeros((p.shape[0], 1, 3))
+    out = {"consistency_p_m": float(rp.max()) if rp.size else 0.0,
+           "consistency_v_mps": float(rv.max()) if rv.size else 0.0,
+           "max_fd_v_mps": float(fd_v.max()) if fd_v.size else 0.0,
+           "max_fd_a_mps2": float(fd_a.max()) if fd_a.size else 0.0}
+    out["consistent"] = bool(out["consistency_p_m"] <= Ts**2 * a_max / 4 + 1e-6
+                             and out["consistency_v_mps"] <= Ts * a_max + 1e-6)
+    return out
 
 
 def fcl_clearance(scn: Scenario, p: np.ndarray) -> np.ndarray:
@@ -99,12 +126,14 @@ def evaluate_trajectory(scn: Scenario, traj: Trajectory) -> dict:
     for j, ax in enumerate("xyz"):
         m[f"max_abs_v{ax}_mps"] = float(np.abs(v[..., j]).max())
         m[f"max_abs_a{ax}_mps2"] = float(np.abs(a[..., j]).max())
+    m.update(consistency(traj, prm.a_max))
     m["collision_free"] = bool(not scn.obstacles or m["min_clearance_m"] > 0)
     m["in_workspace"] = bool(ws >= 0)
     m["separated"] = bool(scn.n_drones < 2 or sep >= prm.delta_min)
     m["within_bounds"] = bool(
         all(m[f"max_abs_v{ax}_mps"] <= prm.v_max + BOUND_TOL for ax in "xyz")
-        and all(m[f"max_abs_a{ax}_mps2"] <= prm.a_max + BOUND_TOL for ax in "xyz"))
+        and all(m[f"max_abs_a{ax}_mps2"] <= prm.a_max + BOUND_TOL for ax in "xyz")
+        and m["max_fd_v_mps"] <= prm.v_max + FD_TOL and m["max_fd_a_mps2"] <= prm.a_max + FD_TOL)
     m["energy_proxy_m2ps3"] = float(np.trapezoid(np.sum(a**2, axis=2), t, axis=1).sum())
     power, energy = energy_profile(t, v, a)
     for d in range(scn.n_drones):
@@ -113,6 +142,7 @@ def evaluate_trajectory(scn: Scenario, traj: Trajectory) -> dict:
     m["peak_power_W"] = float(power.max())
     m["path_length_m"] = float(np.linalg.norm(np.diff(p, axis=1), axis=2).sum())
     m["mission_time_s"] = _mission_time(scn, p, t)
+    m["end_speed_mps"] = float(np.linalg.norm(v[:, -1], axis=1).max())
     return m
 
 
@@ -129,5 +159,5 @@ def evaluate_plan(scn: Scenario, result: PlanResult) -> tuple[Status, dict]:
         return Status.INVALID_OUTPUT, nan_metrics(scn)
     m = evaluate_trajectory(scn, traj)
     m["success"] = bool(status.has_plan and m["stl_satisfied"] and m["collision_free"] and m["in_workspace"]
-                        and m["separated"] and m["within_bounds"])
+                        and m["separated"] and m["within_bounds"] and m["consistent"])
     return status, m

@@ -10,10 +10,11 @@ import numpy as np
 
 from towerbench.scenarios.geometry import GeometryError, Region
 from towerbench.stl import Formula, conjunction
-from towerbench.stl.formula import to_steps
+from towerbench.stl.formula import Separation, to_steps
 from towerbench.stl.parse import Names, parse_parts
 
 
+HOME_GRID_S = 1.0  # the grid of return times in the home conjunct (home_text)
 MAX_STEPS = 100_000  # samples per drone on the Ts grid (2d4t has 1200): beyond this every check takes hours
 
 
@@ -94,6 +95,11 @@ class Scenario:
                 part.check(self.params.Ts, self.params.T)
             except ValueError as e:
                 raise ScenarioError(f"scenario.mission.{name}: {e}") from None
+            for node in part.walk():  # one fact, one place: the separation is scenario.params.delta_min
+                if isinstance(node, Separation) and abs(node.d - self.params.delta_min) > 1e-9:
+                    raise ScenarioError(
+                        f"scenario.mission.{name}: dist(d{node.i + 1}, d{node.j + 1}) >= {node.d:g} disagrees with "
+                        f"scenario.params.delta_min = {self.params.delta_min:g}; write '>= delta_min'")
         object.__setattr__(self, "mission", conjunction(parts))
 
     def names(self) -> Names:
@@ -102,8 +108,9 @@ class Scenario:
         regions.update({o.name: (o.A, o.b, None) for o in self.obstacles})
         regions.update({t.region.name: (t.region.A, t.region.b, t.drone) for t in self.targets})
         regions.update({h.region.name: (h.region.A, h.region.b, h.drone) for h in self.homes})
-        return Names(regions, self.n_drones, [o.name for o in self.obstacles], "workspace",
-                     self.params.Ts, self.params.T)
+        p = self.params
+        return Names(regions, self.n_drones, [o.name for o in self.obstacles], "workspace", p.Ts, p.T,
+                     {"T": p.T, "Ts": p.Ts, "delta_min": p.delta_min, "dwell_s": p.dwell_s})
 
     # ---------------------------------------------------------------------------------------
     @property
@@ -184,13 +191,31 @@ class Scenario:
                     raise ScenarioError(
                         f"homes of drones {i + 1} and {j + 1} are {d:.2f} m apart, less than delta_min = {p.delta_min}")
 
+    def home_text(self, drone: int) -> str:
+        """Back home inside the home window [a, T], and inside it from then until T.
+
+        STL's intervals are fixed, so "from its return until T" is written as a choice of the
+        return time t on a grid of HOME_GRID_S seconds: ``G[t1,T](in(home)) | G[t2,T](in(home)) | ...``
+        for t1 = a, t2 = a + 1, ..., T. A drone back at 30.3 s is judged inside from 31 s on.
+        """
+        h = self.home_of(drone)
+        a, T = h.window_s[0], self.params.T
+        n = lambda x: format(float(x), ".10g")  # noqa: E731
+        starts, t = [], a
+        while t < T - 1e-9:
+            starts.append(t)
+            t = math.floor(t / HOME_GRID_S + 1 + 1e-9) * HOME_GRID_S
+        starts.append(T)
+        return " | ".join(f"G[{n(t)},{n(T)}](in({h.region.name}))" for t in starts)
+
     def stated_mission_text(self) -> dict[str, str]:
         """The stated mission of Sec. V-A, in the mission language (not eq. 5, which is unsatisfiable).
 
         For every drone: always inside the workspace and outside every obstacle; each target of
         its cluster reached and held for ``dwell_s`` inside that target's window (windows in
-        navigation order); its home reached inside the home window. For every pair: always at
-        least ``delta_min`` apart.
+        navigation order); back inside its home region within the home window [2T/3, T] and
+        inside it from then until T (``home_text``). For every pair: always at least
+        ``delta_min`` apart.
         """
         p = self.params
         n = lambda x: format(float(x), ".10g")  # noqa: E731
@@ -203,8 +228,7 @@ class Scenario:
                 if p.dwell_s > 0:
                     reach = f"G[0,{n(p.dwell_s)}]({reach})"
                 out[f"reach_{t.region.name}"] = f"F[{n(a)},{n(b - p.dwell_s)}]({reach})"
-            h = self.home_of(d)
-            out[f"home_d{d}"] = f"F[{n(h.window_s[0])},{n(h.window_s[1])}](in({h.region.name}))"
+            out[f"home_d{d}"] = self.home_text(d)
         for i in range(1, self.n_drones + 1):
             for j in range(i + 1, self.n_drones + 1):
                 out[f"sep_d{i}_d{j}"] = f"G[0,{n(p.T)}](dist(d{i}, d{j}) >= {n(p.delta_min)})"
@@ -243,12 +267,15 @@ def build_scenario(name: str, params: dict, workspace: dict, obstacles: list, ta
     home's window, and the mission is the stated one for that allocation.
     """
     _shape(name, params, workspace, obstacles, targets, homes)
-    if allocation is not None:
-        targets, homes = _allocated(params, targets, homes, str(allocation), float(window_grid_s))
-    try:
+    try:  # the params first: the allocation's windows follow from T
         prm = Params(**{k: _number(f"scenario.params.{k}", v) for k, v in dict(params).items()})
     except TypeError as e:
         raise ScenarioError(f"scenario.params: {e}") from None
+    if allocation is not None:
+        grid = _number("scenario.window_grid_s", window_grid_s)
+        if not (math.isfinite(grid) and 0 < grid <= prm.T):
+            raise ScenarioError(f"scenario.window_grid_s must be in (0, T] (got {window_grid_s!r})")
+        targets, homes = _allocated(params, targets, homes, str(allocation), grid)
     try:
         ws = Region.from_config("workspace", dict(workspace))
         obs = tuple(Region.from_config(_name("obstacles", i, o), dict(o)) for i, o in enumerate(obstacles))
@@ -308,12 +335,16 @@ def _allocated(params: dict, targets: list, homes: list, method: str, grid: floa
             raise ScenarioError(f"scenario.homes.{_name('homes', i, h)}.start must be a finite 3-vector "
                                 f"(got {h.get('start')})")
         starts.append(start)
-    order_ids = {int(h["drone"]): i for i, h in enumerate(homes) if "drone" in h}
+    order_ids = {_drone(f"scenario.homes.{_name('homes', i, h)}.drone", h): i for i, h in enumerate(homes)
+                 if "drone" in h}
+    if sorted(order_ids) != list(range(1, len(order_ids) + 1)) or len(order_ids) not in (0, len(homes)):
+        raise ScenarioError(f"scenario.homes: drone ids must be 1..{len(homes)}, one home each, or left out "
+                            f"(got {sorted(order_ids)})")
     try:
         routes = allocate(np.array(starts)[[order_ids.get(d + 1, d) for d in range(len(homes))]], centers, method)
     except ValueError as e:
         raise ScenarioError(str(e)) from None
-    T = _number("scenario.params.T", params.get("T", Params.T))
+    T = float(params.get("T", Params.T))
     out_t = [dict(t) for t in targets]
     out_h = [dict(h) for h in homes]
     for d, route in enumerate(routes):

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from towerbench.methods.base import Trajectory
+from towerbench.contract import Trajectory
 from towerbench.scenarios import Scenario
 from towerbench.sim.disturbance import DisturbanceError, Disturbances
 from towerbench.sim.reference import Reference, flat_output

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from towerbench.dynamics import sample_piecewise
-from towerbench.methods.base import Trajectory
+from towerbench.contract import Trajectory
 
 
 @dataclass(frozen=True)

@@ -8,8 +8,10 @@ Grammar (whitespace is free; ``&`` binds tighter than ``|``; ``U`` tighter than 
     unary    := '!' unary | ('G' | 'F') interval '(' formula ')' | atom | '(' formula ')'
     atom     := ('in' | 'out') '(' REGION [',' DRONE] ')'
               | 'safe' '(' DRONE ')'                      # in(workspace) & out(every obstacle)
-              | 'dist' '(' DRONE ',' DRONE ')' '>=' NUMBER
-    interval := '[' NUMBER ',' NUMBER ']'                  # seconds
+              | 'dist' '(' DRONE ',' DRONE ')' '>=' number
+    interval := '[' number ',' number ']'                  # seconds
+    number   := arithmetic (+ - * / and parentheses) of NUMBER and the scenario's names
+                T, Ts, delta_min, dwell_s                  # e.g. F[2*T/3, T], dist(d1, d2) >= delta_min
     DRONE    := 'd1' | 'd2' | ...                          # 1-based
 
 ``in(tr1)`` without a drone means the drone the region belongs to (a target's cluster drone,
@@ -19,14 +21,15 @@ a home's drone). Errors carry ``line:column`` and the reason, e.g. ``1:18: expec
 
 from __future__ import annotations
 
+import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 from towerbench.stl.formula import Formula, Not, Until, conjunction, inside, outside, separated
 from towerbench.stl.formula import And, Or, G, F
 
-_TOKEN = re.compile(r"\s*(?:(?P<num>-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)|(?P<op>>=|[()\[\],&|!]))")
+_TOKEN = re.compile(r"\s*(?:(?P<num>\d+(?:\.\d*)?(?:[eE][-+]?\d+)?)|(?P<name>[A-Za-z_][A-Za-z0-9_]*)|(?P<op>>=|[()\[\],&|!+*/-]))")
 
 
 MAX_DEPTH = 100  # nesting of (), !, G and F: every semantics walks the tree recursively
@@ -53,6 +56,8 @@ class Names:
     workspace: str = "workspace"
     Ts: float | None = None  # when given, intervals must lie on this grid ...
     T: float | None = None  # ... and end inside this horizon
+    # names a number may be written with, in intervals and distances: T, Ts, delta_min, dwell_s
+    constants: dict = field(default_factory=dict)
 
 
 def _tokens(text: str) -> list[Tok]:
@@ -103,12 +108,56 @@ class _Parser:
         return t
 
     def number(self) -> float:
-        if self.tok.kind != "num":
-            self.err(f"expected a number, got {self.tok.text!r}" if self.tok.kind != "end" else
-                     "expected a number, got end of text")
-        v = float(self.tok.text)
-        self.i += 1
+        """expr := term (('+' | '-') term)*; term := factor (('*' | '/') factor)*;
+        factor := NUMBER | T | Ts | delta_min | dwell_s | '(' expr ')' | '-' factor."""
+        at = self.tok
+        v = self._term()
+        while self.tok.text in ("+", "-"):
+            op = self.tok.text
+            self.i += 1
+            w = self._term()
+            v = v + w if op == "+" else v - w
+        if not math.isfinite(v):
+            self.err(f"number is not finite ({v})", at)
         return v
+
+    def _term(self) -> float:
+        v = self._factor()
+        while self.tok.text in ("*", "/"):
+            op = self.tok.text
+            self.i += 1
+            at = self.tok
+            w = self._factor()
+            if op == "/" and w == 0:
+                self.err("division by zero", at)
+            v = v * w if op == "*" else v / w
+        return v
+
+    def _factor(self) -> float:
+        t = self.tok
+        if t.kind == "num":
+            self.i += 1
+            return float(t.text)
+        if t.kind == "name" and t.text in self.names.constants:
+            self.i += 1
+            return float(self.names.constants[t.text])
+        if t.text == "-":
+            self.i += 1
+            return -self._factor()
+        if t.text == "(":
+            self.depth += 1
+            try:
+                if self.depth > MAX_DEPTH:
+                    self.err(f"formula nested deeper than {MAX_DEPTH} levels")
+                self.i += 1
+                v = self.number()
+                self.expect(")")
+                return v
+            finally:
+                self.depth -= 1
+        names = ", ".join(sorted(self.names.constants))
+        self.err(f"expected a number{' or ' + names if names else ''}, got "
+                 f"{'end of text' if t.kind == 'end' else repr(t.text)}")
 
     # grammar ---------------------------------------------------------------------------------
     def parse(self) -> Formula:

@@ -1,4 +1,10 @@
-"""What every method returns: a trajectory on the Ts grid and the solver's own account of itself."""
+"""The contract between methods, the harness and the simulator: what a method is and what it returns.
+
+``Method`` is what the harness calls (``validate`` before anything runs, ``plan`` in the
+child process); ``PlanResult`` is a trajectory on the Ts grid with the solver's own account
+of itself; ``Status`` names every outcome. Methods, metrics and sim import these from here,
+so none depends on another's package.
+"""
 
 from __future__ import annotations
 
@@ -61,6 +67,15 @@ class PlanResult:
 
 
 class Method(Protocol):
+    """A planner the harness can run: built from ``method.*`` options, then validated, then asked to plan.
+
+    ``validate`` raises ``ValueError`` naming the option when this configuration cannot plan
+    ``scenario`` (before anything is written); ``plan`` returns a ``PlanResult`` and never
+    grades itself: the harness checks the trajectory.
+    """
+
     name: str
+
+    def validate(self, scenario) -> None: ...
 
     def plan(self, scenario, *, seed: int) -> PlanResult: ...
