@@ -25,10 +25,14 @@ for e in $EXPERIMENTS; do
 done
 (cd "$tree" && PYTHONPATH="$tree" "$PY" -m towerbench.collect "$scratch/runs" --out "$scratch")
 (cd "$tree" && PYTHONPATH="$tree" "$PY" -m towerbench.check_runs "$scratch/runs.csv" --clean-at "$sha")
+# edit nothing of this script while it runs: bash reads it as it goes
 rm -rf results/runs.old
 if [ -d results/runs ]; then mv results/runs results/runs.old; fi
 mv "$scratch/runs" results/runs
 rm -rf results/runs.old
-"$PY" -m towerbench.collect results/runs --out results
-"$PY" -m paper_figs.make_all results
-echo "make paper: results/ regenerated at $sha"
+# the tables, figures and claims by the same commit's code, into this tree's results/
+in_tree() { (cd "$tree" && PYTHONPATH="$tree" "$PY" "$@"); }
+in_tree -m towerbench.collect "$ROOT/results/runs" --out "$ROOT/results"
+in_tree -m paper_figs.make_all "$ROOT/results"
+in_tree -m towerbench.claims "$ROOT/results" --readme "$ROOT/README.md"
+echo "make paper: results/ regenerated at $sha; commit results/ and README.md"

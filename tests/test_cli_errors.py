@@ -54,8 +54,10 @@ def _files(root):
     ("force=1", "force must be true or false (got 1)"),
     ("scenario.params.T=1e308", "scenario.params.T / Ts must be at most 100000 samples (got T = 1e+308"),
     ("scenario.params.Ts=0.0001", "scenario.params.T / Ts must be at most 100000 samples"),
-    ("scenario.targets.0.drone=inf", "scenario.targets.tr1.drone must be a drone id 1, 2, ... (got inf)"),
-    ("scenario.homes.0.window_s=[30.0]", "scenario.homes.home1.window_s must be [start, end] (got [30.0])"),
+    ("scenario.homes.0.drone=inf", "scenario.homes.home1.drone must be a drone id 1, 2, ... (got inf)"),
+    ("+scenario.targets.0.drone=1", "scenario.targets.tr1.drone is set, but scenario.allocation = 'paper' computes it"),
+    ("+scenario.homes.0.window_s=[30.0]", "scenario.homes.home1.window_s is set, but scenario.allocation = 'paper' "
+                                          "computes it"),
     ("flight=paper_disturbances flight.disturbances.pushes=5", "flight.disturbances.pushes must be a list of pushes (got 5)"),
     ("flight=nominal flight.rate_hz=20000", "flight.rate_hz must be a number in [100, 2000] (got 20000)"),
     ("scenario.obstacles.0.prism.sides=100000", "region 'tower': prism sides must be an integer in 3..256 (got 100000)"),

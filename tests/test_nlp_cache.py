@@ -54,7 +54,7 @@ def test_second_plan_of_the_same_problem_builds_no_derivatives(tmp_path, monkeyp
     monkeypatch.setattr(nlpmod, "_MEMORY", type(nlpmod._MEMORY)())
     scn = load_scenario("power_tower_2d4t_short")
     first = STLPlanner().plan(scn, seed=0)
-    second = STLPlanner().plan(scn, seed=1)
+    second = STLPlanner().plan(scn, seed=0)  # another seed starts elsewhere: other working sets
     assert first.info["cached_solvers"] == 0
     assert second.info["cached_solvers"] == len(second.info["rounds"])
     assert np.array_equal(first.trajectory.p, second.trajectory.p)

@@ -75,7 +75,7 @@ def test_a_mission_that_cannot_be_met_is_never_a_success(tmp_path):
     ("scenario.homes.0.start=[7.0,9.0,5.0]", "home 'home1': start [7.0, 9.0, 5.0] is inside obstacle 'tower'"),
     ("scenario.homes.0.start=[20.0,2.0,1.0]", "home 'home1': start [20.0, 2.0, 1.0] is outside the workspace"),
     ("scenario.targets.0.box={lo:[6.0,8.0,10.0],hi:[8.0,10.0,12.0]}", "target 'tr1' lies inside obstacle 'tower'"),
-    ("scenario.targets.0.drone=3", "scenario.targets.tr1.drone = 3 has no home"),
+    ("scenario.homes.0.drone=3", "scenario.homes: drone ids must be 1..2, one home each, or left out (got [2, 3])"),
     ("+scenario.mission.reach_tr1='F[0,19](G[0,1](in(tr9)))'", "scenario.mission.reach_tr1: 1:19: unknown region 'tr9'"),
     ("+scenario.mission.reach_tr1='F[0,19](G[0,1](in(tr1))'", "scenario.mission.reach_tr1: 1:24: expected ')'"),
     ("+scenario.mission.home_d1='F[36,24](in(home1))'", "scenario.mission.home_d1: 1:1: interval [36, 24] is reversed"),

@@ -111,6 +111,8 @@ def _cfg():
     (lambda c: c["targets"][0].update(window_s=[0.0, 10.01]), r"not on the Ts = 0.05 s grid"),
     (lambda c: c["targets"][0].update(drone=3), r"scenario.targets.tr1.drone = 3 has no home"),
     (lambda c: c["targets"][0].update(drone=1.5), r"scenario.targets.tr1.drone must be a drone id"),
+    (lambda c: c["targets"][0].update(drone=float("inf")), r"scenario.targets.tr1.drone must be a drone id"),
+    (lambda c: c["homes"][0].update(window_s=[30.0]), r"scenario.homes.home1.window_s must be \[start, end\]"),
     (lambda c: c["homes"].pop(), r"scenario.targets.tr2.drone = 2 has no home"),
     (lambda c: c["homes"][1].update(start=[3.5, 3.0, 1.0], box={"lo": [3, 2.5, 0], "hi": [4, 3.5, 2]}), "less than delta_min"),
 ])

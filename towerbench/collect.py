@@ -199,7 +199,11 @@ def main(argv: list[str] | None = None) -> int:
               f"(or another sweep) first", file=sys.stderr)
         return 1
     atomic_write_text(out / "runs.csv", df.to_csv(index=False))
+    from towerbench.claims import compute
+
     written = [out / "runs.csv", *write_tables(df, out)]
+    atomic_write_text(out / "claims.md", compute(pd.read_csv(out / "runs.csv")))
+    written.append(out / "claims.md")
     counts = ", ".join(f"{n} {s}" for s, n in df["status"].value_counts().sort_index().items())
     print(f"collect: {len(df)} runs ({counts}) -> {', '.join(map(str, written))}")
     return 0

@@ -318,11 +318,12 @@ def _shape(name, params, workspace, obstacles, targets, homes) -> None:
 def _allocated(params: dict, targets: list, homes: list, method: str, grid: float):
     from towerbench.scenarios.allocation import allocate, windows
 
-    for i, t in enumerate(targets):
-        for key in ("drone", "window_s"):
-            if key in t:
-                raise ScenarioError(f"scenario.targets.{_name('targets', i, t)}.{key} is set, but "
-                                    f"scenario.allocation = {method!r} computes it: remove one of them")
+    for group, items, keys in (("targets", targets, ("drone", "window_s")), ("homes", homes, ("window_s",))):
+        for i, t in enumerate(items):
+            for key in keys:
+                if key in t:
+                    raise ScenarioError(f"scenario.{group}.{_name(group, i, t)}.{key} is set, but "
+                                        f"scenario.allocation = {method!r} computes it: remove one of them")
     try:
         centers = np.array([Region.from_config(_name("targets", i, t), _strip(t)).center
                             for i, t in enumerate(targets)])
