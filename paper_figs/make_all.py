@@ -15,6 +15,7 @@ import pandas as pd
 
 from paper_figs import fig_disturbances, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
 from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
+from towerbench.claims import tradeoff_rows
 from towerbench.collect import write_tables
 from towerbench.io import atomic_save_figure
 
@@ -137,8 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     name, scenario = TRADEOFF
 
     def tradeoff():
-        sweep = df[(df["scenario"] == scenario) & (df["method"] == "stl_energy")
-                   & _overrides(df).str.contains("energy_weight")]
+        sweep = tradeoff_rows(df, scenario)
         return fig_tradeoff.make(sweep, pick_run(df, scenario, "stl")) if len(sweep) >= 2 else \
             "needs the energy_tradeoff sweep"
     attempt(name, tradeoff)

@@ -43,6 +43,8 @@ def _files(root):
     ("seed=abc", "seed must be an integer in 0..4294967295 (got 'abc')"),
     # issue 14: typed values, options checked before anything runs, no tracebacks
     ("method.lazy='false'", "method.lazy must be true or false (got 'false')"),
+    ("scenario.params.v_max=true", "scenario.params.v_max must be a number (got True)"),
+    ("scenario.params.v_max='3'", "scenario.params.v_max must be a number (got '3')"),
     ("method.max_iter=2.5", "method.max_iter must be an integer (got 2.5)"),
     ("flight=nominal flight.replanner.enabled='false'", "flight.replanner.enabled must be true or false (got 'false')"),
     ("flight=nominal flight.replanner.enabled=maybe", "flight.replanner.enabled must be true or false (got 'maybe')"),

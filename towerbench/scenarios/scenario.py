@@ -383,12 +383,13 @@ def _window(spec, T: float, group: str = "targets", default=None) -> tuple[float
 
 
 def _number(key: str, v) -> float:
+    """A typed number: a string or a bool where a number belongs is an error naming the key."""
     if isinstance(v, bool) or not isinstance(v, (int, float)):
-        try:
-            v = float(v)
-        except (TypeError, ValueError):
-            raise ScenarioError(f"{key} must be a number (got {v!r})") from None
-    return float(v)
+        raise ScenarioError(f"{key} must be a number (got {v!r})")
+    try:
+        return float(v)
+    except OverflowError:
+        raise ScenarioError(f"{key} must be a number of reasonable size (got {v!r})") from None
 
 
 def _finite(key: str, v: float) -> None:
