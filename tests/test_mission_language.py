@@ -112,7 +112,7 @@ def test_missions_name_the_scenario_params_instead_of_restating_them(tower):
 
 
 def test_the_mission_ends_at_home_and_stays():
-    """Issue 12: once back inside its home region in [2T/3, T], a drone stays there until T."""
+    """Issue 12: back inside the home region in the home window, a drone stays there until T."""
     from towerbench.stl import Signal
 
     s = load_scenario("power_tower_2d4t_short")
@@ -120,11 +120,14 @@ def test_the_mission_ends_at_home_and_stays():
     T, Ts = s.params.T, s.params.Ts
     t = np.arange(s.params.n_steps) * Ts
     inside, outside = home.start, home.start + np.array([0.0, 0.0, 3.0])  # 2 m above the home box
-    stay = np.where((t >= 30)[:, None], inside, outside)
-    leave = np.where(((t >= 26) & (t < 30))[:, None], inside, outside)  # touches home, then hovers above
-    h = s.mission_text["home_d1"]
-    for p, ok in ((stay, True), (leave, False)):
+    cases = {
+        "back at 30 s, then stays": (np.where((t >= 30)[:, None], inside, outside), True),
+        "touches home, then hovers above it": (np.where(((t >= 26) & (t < 30))[:, None], inside, outside), False),
+        "back, leaves at 34 s, back at the very end": (np.where((((t >= 26) & (t < 34)) | (t >= 35.9))[:, None],
+                                                                 inside, outside), False),
+    }
+    for what, (p, ok) in cases.items():
         sig = Signal(np.stack([p, np.repeat(s.home_of(2).start[None], t.size, axis=0)]), Ts)
         rho = s.mission.named_robustness(sig)["home_d1"]
-        assert (rho > 0) is ok, (h, rho)
-    assert h.startswith(f"G[{home.window_s[0]:g},{T:g}](in(home1)) | G[25,36]") and h.endswith("G[36,36](in(home1))")
+        assert (rho > 0) is ok, (what, rho)
+    assert s.mission_text["home_d1"] == "G[33,36](in(home1))"  # 24 + 3 (36 - 24) / 4

@@ -154,4 +154,4 @@ def test_a_param_changed_at_the_entry_point_moves_the_plan_and_the_score(tmp_pat
     else:
         assert row["p_scenario_T"] == 45.0 and row["success"]
         assert scn.mission_text["safe_d1"] == "G[0,45](safe(d1))"
-        assert scn.mission_text["home_d1"].startswith("G[30,45](in(home1))")
+        assert scn.mission_text["home_d1"] == "G[41,45](in(home1))"  # 30 + 3 (45 - 30) / 4 = 41.25, on 0.5 s

@@ -150,7 +150,7 @@ def test_scenario_json_round_trip(tower):
 def test_mission_reads_as_the_stated_mission(tower):
     text = str(tower.mission)
     assert "F[0,19](G[0,1](in(tr1, d1)))" in text and "F[20,39](G[0,1](in(tr3, d1)))" in text
-    assert "G[40,60](in(home2, d2)) | G[41,60](in(home2, d2))" in text and "G[0,60](dist(d1, d2) >= 3)" in text
+    assert "G[55,60](in(home2, d2))" in text and "G[0,60](dist(d1, d2) >= 3)" in text
     assert "out(tower, d1)" in text and "in(workspace, d2)" in text
 
 

@@ -88,6 +88,7 @@ def compute(df: pd.DataFrame) -> str:
                 f"{', '.join(f'`{x[:12]}`' for x in shas)}, "
                 f"{'every one from a clean tree' if clean else 'NOT all from a clean tree'}.", ""]
     disagree: list[str] = []
+    agree: list[str] = []
 
     # -- the paper sweep
     out += ["## The paper sweep (`experiment=paper`)", ""]
@@ -123,14 +124,22 @@ def compute(df: pd.DataFrame) -> str:
             continue
         med = {k: (float(_num(a, k).median()), float(_num(b, k).median()))
                for k in ("energy_proxy_m2ps3", "energy_J", "robustness", "min_clearance_m")}
-        rows.append([scn, f"{len(a)} / {len(b)}"] + [f"{_f(x)} -> {_f(y)}" for x, y in med.values()])
+        fmts = {"energy_proxy_m2ps3": "{:.3g}", "energy_J": "{:.0f}", "robustness": "{:+.3f}",
+                "min_clearance_m": "{:.3f}"}
+        rows.append([scn, f"{len(a)} / {len(b)}"] + [f"{_f(x, fmts[k])} -> {_f(y, fmts[k])}"
+                                                      for k, (x, y) in med.items()])
         for key, what, want in (("energy_proxy_m2ps3", "acceleration energy (proxy)", "lower"),
                                 ("energy_J", "rotor energy", "lower"), ("robustness", "robustness", "lower"),
                                 ("min_clearance_m", "clearance", "lower")):
             x, y = med[key]
-            if not (y < x):
+            rel = f", {100 * (y - x) / abs(x):+.2g} %" if x else ""
+            if y < x:
+                agree.append(f"On {scn} the energy-aware plan has lower {what} than the plain one "
+                             f"({_f(x, fmts[key])} -> {_f(y, fmts[key])}{rel}), as the paper says.")
+            else:
                 disagree.append(f"On {scn} the energy-aware plan has {'equal' if y == x else 'higher'} {what} than "
-                                f"the plain one ({_f(x)} -> {_f(y)}); the paper says {want}.")
+                                f"the plain one ({_f(x, fmts[key])} -> {_f(y, fmts[key])}{rel}); the paper says "
+                                f"{want}.")
     out += _table(["scenario", "replicates (plain / energy-aware)", "energy proxy (m^2/s^3)", "rotor energy (J)",
                    "exact robustness", "min clearance (m)"], rows) + [""]
 
@@ -163,11 +172,14 @@ def compute(df: pd.DataFrame) -> str:
         out += _table(["scenario", "method", "variant", "replicates", "tracking RMS (m)", "plan robustness",
                        "flown robustness", "worst flown", "triggers", "max replan latency (ms)"], rows) + [""]
         lat = float(_num(fl, "replan_latency_max_ms").max())
-        if math.isfinite(lat) and lat >= 1000:
-            disagree.append(f"The paper replans in under 1 s; our slowest replanned segment took {lat:.0f} ms.")
+        if math.isfinite(lat):
+            (disagree if lat >= 1000 else agree).append(
+                f"The paper replans in under 1 s; our slowest replanned segment in these flights took {lat:.0f} ms.")
 
     out += ["## Where our data disagree with the paper", ""]
     out += [f"- {d}" for d in disagree] if disagree else ["- nowhere in these rows."]
+    out += ["", "## Where they agree", ""]
+    out += [f"- {d}" for d in agree] if agree else ["- nowhere in these rows."]
     return "\n".join(out) + "\n"
 
 

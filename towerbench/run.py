@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import ctypes
 import dataclasses
+import functools
 import hashlib
 import json
 import math
@@ -107,13 +108,24 @@ def build_method_from_cfg(node: DictConfig):
 
 
 def config_hash(cfg: DictConfig) -> str:
-    """Hash of the resolved scenario, method and seed (and flight, when flown): what makes two runs the same run."""
+    """Hash of the resolved scenario, method and seed (and flight, when flown): what makes two runs the same run.
+
+    The scenario's mission is generated from its config by code, so the hash covers the
+    mission text the scenario states too: a change of that code is a new run, not a cached one.
+    """
     data = {k: OmegaConf.to_container(cfg[k], resolve=True) for k in ("scenario", "method")}
+    data["mission"] = _mission_text(json.dumps(data["scenario"], sort_keys=True))
     data["seed"] = int(cfg.seed)
     flight = cfg.get("flight")
     if flight is not None and flight.get("enabled"):  # unflown runs keep the hash they always had
         data["flight"] = OmegaConf.to_container(flight, resolve=True)
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+
+
+@functools.lru_cache(maxsize=64)
+def _mission_text(scenario_json: str) -> dict:
+    node = OmegaConf.create(json.loads(scenario_json))
+    return dict(build_scenario_from_cfg(node).mission_text)
 
 
 def run_dir_of(cfg: DictConfig) -> Path:

@@ -14,7 +14,7 @@
 #   G[0,T](in(workspace) & out(every obstacle))
 #   & F[a_k, b_k - dwell_s](G[0,dwell_s](in(target_k)))   for each target k of d's cluster,
 #                                                          windows in navigation order
-#   & (G[t1,T](in(home_d)) | G[t2,T](in(home_d)) | ... )   t1 = 2T/3, t2, ... every 1 s, up to T
+#   & G[b,T](in(home_d))          b = 2T/3 + 3 (T - 2T/3) / 4 = 11T/12 on a 0.5 s grid (55 s)
 # and for each pair: G[0,T](dist(d_i, d_j) >= delta_min).
 # Departures from that text and from eq. (5) (which conjoins "in tr1" and "in tr3" at one
 # instant and cannot be satisfied):
@@ -22,11 +22,14 @@
 #   tr3 for drone 1, tr2 then tr4 for drone 2: allocation "paper"), which encodes the
 #   navigation order and lets the regions be disjoint;
 # - a dwell of dwell_s seconds inside a target models image collection;
-# - "returning to the initial position" is being inside the home region (a 2 m box around
-#   the start) from the return until T: a drone may not touch home and leave. The return
-#   time is chosen on a 1 s grid (STL's intervals are fixed), so a drone back at 30.3 s is
-#   judged from 31 s on. "At rest" is not a position predicate: the STL planners end with
-#   v = a = 0 (method.rest_at_end), and the row's end_speed_mps reports it for every method.
+# - "returning to the initial position within [2T/3, T]" is being back inside the home region
+#   (a 2 m box around the start) by 11T/12 and inside it from then until T, so a drone may not
+#   touch home and leave. A return at any time in [2T/3, T] followed by a stay until T has no
+#   fixed-interval STL form: the disjunction of G[t,T](in(home)) over t equals its weakest term,
+#   "inside at T", and adding "outside before t" caps the robustness at the few centimetres a
+#   drone moves in one Ts step across the boundary. "At rest" is not a position predicate: the
+#   STL planners end with v = a = 0 (method.rest_at_end), and the row's end_speed_mps reports
+#   it for every method.
 _target_: towerbench.scenarios.build_scenario
 name: power_tower_2d4t
 description: "2 drones, 4 targets around a 20 m observation tower (paper Fig. 3)"

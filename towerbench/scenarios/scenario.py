@@ -14,7 +14,7 @@ from towerbench.stl.formula import Separation, to_steps
 from towerbench.stl.parse import Names, parse_parts
 
 
-HOME_GRID_S = 1.0  # the grid of return times in the home conjunct (home_text)
+HOME_GRID_S = 0.5  # the grid of the home conjunct's start (home_text): the planner's eval grid
 MAX_STEPS = 100_000  # samples per drone on the Ts grid (2d4t has 1200): beyond this every check takes hours
 
 
@@ -192,29 +192,27 @@ class Scenario:
                         f"homes of drones {i + 1} and {j + 1} are {d:.2f} m apart, less than delta_min = {p.delta_min}")
 
     def home_text(self, drone: int) -> str:
-        """Back home inside the home window [a, T], and inside it from then until T.
+        """Back inside the home region by three quarters of the home window [a, T], and inside it until T.
 
-        STL's intervals are fixed, so "from its return until T" is written as a choice of the
-        return time t on a grid of HOME_GRID_S seconds: ``G[t1,T](in(home)) | G[t2,T](in(home)) | ...``
-        for t1 = a, t2 = a + 1, ..., T. A drone back at 30.3 s is judged inside from 31 s on.
+        ``G[b, T](in(home))`` with b = a + 3 (T - a) / 4 rounded down to HOME_GRID_S. Why not "back at
+        any time in [a, T], then inside until T": with fixed intervals that is a disjunction of
+        ``G[t, T](in(home))`` over t, which equals its weakest term, ``G[T, T](in(home))``
+        (inside at T only); writing "outside before t" into it instead caps the robustness at
+        the few centimetres a drone moves in one Ts step as it crosses the boundary.
         """
         h = self.home_of(drone)
         a, T = h.window_s[0], self.params.T
+        b = max(a, math.floor((a + 3 * T) / 4 / HOME_GRID_S + 1e-9) * HOME_GRID_S)
         n = lambda x: format(float(x), ".10g")  # noqa: E731
-        starts, t = [], a
-        while t < T - 1e-9:
-            starts.append(t)
-            t = math.floor(t / HOME_GRID_S + 1 + 1e-9) * HOME_GRID_S
-        starts.append(T)
-        return " | ".join(f"G[{n(t)},{n(T)}](in({h.region.name}))" for t in starts)
+        return f"G[{n(b)},{n(T)}](in({h.region.name}))"
 
     def stated_mission_text(self) -> dict[str, str]:
         """The stated mission of Sec. V-A, in the mission language (not eq. 5, which is unsatisfiable).
 
         For every drone: always inside the workspace and outside every obstacle; each target of
         its cluster reached and held for ``dwell_s`` inside that target's window (windows in
-        navigation order); back inside its home region within the home window [2T/3, T] and
-        inside it from then until T (``home_text``). For every pair: always at least
+        navigation order); back inside its home region by three quarters of the home window
+        [2T/3, T] and inside it from then until T (``home_text``). For every pair: always at least
         ``delta_min`` apart.
         """
         p = self.params
