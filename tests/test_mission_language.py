@@ -117,7 +117,7 @@ def test_the_mission_ends_at_home_and_stays():
 
     s = load_scenario("power_tower_2d4t_short")
     home = s.home_of(1)
-    T, Ts = s.params.T, s.params.Ts
+    Ts = s.params.Ts
     t = np.arange(s.params.n_steps) * Ts
     inside, outside = home.start, home.start + np.array([0.0, 0.0, 3.0])  # 2 m above the home box
     cases = {

@@ -1,9 +1,9 @@
 hydra:
   run:
-    dir: ${runs_dir}/${scenario.name}/${method.name}/seed${seed}/${hydra.job.override_dirname}
+    dir: .
   sweep:
     dir: ${runs_dir}
-    subdir: ${scenario.name}/${method.name}/seed${seed}/${hydra.job.override_dirname}
+    subdir: .
   launcher:
     _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
   sweeper:
@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/regen_runs
+    - runs_dir=/tmp/towerbench-paper-18ufgB/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /tmp/towerbench-paper-18ufgB/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /tmp/towerbench-paper-18ufgB/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -236,12 +236,9 @@ scenario:
       - 12.5
       - 14.0
       - 4.0
+  allocation: paper
   targets:
   - name: tr1
-    drone: 1
-    window_s:
-    - 0.0
-    - 20.0
     box:
       lo:
       - 6.0
@@ -252,10 +249,6 @@ scenario:
       - 5.0
       - 21.5
   - name: tr3
-    drone: 1
-    window_s:
-    - 20.0
-    - 40.0
     box:
       lo:
       - 1.5
@@ -266,10 +259,6 @@ scenario:
       - 10.0
       - 18.0
   - name: tr2
-    drone: 2
-    window_s:
-    - 0.0
-    - 20.0
     box:
       lo:
       - 6.0
@@ -280,10 +269,6 @@ scenario:
       - 15.0
       - 21.5
   - name: tr4
-    drone: 2
-    window_s:
-    - 20.0
-    - 40.0
     box:
       lo:
       - 10.5
@@ -300,9 +285,6 @@ scenario:
     - 2.0
     - 2.0
     - 1.0
-    window_s:
-    - 40.0
-    - 60.0
     box:
       lo:
       - 1.0
@@ -318,9 +300,6 @@ scenario:
     - 12.0
     - 16.0
     - 1.0
-    window_s:
-    - 40.0
-    - 60.0
     box:
       lo:
       - 11.0
@@ -330,16 +309,6 @@ scenario:
       - 13.0
       - 17.0
       - 2.0
-  mission:
-    safe_d1: G[0,60](safe(d1))
-    reach_tr1: F[0,19](G[0,1](in(tr1)))
-    reach_tr3: F[20,39](G[0,1](in(tr3)))
-    home_d1: F[40,60](in(home1))
-    safe_d2: G[0,60](safe(d2))
-    reach_tr2: F[0,19](G[0,1](in(tr2)))
-    reach_tr4: F[20,39](G[0,1](in(tr4)))
-    home_d2: F[40,60](in(home2))
-    sep_d1_d2: G[0,60](dist(d1, d2) >= 3)
 method:
   _target_: towerbench.methods.stl_planner.STLPlanner
   name: stl
@@ -377,7 +346,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/regen_runs
+runs_dir: /tmp/towerbench-paper-18ufgB/runs
 force: false
 harness:
   isolate: true
