@@ -35,6 +35,7 @@ def _base(case: int) -> dict:
         raw["targets"], raw["homes"] = extra["targets"], extra["homes"]
     raw.pop("_target_", None)
     raw.pop("mission", None)
+    raw.pop("allocation", None)  # the bisection allocates its own (balanced) for each fleet size
     for t in raw["targets"]:
         t.pop("drone", None), t.pop("window_s", None)
     for h in raw["homes"]:
