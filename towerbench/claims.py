@@ -184,7 +184,10 @@ def compute(df: pd.DataFrame) -> str:
 
 
 def readme_block(text: str) -> str:
-    return f"{BEGIN}\n{text.split(chr(10), 1)[1].lstrip()}{END}"
+    """claims.md without its title, its headings one level down (they sit under the README's Results)."""
+    body = text.split("\n", 1)[1].lstrip()
+    body = "\n".join("#" + line if line.startswith("##") else line for line in body.split("\n"))
+    return f"{BEGIN}\n{body}{END}"
 
 
 def splice(readme: str, claims: str) -> str:
