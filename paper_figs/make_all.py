@@ -16,7 +16,7 @@ import pandas as pd
 from paper_figs import fig_disturbances, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
 from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
 from towerbench.claims import tradeoff_rows
-from towerbench.collect import write_tables
+from towerbench.collect import variants, write_tables
 from towerbench.io import atomic_save_figure
 
 FIRST = ("towerbench experiment=paper hydra/launcher=joblib, then "
@@ -49,21 +49,17 @@ DISTURBANCES = [
 def pick_flight(df: pd.DataFrame, scenario: str, method: str, variant) -> pd.Series | None:
     """The lowest-seed flown run of (scenario, method) whose plan is a checked success, made with ``variant``
     (the runs' ``overrides``, or a tuple of equivalent ones)."""
-    variants = (variant,) if isinstance(variant, str) else tuple(variant)
+    wanted = (variant,) if isinstance(variant, str) else tuple(variant)
     if "flight_status" not in df:
         return None
-    g = df[(df["scenario"] == scenario) & (df["method"] == method) & (_overrides(df).isin(variants))
+    g = df[(df["scenario"] == scenario) & (df["method"] == method) & (variants(df).isin(wanted))
            & (df["flight_status"] == "flown") & (df["success"].astype(str).str.lower() == "true")]
     return g.sort_values("seed").iloc[0] if len(g) else None
 
 
-def _overrides(df: pd.DataFrame) -> pd.Series:
-    return df["overrides"].fillna("").astype(str) if "overrides" in df else pd.Series("", index=df.index)
-
-
 def _default_options(g: pd.DataFrame) -> pd.DataFrame:
     """Runs made with the method's configured options (no overrides beyond scenario, method and seed)."""
-    return g[_overrides(g) == ""]
+    return g[variants(g) == ""]
 
 
 def pick_run(df: pd.DataFrame, scenario: str, method: str) -> pd.Series | None:

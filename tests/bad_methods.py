@@ -1,4 +1,4 @@
-"""Methods that misbehave on purpose, to exercise the harness: a NaN trajectory, a hang."""
+"""Methods that misbehave on purpose, to exercise the harness: a NaN trajectory, a hang, a seed-blind plan."""
 
 import time
 
@@ -7,44 +7,49 @@ import numpy as np
 from towerbench.contract import PlanResult, Status, Trajectory
 
 
-class NaNMethod:
-    """Claims success but returns a trajectory full of NaN."""
+class FakeMethod:
+    """What every test-only method shares: a name, no options to validate, and the scenario's Ts grid."""
 
-    def __init__(self, name: str = "nan"):
+    def __init__(self, name: str):
         self.name = name
 
     def validate(self, scenario):
         pass
 
+    @staticmethod
+    def grid(scenario) -> np.ndarray:
+        return np.linspace(0, scenario.params.T, scenario.params.n_steps)
+
+
+class NaNMethod(FakeMethod):
+    """Claims success but returns a trajectory full of NaN."""
+
+    def __init__(self, name: str = "nan"):
+        super().__init__(name)
+
     def plan(self, scenario, *, seed: int):
-        t = np.linspace(0, scenario.params.T, scenario.params.n_steps)
+        t = self.grid(scenario)
         p = np.full((scenario.n_drones, t.size, 3), np.nan)
         return PlanResult(Status.SOLVED, Trajectory(t, p, p.copy(), p.copy()), "Solve_Succeeded", 1, 0.0, 0.0)
 
 
-class SleepMethod:
+class SleepMethod(FakeMethod):
     """Never returns within any sensible budget."""
 
     def __init__(self, name: str = "sleep"):
-        self.name = name
-
-    def validate(self, scenario):
-        pass
+        super().__init__(name)
 
     def plan(self, scenario, *, seed: int):
         time.sleep(3600)
 
 
-class HoverMethod:
+class HoverMethod(FakeMethod):
     """Ignores its seed: every drone holds its start. Seeds of it are one sample, not replicates."""
 
     def __init__(self, name: str = "hover"):
-        self.name = name
-
-    def validate(self, scenario):
-        pass
+        super().__init__(name)
 
     def plan(self, scenario, *, seed: int):
-        t = np.linspace(0, scenario.params.T, scenario.params.n_steps)
+        t = self.grid(scenario)
         p = np.repeat(scenario.starts[:, None, :], t.size, axis=1)
         return PlanResult(Status.SOLVED, Trajectory(t, p, np.zeros_like(p), np.zeros_like(p)), "held", 0, 0.0, 0.0)

@@ -2,13 +2,12 @@
 
 import ctypes
 
+from bad_methods import FakeMethod
 
-class CrashingMethod:
+
+class CrashingMethod(FakeMethod):
     def __init__(self, name: str = "crash"):
-        self.name = name
-
-    def validate(self, scenario):
-        pass
+        super().__init__(name)
 
     def plan(self, scenario, *, seed: int):
         ctypes.string_at(0)  # reads address 0: SIGSEGV in this process only

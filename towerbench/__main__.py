@@ -36,9 +36,10 @@ def app(cfg: DictConfig) -> str:
     overrides = str(hc.job.override_dirname or "")
     try:
         check_top(cfg)
-        run_dir = run_dir_of(cfg)
+        chash = config_hash(cfg)
+        run_dir = run_dir_of(cfg, chash)
         if not cfg.force:
-            row = cached_row(run_dir, config_hash(cfg), harness_of(cfg).timeout_s)
+            row = cached_row(run_dir, chash, harness_of(cfg).timeout_s)
             if row is not None:
                 print(f"cached (same config, force=true to repeat): {row['status']}"
                       f"{'' if row.get('success') else ' (not a checked solution)'} -> {run_dir}")

@@ -15,10 +15,9 @@ import math
 import sys
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
-from towerbench.collect import replicates, variants
+from towerbench.collect import numeric, replicates, variants
 from towerbench.io import atomic_write_text
 
 BEGIN, END = "<!-- claims:begin -->", "<!-- claims:end -->"
@@ -26,16 +25,12 @@ PAPER_RUNTIME_S = {("power_tower_2d4t", "stl"): 21.0, ("power_tower_4d8t", "stl"
                    ("power_tower_2d4t", "rrtstar"): 8.0}  # Sec. V; MATLAB + CasADi, i7-8565U
 
 
-def _num(g: pd.DataFrame, col: str) -> pd.Series:
-    return pd.to_numeric(g[col], errors="coerce") if col in g else pd.Series(np.nan, index=g.index)
-
-
 def _f(v: float, fmt: str = "{:.3g}") -> str:
     return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v)
 
 
 def _med(g, col, fmt="{:.3g}") -> str:
-    x = _num(g, col).dropna()
+    x = numeric(g, col).dropna()
     if x.empty:
         return "n/a"
     if len(x) == 1:
@@ -66,8 +61,8 @@ def tradeoff_rows(df: pd.DataFrame, scenario: str = "power_tower_2d4t_ea") -> pd
            & ((ov == "") | ov.str.fullmatch(r"method\.energy_weight=[^,]+"))]
     if "p_method_energy_weight" not in g:
         return g.iloc[0:0]
-    g = g.assign(_w=pd.to_numeric(g["p_method_energy_weight"], errors="coerce"))
-    return g.sort_values("_w").drop_duplicates("_w").drop(columns="_w")
+    w = pd.to_numeric(g["p_method_energy_weight"], errors="coerce").sort_values(kind="stable")
+    return g.loc[w.drop_duplicates().index]
 
 
 def _table(header: list[str], rows: list[list[str]]) -> list[str]:
@@ -102,14 +97,14 @@ def compute(df: pd.DataFrame) -> str:
             paper = PAPER_RUNTIME_S.get((scn, meth))
             rows.append([scn, meth, f"{int(ok.sum())}/{len(g)}", _med(g, "runtime_s"),
                          _f(paper, "{:g}") if paper else "-", _med(g, "robustness", "{:+.3f}"),
-                         _f(float(_num(g, "robustness").min()), "{:+.3f}"), _med(g, "energy_proxy_m2ps3"),
+                         _f(float(numeric(g, "robustness").min()), "{:+.3f}"), _med(g, "energy_proxy_m2ps3"),
                          _med(g, "min_clearance_m"), _med(g, "path_length_m")])
             if meth == "rrtstar" and ok.mean() < 0.9:
                 disagree.append(f"The paper's kinodynamic RRT* plans the fleet (it reports 8 s); ours is a checked "
                                 f"solution in {int(ok.sum())} of {len(g)} replicates on {scn}.")
             if paper and meth == "stl":
                 disagree.append(f"The paper's STL planner takes {paper:g} s on {scn} (MATLAB, i7-8565U); ours takes "
-                                f"{_f(float(_num(g, 'runtime_s').median()))} s (median) on this machine, Python and "
+                                f"{_f(float(numeric(g, 'runtime_s').median()))} s (median) on this machine, Python and "
                                 f"CasADi: a faster number, on other hardware.")
     out += _table(["scenario", "method", "successes / replicates", "plan time (s)", "paper (s)", "exact robustness",
                    "worst robustness", "energy proxy (m^2/s^3)", "min clearance (m)", "path length (m)"], rows) + [""]
@@ -122,7 +117,7 @@ def compute(df: pd.DataFrame) -> str:
         a, b = _group(df, scn, "stl"), _group(df, scn, "stl_energy")
         if a.empty or b.empty:
             continue
-        med = {k: (float(_num(a, k).median()), float(_num(b, k).median()))
+        med = {k: (float(numeric(a, k).median()), float(numeric(b, k).median()))
                for k in ("energy_proxy_m2ps3", "energy_J", "robustness", "min_clearance_m")}
         fmts = {"energy_proxy_m2ps3": "{:.3g}", "energy_J": "{:.0f}", "robustness": "{:+.3f}",
                 "min_clearance_m": "{:.3f}"}
@@ -166,12 +161,12 @@ def compute(df: pd.DataFrame) -> str:
             flown = h[h["flight_status"] == "flown"]
             rows.append([scn, meth, ov or "-", str(len(h)), _med(flown, "track_rms_m", "{:.3f}"),
                          _med(flown, "robustness", "{:+.3f}"), _med(flown, "flown_robustness", "{:+.3f}"),
-                         _f(float(_num(flown, "flown_robustness").min()), "{:+.3f}"),
-                         _f(float(_num(flown, "n_triggers").sum()), "{:.0f}"),
-                         _f(float(_num(flown, "replan_latency_max_ms").max()), "{:.0f}")])
+                         _f(float(numeric(flown, "flown_robustness").min()), "{:+.3f}"),
+                         _f(float(numeric(flown, "n_triggers").sum()), "{:.0f}"),
+                         _f(float(numeric(flown, "replan_latency_max_ms").max()), "{:.0f}")])
         out += _table(["scenario", "method", "variant", "replicates", "tracking RMS (m)", "plan robustness",
                        "flown robustness", "worst flown", "triggers", "max replan latency (ms)"], rows) + [""]
-        lat = float(_num(fl, "replan_latency_max_ms").max())
+        lat = float(numeric(fl, "replan_latency_max_ms").max())
         if math.isfinite(lat):
             (disagree if lat >= 1000 else agree).append(
                 f"The paper replans in under 1 s; our slowest replanned segment in these flights took {lat:.0f} ms.")

@@ -70,7 +70,8 @@ def gather(roots: list[Path], out: Path) -> tuple[pd.DataFrame, list[str]]:
     return df, warnings
 
 
-def _num(df, col):
+def numeric(df, col):
+    """``df[col]`` as numbers (NaN where missing or not a number), or all NaN when the column is absent."""
     return pd.to_numeric(df[col], errors="coerce") if col in df else pd.Series(np.nan, index=df.index)
 
 
@@ -103,19 +104,19 @@ def summarize(df: pd.DataFrame) -> pd.DataFrame:
     for (scn, meth, var), rows in df.groupby(["scenario", "method", "variant"], sort=True):
         g = replicates(rows)
         succ = g["success"].fillna(False).astype(bool) if "success" in g else pd.Series(False, index=g.index)
-        rt = _num(g, "runtime_s")
+        rt = numeric(g, "runtime_s")
         statuses = ", ".join(f"{k} {v}" for k, v in g["status"].value_counts().sort_index().items())
-        rob = _num(g, "robustness")
+        rob = numeric(g, "robustness")
         out.append({
             "scenario": scn, "method": meth, "variant": var or "-", "runs": len(rows), "replicates": len(g),
             "success_rate": succ.mean(),
             "runtime_median_s": rt.median(), "runtime_iqr_s": rt.quantile(0.75) - rt.quantile(0.25),
             "robustness_median": rob.median(), "robustness_iqr": rob.quantile(0.75) - rob.quantile(0.25),
             "robustness_min": rob.min(),
-            "energy_proxy_median": _num(g, "energy_proxy_m2ps3").median(),
-            "energy_J_median": _num(g, "energy_J").median(),
-            "min_separation_m": _num(g, "min_separation_m").min(),
-            "min_clearance_m": _num(g, "min_clearance_m").min(), "statuses": statuses,
+            "energy_proxy_median": numeric(g, "energy_proxy_m2ps3").median(),
+            "energy_J_median": numeric(g, "energy_J").median(),
+            "min_separation_m": numeric(g, "min_separation_m").min(),
+            "min_clearance_m": numeric(g, "min_clearance_m").min(), "statuses": statuses,
         })
     return pd.DataFrame(out)
 
@@ -133,13 +134,13 @@ def summarize_flights(df: pd.DataFrame) -> pd.DataFrame:
         out.append({
             "scenario": scn, "method": meth, "variant": var or "-", "runs": len(g), "flown": len(flown),
             "flown_success_rate": ok.mean() if len(flown) else math.nan,
-            "track_rms_median_m": _num(flown, "track_rms_m").median(), "track_max_m": _num(flown, "track_max_m").max(),
-            "robustness_plan_median": _num(flown, "robustness").median(),
-            "robustness_flown_median": _num(flown, "flown_robustness").median(),
-            "robustness_flown_min": _num(flown, "flown_robustness").min(),
-            "max_tilt_deg": _num(flown, "flown_max_tilt_deg").max(),
-            "triggers": _num(flown, "n_triggers").sum(), "replanned": _num(flown, "n_replanned").sum(),
-            "latency_max_ms": _num(flown, "replan_latency_max_ms").max(),
+            "track_rms_median_m": numeric(flown, "track_rms_m").median(), "track_max_m": numeric(flown, "track_max_m").max(),
+            "robustness_plan_median": numeric(flown, "robustness").median(),
+            "robustness_flown_median": numeric(flown, "flown_robustness").median(),
+            "robustness_flown_min": numeric(flown, "flown_robustness").min(),
+            "max_tilt_deg": numeric(flown, "flown_max_tilt_deg").max(),
+            "triggers": numeric(flown, "n_triggers").sum(), "replanned": numeric(flown, "n_replanned").sum(),
+            "latency_max_ms": numeric(flown, "replan_latency_max_ms").max(),
         })
     return pd.DataFrame(out)
 
@@ -202,6 +203,7 @@ def main(argv: list[str] | None = None) -> int:
     from towerbench.claims import compute
 
     written = [out / "runs.csv", *write_tables(df, out)]
+    # from the file just written, so that claims.md is what `python -m towerbench.claims` computes from it
     atomic_write_text(out / "claims.md", compute(pd.read_csv(out / "runs.csv")))
     written.append(out / "claims.md")
     counts = ", ".join(f"{n} {s}" for s, n in df["status"].value_counts().sort_index().items())

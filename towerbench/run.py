@@ -107,14 +107,16 @@ def build_method_from_cfg(node: DictConfig):
         raise ConfigError(f"method: {e}") from None
 
 
-def config_hash(cfg: DictConfig) -> str:
+def config_hash(cfg: DictConfig, scn: Scenario | None = None) -> str:
     """Hash of the resolved scenario, method and seed (and flight, when flown): what makes two runs the same run.
 
     The scenario's mission is generated from its config by code, so the hash covers the
     mission text the scenario states too: a change of that code is a new run, not a cached one.
+    ``scn``, when given, is that config's scenario, already built.
     """
     data = {k: OmegaConf.to_container(cfg[k], resolve=True) for k in ("scenario", "method")}
-    data["mission"] = _mission_text(json.dumps(data["scenario"], sort_keys=True))
+    data["mission"] = (dict(scn.mission_text) if scn is not None
+                       else _mission_text(json.dumps(data["scenario"], sort_keys=True)))
     data["seed"] = int(cfg.seed)
     flight = cfg.get("flight")
     if flight is not None and flight.get("enabled"):  # unflown runs keep the hash they always had
@@ -128,27 +130,29 @@ def _mission_text(scenario_json: str) -> dict:
     return dict(build_scenario_from_cfg(node).mission_text)
 
 
-def run_dir_of(cfg: DictConfig) -> Path:
+def run_dir_of(cfg: DictConfig, chash: str | None = None) -> Path:
     """``runs_dir/<scenario>/<method>/seed<seed>-<config hash>``: the hash decides, the names are for people."""
-    return rundir.run_path(cfg.runs_dir, cfg.scenario.name, cfg.method.name, int(cfg.seed), config_hash(cfg))
+    return rundir.run_path(cfg.runs_dir, cfg.scenario.name, cfg.method.name, int(cfg.seed),
+                           chash or config_hash(cfg))
 
 
-def _fallback_dir(cfg: DictConfig) -> Path:
-    """Where an error row goes when the config cannot even be hashed (its values do not resolve)."""
-    def sel(key):
-        try:
-            return OmegaConf.select(cfg, key, default="unknown", throw_on_resolution_failure=False)
-        except Exception:
-            return "unknown"
-
+def _select(cfg: DictConfig, key: str, default: str = "?") -> str:
+    """A config value as text for an error row, whatever state the config is in."""
     try:
-        chash = config_hash(cfg)
+        return str(OmegaConf.select(cfg, key, default=default, throw_on_resolution_failure=False))
+    except Exception:
+        return default
+
+
+def _error_hash(cfg: DictConfig) -> str:
+    """The config hash, or (when the config cannot even be hashed: its values do not resolve or do not
+    build) a hash of its unresolved text, marked with a leading x."""
+    try:
+        return config_hash(cfg)
     except Exception:
         raw = {k: OmegaConf.to_container(cfg[k], resolve=False) for k in ("scenario", "method") if k in cfg}
         raw["seed"] = str(cfg.get("seed")) if "seed" in cfg else None
-        chash = "x" + hashlib.sha256(json.dumps(raw, sort_keys=True, default=str).encode()).hexdigest()[:15]
-    return rundir.run_path(cfg.get("runs_dir") or "runs", sel("scenario.name"), sel("method.name"),
-                           cfg.get("seed", "unknown"), chash)
+        return "x" + hashlib.sha256(json.dumps(raw, sort_keys=True, default=str).encode()).hexdigest()[:15]
 
 
 def _params(prefix: str, d: dict) -> dict:
@@ -166,7 +170,7 @@ def result_row(cfg: DictConfig, scn: Scenario, result: PlanResult, status: Statu
         "scenario": scn.name,
         "method": str(cfg.method.name),
         "seed": int(cfg.seed),
-        "config_hash": config_hash(cfg),
+        "config_hash": config_hash(cfg, scn),
         "overrides": overrides,
         **_params("p_scenario_", sp),
         **_params("p_method_", OmegaConf.to_container(cfg.method, resolve=True)),
@@ -312,10 +316,10 @@ def _die_with_parent() -> None:  # pragma: no cover - runs in the child between 
         pass
 
 
-def _failed_stage(cfg: DictConfig, runs_dir: Path, status: Status, message: str, elapsed: float,
-                  overrides: str) -> tuple[Path, dict]:
-    """A fresh stage holding the row of a run that did not finish (timeout, crash)."""
-    scn, _, fc = validate(cfg)
+def _failed_stage(discard: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, status: Status, message: str,
+                  elapsed: float, overrides: str) -> tuple[Path, dict]:
+    """A fresh stage, in place of the child's (``discard``), holding the row of a run that did not finish."""
+    shutil.rmtree(discard, ignore_errors=True)
     result = PlanResult(status, None, "", message=message)
     st, metrics = evaluate_plan(scn, result)
     if fc is not None:
@@ -329,8 +333,12 @@ def _failed_stage(cfg: DictConfig, runs_dir: Path, status: Status, message: str,
         raise
 
 
-def execute_in_child(cfg: DictConfig, runs_dir: Path, timeout_s: float, overrides: str = "") -> tuple[Path, dict]:
+def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float,
+                     overrides: str = "") -> tuple[Path, dict]:
     """``execute`` in a fresh interpreter (``towerbench.worker``), killed past ``timeout_s`` or with its parent.
+
+    ``scn`` and ``fc`` are the config's scenario and flight as the parent validated them: the
+    row of a run that did not finish is made from them.
 
     A subprocess rather than multiprocessing, so it works the same under every launcher
     (joblib's loky workers cannot spawn multiprocessing children), and a fresh process per
@@ -350,9 +358,8 @@ def execute_in_child(cfg: DictConfig, runs_dir: Path, timeout_s: float, override
         except subprocess.TimeoutExpired:
             _kill(proc)
             elapsed = time.perf_counter() - t0
-            return _replace_stage(stage, cfg, runs_dir, Status.TIMEOUT,
-                                  f"harness timeout after {timeout_s:g} s (plan, flight and checks)", elapsed,
-                                  overrides)
+            return _failed_stage(stage, cfg, scn, fc, runs_dir, Status.TIMEOUT,
+                                 f"harness timeout after {timeout_s:g} s (plan, flight and checks)", elapsed, overrides)
         except BaseException:  # Ctrl-C, SIGTERM: the child goes too, and its half-written stage
             _kill(proc)
             shutil.rmtree(stage, ignore_errors=True)
@@ -368,8 +375,8 @@ def execute_in_child(cfg: DictConfig, runs_dir: Path, timeout_s: float, override
     code = proc.returncode
     why = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
     tail = " | ".join((err or "").strip().splitlines()[-3:])
-    return _replace_stage(stage, cfg, runs_dir, Status.CRASHED,
-                          f"run process {why}" + (f": {tail}" if tail else ""), elapsed, overrides)
+    return _failed_stage(stage, cfg, scn, fc, runs_dir, Status.CRASHED,
+                         f"run process {why}" + (f": {tail}" if tail else ""), elapsed, overrides)
 
 
 def _kill(proc: subprocess.Popen) -> None:
@@ -378,11 +385,6 @@ def _kill(proc: subprocess.Popen) -> None:
     except (ProcessLookupError, PermissionError):
         pass
     proc.wait()
-
-
-def _replace_stage(stage, cfg, runs_dir, status, message, elapsed, overrides):
-    shutil.rmtree(stage, ignore_errors=True)
-    return _failed_stage(cfg, runs_dir, status, message, elapsed, overrides)
 
 
 def prepare_runs_dir(cfg: DictConfig) -> Path:
@@ -410,13 +412,13 @@ def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None) ->
 
     Raises ``ScenarioError`` / ``ConfigError`` / ``ValueError`` before anything is written.
     """
-    validate(cfg)
+    scn, _, fc = validate(cfg)
     h = harness_of(cfg)
     isolate = h.isolate if isolate is None else isolate
     runs = prepare_runs_dir(cfg)
-    dest = run_dir_of(cfg)
+    dest = run_dir_of(cfg, config_hash(cfg, scn))
     if isolate:
-        stage, row = execute_in_child(cfg, runs, h.timeout_s, overrides)
+        stage, row = execute_in_child(cfg, scn, fc, runs, h.timeout_s, overrides)
     else:
         stage = rundir.new_stage(runs)
         try:
@@ -431,19 +433,10 @@ def error_row(cfg: DictConfig, message: str, overrides: str = "") -> tuple[dict,
     """Inside a sweep, bad input becomes a row with status ``error`` in a run directory of its own."""
     nan = math.nan
     seed = cfg.get("seed")
-    dest = _fallback_dir(cfg)
-
-    def sel(key):
-        try:
-            return str(OmegaConf.select(cfg, key, default="?", throw_on_resolution_failure=False))
-        except Exception:
-            return "?"
-
-    try:
-        chash = config_hash(cfg)
-    except Exception:
-        chash = dest.name.split("-")[-1]
-    row = {"scenario": sel("scenario.name"), "method": sel("method.name"),
+    chash = _error_hash(cfg)
+    dest = rundir.run_path(cfg.get("runs_dir") or "runs", _select(cfg, "scenario.name"),
+                           _select(cfg, "method.name"), cfg.get("seed", "unknown"), chash)
+    row = {"scenario": _select(cfg, "scenario.name"), "method": _select(cfg, "method.name"),
            "seed": seed if isinstance(seed, int) and not isinstance(seed, bool) else nan,
            "config_hash": chash, "overrides": overrides,
            "status": Status.ERROR.value, "solver_status": "", "message": message, "success": False,

@@ -249,6 +249,11 @@ def _states(path: Path, name: str, columns: list[str], n_drones: int) -> tuple[n
     return t, {c: np.stack([g[c].to_numpy() for g in per]) for c in columns}
 
 
+def _xyz(cols: dict, names: list[str]) -> np.ndarray:
+    """Columns (n_drones, n_steps) stacked into (n_drones, n_steps, len(names))."""
+    return np.stack([cols[c] for c in names], axis=-1)
+
+
 def load_run(path: str | Path) -> RunData:
     """A saved run with its plan, verified against its checksums (MissingRunError when there is no plan)."""
     from towerbench.scenarios import scenario_from_json
@@ -264,11 +269,8 @@ def load_run(path: str | Path) -> RunData:
     if t.size != scn.params.n_steps:
         raise DamagedRunError(f"{path}: trajectory.csv has {t.size} samples per drone, the scenario's Ts grid "
                               f"{scn.params.n_steps}")
-
-    def stack(names):
-        return np.stack([cols[c] for c in names], axis=-1)
-
-    return RunData(path, row, scn, t, stack(["x", "y", "z"]), stack(["vx", "vy", "vz"]), stack(["ax", "ay", "az"]))
+    return RunData(path, row, scn, t, _xyz(cols, ["x", "y", "z"]), _xyz(cols, ["vx", "vy", "vz"]),
+                   _xyz(cols, ["ax", "ay", "az"]))
 
 
 @dataclass(frozen=True)
@@ -290,9 +292,5 @@ def load_flight(path: str | Path) -> FlightData:
         raise MissingRunError(f"{path}: not a flown run (missing {', '.join(missing)}); run `towerbench ... "
                               f"flight=nominal` (or `towerbench experiment=flight`) first")
     _, cols = _states(path, "flown.csv", FLOWN_COLUMNS, run.scenario.n_drones)
-
-    def stack(names):
-        return np.stack([cols[c] for c in names], axis=-1)
-
-    return FlightData(run, stack(["x", "y", "z"]), stack(["vx", "vy", "vz"]), stack(["ref_x", "ref_y", "ref_z"]),
-                      json.loads((path / "flight.json").read_text()))
+    return FlightData(run, _xyz(cols, ["x", "y", "z"]), _xyz(cols, ["vx", "vy", "vz"]),
+                      _xyz(cols, ["ref_x", "ref_y", "ref_z"]), json.loads((path / "flight.json").read_text()))

@@ -54,7 +54,8 @@ def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
     for job in jobs:
         try:
             cfg = compose(config_name="config", overrides=job)
-            if not cfg.get("force") and cached_row(run_dir_of(cfg), config_hash(cfg), harness_of(cfg).timeout_s):
+            chash = config_hash(cfg)
+            if not cfg.get("force") and cached_row(run_dir_of(cfg, chash), chash, harness_of(cfg).timeout_s):
                 cached += 1
         except Exception:  # a job whose config does not compose will say why when it runs
             pass

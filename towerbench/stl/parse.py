@@ -21,6 +21,7 @@ a home's drone). Errors carry ``line:column`` and the reason, e.g. ``1:18: expec
 
 from __future__ import annotations
 
+import contextlib
 import math
 import re
 from dataclasses import dataclass, field
@@ -145,16 +146,11 @@ class _Parser:
             self.i += 1
             return -self._factor()
         if t.text == "(":
-            self.depth += 1
-            try:
-                if self.depth > MAX_DEPTH:
-                    self.err(f"formula nested deeper than {MAX_DEPTH} levels")
+            with self._nested():
                 self.i += 1
                 v = self.number()
                 self.expect(")")
                 return v
-            finally:
-                self.depth -= 1
         names = ", ".join(sorted(self.names.constants))
         self.err(f"expected a number{' or ' + names if names else ''}, got "
                  f"{'end of text' if t.kind == 'end' else repr(t.text)}")
@@ -210,14 +206,20 @@ class _Parser:
                     self.err(f"interval [{a:g}, {b:g}] is off the Ts = {Ts:g} s grid", at)
         return a, b
 
-    def unary(self) -> Formula:
+    @contextlib.contextmanager
+    def _nested(self):
+        """One level deeper: ``()``, ``!``, ``G`` and ``F`` in formulas, ``()`` in numbers."""
         self.depth += 1
         try:
             if self.depth > MAX_DEPTH:
                 self.err(f"formula nested deeper than {MAX_DEPTH} levels")
-            return self._unary()
+            yield
         finally:
             self.depth -= 1
+
+    def unary(self) -> Formula:
+        with self._nested():
+            return self._unary()
 
     def _unary(self) -> Formula:
         t = self.tok
