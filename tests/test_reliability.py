@@ -147,3 +147,29 @@ def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code)
     json.loads(first.read_text())  # whole, parseable
     again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600, env=ENV)
     assert "2 runs: 1 cached, 1 to run" in again.stdout, again.stdout
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+def test_a_child_stopped_from_outside_is_no_row_but_a_killed_one_is_crashed(tmp_path, sig):
+    """SIGTERM to the run's child is someone stopping it (Slurm's scancel signals every process of a
+    job): the run is abandoned with no row and exits 143. SIGKILL is what the kernel's OOM killer
+    sends: that run is a row with status crashed."""
+    proc = subprocess.Popen([sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF),
+                             "scenario=power_tower_2d4t_short", "method=sleep", f"runs_dir={tmp_path}"], cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    deadline = time.time() + 120
+    while not list((tmp_path / ".staging").glob("*.job.json")) and time.time() < deadline:
+        time.sleep(0.1)
+    time.sleep(2.0)  # the child is planning
+    child = subprocess.run(["pgrep", "-f", "towerbench.worker"], capture_output=True, text=True).stdout.split()
+    assert len(child) == 1, child
+    os.kill(int(child[0]), sig)
+    out, err = proc.communicate(timeout=60)
+    assert list((tmp_path / ".staging").iterdir()) == []
+    if sig == signal.SIGTERM:
+        assert proc.returncode == 143, (out, err)
+        assert not (tmp_path / "power_tower_2d4t_short").exists()
+    else:
+        assert proc.returncode == 3, (out, err)
+        row = _row(tmp_path, "power_tower_2d4t_short", "sleep")
+        assert row["status"] == "crashed" and "SIGKILL" in row["message"]

@@ -20,10 +20,11 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")  # MUMPS' threads only add system 
 import hydra  # noqa: E402
 from hydra.core.hydra_config import HydraConfig  # noqa: E402
 from hydra.types import RunMode  # noqa: E402
-from omegaconf import DictConfig  # noqa: E402
+from omegaconf import DictConfig, OmegaConf  # noqa: E402
 
-from towerbench.run import (ConfigError, cached_row, check_top, config_hash, error_row, harness_of,  # noqa: E402
-                            run, run_dir_of, summary)
+from towerbench import slurm  # noqa: E402
+from towerbench.run import (ConfigError, Stopped, cached_row, check_top, config_hash, error_row,  # noqa: E402
+                            harness_of, run, run_dir_of, summary)
 from towerbench.scenarios import ScenarioError  # noqa: E402
 
 CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf")
@@ -38,6 +39,7 @@ def app(cfg: DictConfig) -> str:
         check_top(cfg)
         chash = config_hash(cfg)
         run_dir = run_dir_of(cfg, chash)
+        cfg, timeout_why = _within_slurm_job(cfg, hc)
         if not cfg.force:
             row = cached_row(run_dir, chash, harness_of(cfg).timeout_s)
             if row is not None:
@@ -46,7 +48,7 @@ def app(cfg: DictConfig) -> str:
                 if not multirun and not row.get("success"):
                     sys.exit(3)
                 return f"cached:{row['status']}"
-        out = run(cfg, overrides=overrides)
+        out = run(cfg, overrides=overrides, timeout_why=timeout_why)
     except (ScenarioError, ConfigError, ValueError, OverflowError, RecursionError) as e:
         msg = str(e) if not isinstance(e, RecursionError) else "the config nests too deeply"
         if multirun:
@@ -71,6 +73,21 @@ def app(cfg: DictConfig) -> str:
     return str(row["status"])
 
 
+def _within_slurm_job(cfg: DictConfig, hc) -> tuple[DictConfig, str]:
+    """Inside a Slurm job, ``harness.timeout_s`` shrinks to what the job's time limit leaves (towerbench.slurm).
+
+    The run then ends as a ``timeout`` row before Slurm ends the job, instead of leaving no row.
+    """
+    if not os.environ.get("SLURM_JOB_ID") or not harness_of(cfg).isolate:
+        return cfg, ""
+    timeout, why = slurm.timeout_within_job(harness_of(cfg).timeout_s,
+                                            slurm.launcher_signal_lead_s(hc.get("launcher")),
+                                            slurm.job_time_left_s())
+    if not why:
+        return cfg, ""
+    return OmegaConf.merge(cfg, {"harness": {"timeout_s": timeout}}), why
+
+
 def _terminate(signum, frame):  # SIGTERM: unwind like Ctrl-C, so children are killed and temp files removed
     raise SystemExit(128 + signum)
 
@@ -83,6 +100,10 @@ def main() -> None:
     except KeyboardInterrupt:
         print("towerbench: interrupted; finished runs are kept, re-run to resume", file=sys.stderr)
         sys.exit(130)
+    except Stopped:
+        print("towerbench: stopped by a signal; nothing of the unfinished run was written, finished runs are kept",
+              file=sys.stderr)
+        raise
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 import traceback
 from pathlib import Path
@@ -333,8 +334,21 @@ def _failed_stage(discard: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: P
         raise
 
 
+# A child ended by one of these was stopped from outside (scancel, kill, a shutdown), not by its method: the
+# attempt is abandoned, with no row, like the parent it belongs to.
+STOPPED_FROM_OUTSIDE = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+
+
+class Stopped(SystemExit):
+    """The run was stopped from outside (a signal to it or to its child); nothing of it was written."""
+
+
+def _stop(signum, frame):
+    raise Stopped(128 + signum)
+
+
 def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float,
-                     overrides: str = "") -> tuple[Path, dict]:
+                     overrides: str = "", timeout_why: str = "") -> tuple[Path, dict]:
     """``execute`` in a fresh interpreter (``towerbench.worker``), killed past ``timeout_s`` or with its parent.
 
     ``scn`` and ``fc`` are the config's scenario and flight as the parent validated them: the
@@ -343,7 +357,22 @@ def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout
     A subprocess rather than multiprocessing, so it works the same under every launcher
     (joblib's loky workers cannot spawn multiprocessing children), and a fresh process per
     run gives methods with process-wide state (OMPL's seed) a clean start.
+
+    SIGTERM to this process while the child runs (Slurm's scancel; submitit's job process
+    would otherwise ignore it), or a child killed by SIGTERM, SIGINT or SIGHUP, raises
+    ``Stopped``: the child goes, its stage is removed, and no row is written.
     """
+    main = threading.current_thread() is threading.main_thread()
+    before = signal.signal(signal.SIGTERM, _stop) if main else None
+    try:
+        return _execute_in_child(cfg, scn, fc, runs_dir, timeout_s, overrides, timeout_why)
+    finally:
+        if main:
+            signal.signal(signal.SIGTERM, before if before is not None else signal.SIG_DFL)
+
+
+def _execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float, overrides: str,
+                      timeout_why: str) -> tuple[Path, dict]:
     stage = rundir.new_stage(runs_dir)
     job = stage.with_name(stage.name + ".job.json")
     job.write_text(json.dumps({"config": OmegaConf.to_container(cfg, resolve=True), "stage": str(stage),
@@ -359,8 +388,9 @@ def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout
             _kill(proc)
             elapsed = time.perf_counter() - t0
             return _failed_stage(stage, cfg, scn, fc, runs_dir, Status.TIMEOUT,
-                                 f"harness timeout after {timeout_s:g} s (plan, flight and checks)", elapsed, overrides)
-        except BaseException:  # Ctrl-C, SIGTERM: the child goes too, and its half-written stage
+                                 f"harness timeout after {timeout_s:g} s (plan, flight and checks)"
+                                 + (f", set by {timeout_why}" if timeout_why else ""), elapsed, overrides)
+        except BaseException:  # Ctrl-C, SIGTERM, submitit's requeue: the child goes too, and its half-written stage
             _kill(proc)
             shutil.rmtree(stage, ignore_errors=True)
             raise
@@ -373,6 +403,9 @@ def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout
         except (rundir.MissingRunError, rundir.DamagedRunError) as e:
             err = f"{err}\n{e}"
     code = proc.returncode
+    if code < 0 and -code in STOPPED_FROM_OUTSIDE:
+        shutil.rmtree(stage, ignore_errors=True)
+        raise Stopped(128 - code)
     why = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
     tail = " | ".join((err or "").strip().splitlines()[-3:])
     return _failed_stage(stage, cfg, scn, fc, runs_dir, Status.CRASHED,
@@ -407,10 +440,12 @@ class Outcome:
     kept: bool  # False: the attempt failed and a completed run at run_dir was kept instead
 
 
-def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None) -> Outcome:
+def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None, timeout_why: str = "") -> Outcome:
     """Validate, then plan, check, fly and write one run directory whole.
 
     Raises ``ScenarioError`` / ``ConfigError`` / ``ValueError`` before anything is written.
+    ``timeout_why`` says what set ``harness.timeout_s`` when it is not the user's value (a Slurm
+    job's time limit); a timeout row's message gives it.
     """
     scn, _, fc = validate(cfg)
     h = harness_of(cfg)
@@ -418,7 +453,7 @@ def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None) ->
     runs = prepare_runs_dir(cfg)
     dest = run_dir_of(cfg, config_hash(cfg, scn))
     if isolate:
-        stage, row = execute_in_child(cfg, scn, fc, runs, h.timeout_s, overrides)
+        stage, row = execute_in_child(cfg, scn, fc, runs, h.timeout_s, overrides, timeout_why)
     else:
         stage = rundir.new_stage(runs)
         try:

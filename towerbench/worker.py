@@ -5,12 +5,17 @@ plans, checks, flies and writes the whole run into the staging directory
 (``towerbench.run.execute``); the parent moves it into place. A native crash here kills only
 this process, and the parent turns it into a row with status ``crashed``; the parent's
 timeout covers all of it.
+
+The child ignores SIGUSR1 and SIGUSR2: Slurm sends a job's warning signal (``--signal``, which
+submitit sets to USR2 for a coming time limit or a preemption) to every process of the job, and
+it is the parent's to act on (submitit requeues the job, and the parent then stops this child).
 """
 
 from __future__ import annotations
 
 import json
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -18,6 +23,8 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
 def main(argv: list[str]) -> int:
+    for sig in (signal.SIGUSR1, signal.SIGUSR2):
+        signal.signal(sig, signal.SIG_IGN)
     from omegaconf import OmegaConf
 
     from towerbench.run import execute
