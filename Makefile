@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 RUN := scenario=power_tower_2d4t method=stl seed=0
 
-.PHONY: run test smoke paper figures bench clean
+.PHONY: run test smoke paper figures bench clean slurm-deps slurm-up slurm-down slurm-check
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -28,6 +28,24 @@ smoke: $(STAMP)
 	$(BIN)/towerbench scenario=power_tower_2d4t_short method=stl flight=nominal runs_dir=runs/smoke
 	$(BIN)/python -m towerbench.collect runs/smoke --out runs/smoke/tables
 	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 7 --must-succeed stl,stl_energy
+
+# A single-node Slurm cluster on this machine (scripts/slurm_cluster.sh): its Debian packages
+# (as root), up and down, and CI's Slurm stage: the smoke sweep through hydra/launcher=slurm,
+# collected and checked, then tests/test_slurm.py; the cluster goes down whatever happens.
+SLURM_PKGS := slurm-wlm slurmdbd munge mariadb-server mariadb-client
+SLURM_DIR ?= /tmp/towerbench-slurm
+slurm-deps:
+	@if [ "$$(id -u)" != 0 ]; then echo "make slurm-deps installs Debian packages and must run as root: apt-get install $(SLURM_PKGS)" >&2; exit 1; fi
+	apt-get install -y -q $(SLURM_PKGS) >/dev/null || { apt-get update -q >/dev/null && apt-get install -y -q $(SLURM_PKGS) >/dev/null; }
+
+slurm-up:
+	scripts/slurm_cluster.sh up $(SLURM_DIR)
+
+slurm-down:
+	scripts/slurm_cluster.sh down $(SLURM_DIR)
+
+slurm-check: $(STAMP)
+	scripts/slurm_check.sh
 
 # every committed experiment, from scratch, at one clean commit (scripts/make_paper.sh), then
 # runs.csv, the tables and the figures

@@ -93,7 +93,8 @@ SlurmdUser=root
 SlurmctldPort=$PORT
 SlurmdPort=$((PORT + 1))
 AuthType=auth/munge
-AuthInfo=socket=$DIR/munge/munge.socket
+# cred_expire: also how long a requeued job waits before it may start again (default 120 s)
+AuthInfo=socket=$DIR/munge/munge.socket,cred_expire=10
 CredType=cred/munge
 StateSaveLocation=$DIR/state
 SlurmdSpoolDir=$DIR/spool
@@ -111,7 +112,7 @@ JobAcctGatherType=jobacct_gather/none
 MpiDefault=none
 ReturnToService=2
 SchedulerType=sched/backfill
-SchedulerParameters=sched_interval=2,preempt_send_user_signal
+SchedulerParameters=sched_interval=2
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 # accounting through slurmdbd: sacct answers, so submitit's polling gets real job states
@@ -120,15 +121,15 @@ AccountingStorageHost=localhost
 AccountingStoragePort=$((PORT + 2))
 AccountingStoragePass=$DIR/munge/munge.socket  # the munge socket for slurmdbd connections
 JobCompType=jobcomp/none
-# a job in 'debug' is preempted by one in 'urgent': it gets its --signal (submitit's USR2) at
-# once, then after GraceTime it is requeued
+# a job in 'debug' is preempted by one in 'urgent': it is stopped (SIGTERM, then SIGKILL after
+# KillWait) and requeued, and starts again from its batch script when the CPUs are free
 PreemptType=preempt/partition_prio
 PreemptMode=REQUEUE
 JobRequeue=1
 KillWait=10
 MinJobAge=60
 $node_line
-PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP PriorityTier=1 PreemptMode=REQUEUE GraceTime=30
+PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP PriorityTier=1 PreemptMode=REQUEUE
 PartitionName=urgent Nodes=ALL MaxTime=INFINITE State=UP PriorityTier=2 PreemptMode=OFF
 EOF
     cat >"$ETC/slurmdbd.conf" <<EOF
@@ -160,7 +161,7 @@ up() {
         return 0
     fi
     down_daemons quiet
-    rm -rf "$DIR/state" "$DIR/spool" "$LOG"  # a fresh cluster: no jobs of an earlier one
+    rm -rf "$DIR/state" "$DIR/spool" "$DIR/db" "$LOG"  # a fresh cluster: no jobs nor accounting of an earlier one
     write_config
     start munged munged --foreground --force --key-file="$DIR/munge/munge.key" \
         --socket="$DIR/munge/munge.socket" --pid-file="$RUN/munged.own.pid" \

@@ -53,3 +53,15 @@ class HoverMethod(FakeMethod):
         t = self.grid(scenario)
         p = np.repeat(scenario.starts[:, None, :], t.size, axis=1)
         return PlanResult(Status.SOLVED, Trajectory(t, p, np.zeros_like(p), np.zeros_like(p)), "held", 0, 0.0, 0.0)
+
+
+class SlowHoverMethod(HoverMethod):
+    """Holds every drone at its start, after ``nap_s`` seconds of "planning": a run long enough to interrupt."""
+
+    def __init__(self, name: str = "slow_hover", nap_s: float = 20.0):
+        super().__init__(name)
+        self.nap_s = nap_s
+
+    def plan(self, scenario, *, seed: int):
+        time.sleep(self.nap_s)
+        return super().plan(scenario, seed=seed)
