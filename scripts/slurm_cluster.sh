@@ -161,6 +161,12 @@ up() {
         return 0
     fi
     down_daemons quiet
+    local p
+    for p in "$PORT" $((PORT + 1)) $((PORT + 2)) $((PORT + 3)); do
+        if (exec 3<>"/dev/tcp/127.0.0.1/$p") 2>/dev/null; then
+            die "port $p is in use (another cluster? scripts/slurm_cluster.sh down DIR); or set TOWERBENCH_SLURM_PORT"
+        fi
+    done
     rm -rf "$DIR/state" "$DIR/spool" "$DIR/db" "$LOG"  # a fresh cluster: no jobs nor accounting of an earlier one
     write_config
     start munged munged --foreground --force --key-file="$DIR/munge/munge.key" \

@@ -25,7 +25,8 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("p_scenario_<key>", "float", "scenario parameter <key>: Ts, T (s), v_max (m/s), a_max (m/s^2), delta_min (m), "
                                   "c, dwell_s (s), n_drones, n_targets, n_obstacles"),
     ("p_method_<key>", "any", "method option <key>, as configured"),
-    ("p_harness_timeout_s", "float", "harness.timeout_s the run was made with: the limit on plan, flight and checks (s)"),
+    ("p_harness_timeout_s", "float", "the limit on plan, flight and checks the run was made with (s): "
+     "harness.timeout_s, or less inside a Slurm job whose time limit left less (a timeout row's message says so)"),
     # outcome
     ("status", "str", "the run's status: solved, acceptable, approximate (OMPL), iteration_limit, timeout, infeasible, invalid_output, "
                       "error, crashed"),

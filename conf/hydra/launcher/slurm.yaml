@@ -13,7 +13,7 @@ name: towerbench
 partition: null           # the cluster's default partition unless set
 timeout_min: 60           # the job's time limit; a run that would outgrow it ends as a timeout row first
 cpus_per_task: 1          # IPOPT and OMPL run on one core (OMP_NUM_THREADS=1)
-mem_gb: 4                 # the 16-drone NLP peaks near 1 GB; rotorpy flights need less
+mem_gb: 4                 # a 16-drone stl run peaked at 0.66 GB (max RSS), a flown 2d4t run at 0.18 GB
 array_parallelism: 32     # at most this many runs of the array at once (sbatch --array=0-N%32)
 signal_delay_s: 60        # submitit's warning signal (USR2) comes this long before the time limit
 max_num_timeout: 0        # a run past the limit is a timeout row, not resubmitted; preemption is always requeued
