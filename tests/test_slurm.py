@@ -93,6 +93,15 @@ def _states(job: str) -> list[str]:
     return [s.split()[0] for s in out.stdout.split("\n") if s.strip()]
 
 
+FINAL = ("COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "PREEMPTED", "NODE_FAIL", "OUT_OF_MEMORY")
+
+
+def _final_states(job: str) -> list[str]:
+    """The job's states once Slurm's accounting has its end (it lags the job's result file by a moment)."""
+    _until(f"job {job} to end in sacct", lambda: (_states(job) or ["?"])[-1] in FINAL, timeout=60)
+    return _states(job)
+
+
 def _row(run_dir):
     return json.loads((run_dir / "result.json").read_text())
 
@@ -116,7 +125,7 @@ def test_a_cancelled_job_leaves_no_run_and_the_rerun_makes_only_it(tmp_path):
     assert "sacct" not in err  # accounting answers: submitit's polling does not warn
     assert not (runs / "power_tower_2d4t_short" / "slow_hover").exists()  # no partial run directory
     assert _stages(runs) == []  # the child's stage went with it
-    assert _states(cancelled)[-1] == "CANCELLED"
+    assert _final_states(cancelled)[-1] == "CANCELLED"
 
     hover = find_run(runs, "power_tower_2d4t_short", "hover")
     before = (hover / "result.json").stat()
@@ -140,7 +149,7 @@ def test_a_run_that_would_outlast_its_job_is_a_timeout_row(tmp_path):
     # 120 s less the signal lead (10 s), the minute by which Slurm may send it early, and a margin
     assert 20 <= row["p_harness_timeout_s"] <= 120 - 10 - 60
     (job,) = _jobs(runs)
-    assert _states(job) == ["COMPLETED"]  # the row was written before Slurm would have ended the job
+    assert _final_states(job) == ["COMPLETED"]  # the row was written before Slurm would have ended the job
 
 
 def test_a_preempted_job_is_requeued_and_its_run_made_whole(tmp_path):
@@ -154,7 +163,7 @@ def test_a_preempted_job_is_requeued_and_its_run_made_whole(tmp_path):
     _until("the preemption", lambda: not _planning(runs) or "PREEMPTED" in _states(job), timeout=60)
     out, err = proc.communicate(timeout=300)
     assert proc.returncode == 0, err
-    assert _states(job) == ["PREEMPTED", "COMPLETED"]
+    assert _final_states(job) == ["PREEMPTED", "COMPLETED"]
     assert _row(find_run(runs, "power_tower_2d4t_short", "slow_hover"))["status"] == "solved"
     assert _stages(runs) == []
     assert "1 solved" in out
@@ -169,7 +178,7 @@ def test_submitit_requeues_a_job_on_its_warning_signal(tmp_path):
     subprocess.run(["scancel", "--signal=USR2", job], check=True)
     out, err = proc.communicate(timeout=300)
     assert proc.returncode == 0, err
-    assert _states(job) == ["REQUEUED", "COMPLETED"]
+    assert _final_states(job) == ["REQUEUED", "COMPLETED"]
     log = "".join(p.read_text() for p in (runs / ".submitit" / job).glob("*_log.err"))
     assert "this job is preempted" in log
     assert _row(find_run(runs, "power_tower_2d4t_short", "slow_hover"))["status"] == "solved"

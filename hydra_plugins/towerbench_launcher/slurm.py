@@ -22,6 +22,7 @@ from hydra.core.utils import JobReturn
 from hydra_plugins.hydra_submitit_launcher.submitit_launcher import SlurmLauncher as _SubmititSlurm
 
 INCOMPLETE_EXIT = 4
+_PENDING = ("PENDING", "RUNNING", "REQUEUED", "COMPLETING", "SUSPENDED", "RESIZING")
 _JOB = re.compile(r"Job (\d+)(?:_\d+)?\b")
 
 
@@ -61,7 +62,11 @@ class SlurmLauncher(_SubmititSlurm):
               flush=True)
         while _squeue(job):
             time.sleep(2)
+        deadline = time.time() + 30  # accounting gets a job's end a moment after squeue drops it
         states = _states(job)
+        while any(v in _PENDING for v in states.values()) and time.time() < deadline:
+            time.sleep(1)
+            states = _states(job)
         lines = []
         for i, overrides in enumerate(job_overrides):
             state = states.get(str(i), states.get("", "?")) if len(job_overrides) > 1 else states.get("", "?")
