@@ -1,0 +1,184 @@
+"""Fly a plan elsewhere: ``python -m towerbench.export RUN_DIR --format mrs|csv [--dt 0.2] [--out DIR] [--force]``.
+
+Writes one file per drone, resampled at a fixed ``--dt`` from the run's trajectory.csv:
+
+- ``--format mrs``: ``uav<k>.txt``, the layout of the MRS UAV System's trajectory loader
+  (ctu-mrs/mrs_uav_trajectory_loader): one line per sample, ``x y z heading``, separated by
+  spaces, no header. The loader's ``dt`` must be set to the same ``--dt`` (its default is 0.2 s).
+- ``--format csv``: ``drone<k>.csv`` with a header ``t,x,y,z,vx,vy,vz,ax,ay,az``.
+
+Beside them ``export.json`` states the frame, the units, ``dt``, the heading rule and the run
+it came from (scenario, method, seed, config hash, the row's SHA-256 and its checks).
+
+Frame and units: the scenario's world frame (scenario.json), metres, seconds, radians; x and y
+horizontal, z up; t = 0 is the plan's start. To fly it,
+place that frame in the drone stack's world frame (the MRS loader's ``trajectory/offset``).
+Between the Ts samples the trajectory is the quintic that matches position, velocity and
+acceleration at both ends: exact for the jerk-limited primitives of the STL planners.
+Heading: the direction of horizontal motion (atan2(vy, vx)), held while the horizontal speed
+is below 0.2 m/s; 0 (along +x) until the drone first moves.
+
+A run that is not a checked solution (``success`` false) is refused unless ``--force``. The
+files are written into a new folder and renamed into place whole; an existing export folder
+is replaced, any other existing folder is refused. Exit codes: 0 written, 2 refused or bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from towerbench.io import atomic_write_json
+from towerbench.rundir import DamagedRunError, MissingRunError, RunData, load_run
+
+FORMATS = ("mrs", "csv")
+HEADING_MIN_SPEED = 0.2  # m/s: below this the heading is held
+MARKER = "export.json"
+
+
+class ExportError(ValueError):
+    """An export that cannot be made; the message names the option or the run's state."""
+
+
+def sample_times(T: float, dt: float) -> np.ndarray:
+    """0, dt, 2 dt, ... up to T (T itself when it is a multiple of dt, to 1e-9 s)."""
+    n = int(math.floor(T / dt + 1e-9))
+    return np.arange(n + 1) * dt
+
+
+def resample(run: RunData, t_new: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """p, v, a of every drone at ``t_new``: the quintic Hermite interpolant of the Ts samples."""
+    from scipy.interpolate import BPoly
+
+    n_drones = run.p.shape[0]
+    out = [np.empty((n_drones, t_new.size, 3)) for _ in range(3)]
+    for d in range(n_drones):
+        for k in range(3):
+            y = np.stack([run.p[d, :, k], run.v[d, :, k], run.a[d, :, k]], axis=1)
+            poly = BPoly.from_derivatives(run.t, y)
+            for i in range(3):
+                out[i][d, :, k] = poly.derivative(i)(t_new) if i else poly(t_new)
+    return out[0], out[1], out[2]
+
+
+def headings(v: np.ndarray) -> np.ndarray:
+    """(n_steps,) heading of one drone from its velocities (n_steps, 3): see the module's rule."""
+    h = np.zeros(v.shape[0])
+    current = 0.0
+    for i, (vx, vy) in enumerate(v[:, :2]):
+        if math.hypot(vx, vy) >= HEADING_MIN_SPEED:
+            current = math.atan2(vy, vx)
+        h[i] = current
+    return h
+
+
+def _files(fmt: str, t: np.ndarray, p: np.ndarray, v: np.ndarray, a: np.ndarray) -> dict[str, str]:
+    files = {}
+    for d in range(p.shape[0]):
+        if fmt == "mrs":
+            cols = np.column_stack([p[d], headings(v[d])])
+            files[f"uav{d + 1}.txt"] = "".join(" ".join(f"{x:.6f}" for x in row) + "\n" for row in cols)
+        else:
+            cols = np.column_stack([t, p[d], v[d], a[d]])
+            files[f"drone{d + 1}.csv"] = "t,x,y,z,vx,vy,vz,ax,ay,az\n" + "".join(
+                ",".join(f"{x:.6f}" for x in row) + "\n" for row in cols)
+    return files
+
+
+def export(run_dir: str | Path, fmt: str, dt: float, out: str | Path | None = None, force: bool = False) -> Path:
+    """Write the export of ``run_dir`` and return its folder; ExportError when it cannot be made."""
+    if fmt not in FORMATS:
+        raise ExportError(f"--format must be one of {', '.join(FORMATS)} (got {fmt!r})")
+    try:
+        run = load_run(run_dir)
+    except (MissingRunError, DamagedRunError) as e:
+        raise ExportError(str(e)) from None
+    T = float(run.t[-1])
+    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 1e-3 <= dt <= T):
+        raise ExportError(f"--dt must be a number of seconds in [0.001, T = {T:g}] (got {dt!r})")
+    row = run.row
+    if not row.get("success") and not force:
+        failed = [k for k in ("stl_satisfied", "collision_free", "in_workspace", "separated", "within_bounds",
+                              "consistent") if row.get(k) is False]
+        raise ExportError(f"{run.path} is not a checked solution (status {row['status']}"
+                          + (f"; failed: {', '.join(failed)}" if failed else "") + "); --force exports it anyway")
+    out = Path(out) if out is not None else run.path / "export" / f"{fmt}-dt{dt:g}"
+    if out.exists() and not (out / MARKER).is_file():
+        raise ExportError(f"--out {out} exists and is not an export folder; nothing was written")
+    t = sample_times(T, float(dt))
+    p, v, a = resample(run, t)
+    files = _files(fmt, t, p, v, a)
+    meta = {
+        "format": fmt,
+        "files": sorted(files),
+        "layout": "x y z heading, space-separated, no header, one line per dt (MRS trajectory loader)"
+                  if fmt == "mrs" else "t,x,y,z,vx,vy,vz,ax,ay,az with a header, one row per dt",
+        "dt_s": float(dt),
+        "samples": int(t.size),
+        "duration_s": float(t[-1]),
+        "frame": "the scenario's world frame (scenario.json): x, y horizontal, z up; t = 0 "
+                 "the plan's start",
+        "units": {"position": "m", "velocity": "m/s", "acceleration": "m/s^2", "heading": "rad", "time": "s"},
+        "heading": f"atan2(vy, vx), held while the horizontal speed is below {HEADING_MIN_SPEED} m/s; 0 until "
+                   "the drone first moves" if fmt == "mrs" else None,
+        "interpolation": "quintic Hermite of the Ts samples (position, velocity, acceleration at both ends)",
+        "source": {k: row.get(k) for k in ("scenario", "method", "seed", "config_hash", "overrides", "status",
+                                           "success", "robustness", "git_sha")}
+        | {"run_dir": str(run.path), "row_sha256": row.get("row_sha256"), "Ts_s": float(run.t[1] - run.t[0])},
+        "forced": bool(force and not row.get("success")),
+    }
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
+    shutil.rmtree(tmp, ignore_errors=True)
+    try:
+        tmp.mkdir()
+        for name, text in files.items():
+            (tmp / name).write_text(text)
+        atomic_write_json(tmp / MARKER, meta)
+        old = out.parent / f".{out.name}.old-{os.getpid()}"
+        if out.exists():
+            os.rename(out, old)
+        os.rename(tmp, out)
+        shutil.rmtree(old, ignore_errors=True)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return out
+
+
+def read_mrs(path: str | Path) -> np.ndarray:
+    """(n, 4) rows x, y, z, heading of an MRS trajectory file."""
+    rows = [line.split() for line in Path(path).read_text().splitlines() if line.strip()]
+    if not rows or any(len(r) != 4 for r in rows):
+        raise ValueError(f"{path}: not 4 numbers per line")
+    return np.array(rows, dtype=float)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m towerbench.export", description=__doc__.split("\n\n")[0])
+    ap.add_argument("run_dir")
+    ap.add_argument("--format", required=True, choices=FORMATS)
+    ap.add_argument("--dt", type=float, default=0.2, help="sample period in seconds (default 0.2)")
+    ap.add_argument("--out", default=None, help="folder to write (default RUN_DIR/export/<format>-dt<dt>)")
+    ap.add_argument("--force", action="store_true", help="export a run that is not a checked solution")
+    args = ap.parse_args(argv)
+    try:
+        out = export(args.run_dir, args.format, args.dt, args.out, args.force)
+    except ExportError as e:
+        print(f"towerbench.export: error: {e}", file=sys.stderr)
+        return 2
+    meta = json.loads((out / MARKER).read_text())
+    print(f"wrote {len(meta['files'])} files ({meta['samples']} samples each, dt {meta['dt_s']:g} s, "
+          f"{meta['frame'].split(':')[0]}, metres) to {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
