@@ -1,0 +1,191 @@
+"""The Python API, for notebooks and scripts: the CLI's code paths, without a shell.
+
+    import towerbench.api as tb
+
+    res = tb.plan("power_tower_2d4t", method="stl", seed=0, scenario_overrides={"params.T": 60})
+    res.status, res.success, res.metrics["robustness"]
+    res.trajectory                    # pandas DataFrame, the layout of trajectory.csv
+    flown = res.fly("nominal")        # the same plan, flown (towerbench/sim); flown.flight_metrics
+    flown.save("runs")                # a run directory, as the CLI writes it
+
+Every call composes the same Hydra config as ``towerbench scenario=... method=... seed=...``
+(conf/config.yaml, with ``scenario.<key>=...`` and ``method.<key>=...`` overrides), checks it
+with the CLI's ``validate`` (the same errors, naming the key and the value), plans in this
+process, and judges the plan with the harness's checks. ``save`` writes the directory the CLI
+would (same config hash, files and checksums), atomically.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import io
+import os
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+from omegaconf import DictConfig
+
+from towerbench import rundir
+from towerbench.contract import PlanResult, Status
+from towerbench.run import (ConfigError, config_hash, fly_and_check, plan_and_check, run_dir_of, validate,
+                            write_stage)
+from towerbench.scenarios import Scenario
+
+CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
+# the keys Hydra leaves out of a run's `overrides` column (conf/config.yaml, override_dirname)
+_NOT_A_VARIANT = ("scenario=", "method=", "seed=", "runs_dir=", "force=", "harness.")
+
+
+def _value(v: Any) -> str:
+    """A Python value as a Hydra override value."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if v is None:
+        return "null"
+    if isinstance(v, (int, float)):
+        return repr(v)
+    if isinstance(v, str):
+        return "'" + v.replace("\\", "\\\\").replace("'", "\\'") + "'"
+    if isinstance(v, (list, tuple)):
+        return "[" + ",".join(_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ",".join(f"{k}:{_value(x)}" for k, x in v.items()) + "}"
+    raise ConfigError(f"{v!r} ({type(v).__name__}) cannot be a config value")
+
+
+def _flat(prefix: str, d: dict) -> list[str]:
+    out = []
+    for k, v in d.items():
+        key = f"{prefix}.{k}"
+        out += _flat(key, v) if isinstance(v, dict) and v else [f"{key}={_value(v)}"]
+    return out
+
+
+def _compose(args: list[str]) -> DictConfig:
+    """conf/config.yaml with Hydra overrides ``args``, as the CLI composes it."""
+    from hydra import compose as hydra_compose
+    from hydra import initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    if GlobalHydra.instance().is_initialized():  # inside a Hydra app, or after an earlier compose
+        GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            return hydra_compose(config_name="config", overrides=args)
+    except (HydraException, OmegaConfBaseException) as e:
+        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise ConfigError(f"{first} (overrides: {' '.join(args)})") from None
+
+
+def overrides_of(scenario: str, method: str = "stl", seed: int = 0, *, flight: str | None = None,
+                 scenario_overrides: dict | None = None, method_options: dict | None = None,
+                 flight_options: dict | None = None) -> list[str]:
+    """The CLI's arguments for these choices: ``towerbench <these>`` runs the same config."""
+    args = [f"scenario={scenario}", f"method={method}", f"seed={_value(seed)}"]
+    if flight is not None:
+        args.append(f"flight={flight}")
+    return (args + _flat("scenario", scenario_overrides or {}) + _flat("method", method_options or {})
+            + _flat("flight", flight_options or {}))
+
+
+def scenario(name: str, **overrides) -> Scenario:
+    """The scenario ``conf/scenario/<name>.yaml`` with dotted-key overrides, validated as the CLI does.
+
+    ``scenario("power_tower_2d4t", **{"params.T": 45})``
+    """
+    scn, _, _ = validate(_compose(overrides_of(name, scenario_overrides=overrides)))
+    return scn
+
+
+@dataclasses.dataclass
+class Result:
+    """One checked plan (and its flight, once flown): what a run directory holds, in memory."""
+
+    args: list[str]  # the CLI's overrides for this run (towerbench ARGS makes the same run directory)
+    cfg: DictConfig
+    scenario: Scenario
+    plan: PlanResult
+    status: Status
+    metrics: dict  # the harness's checks and metrics, the row's columns
+    runtime_s: float
+    flight: Any = None  # towerbench.sim FlightResult, after fly()
+    flight_metrics: dict | None = None  # the row's flight columns, after fly()
+
+    @property
+    def success(self) -> bool:
+        """The plan passed every harness check (and the solver claimed a plan)."""
+        return bool(self.metrics.get("success"))
+
+    @property
+    def variant(self) -> str:
+        """The row's ``overrides`` column: the overrides beyond scenario, method and seed, sorted."""
+        return ",".join(sorted(a for a in self.args if not a.startswith(_NOT_A_VARIANT)))
+
+    @property
+    def trajectory(self) -> pd.DataFrame | None:
+        """The plan in the layout of trajectory.csv (t, drone, x, y, z, vx, ..., az; drone 1-based)."""
+        if self.plan.trajectory is None or self.status is Status.INVALID_OUTPUT:
+            return None
+        return pd.read_csv(io.StringIO(rundir.trajectory_csv(self.plan.trajectory)))
+
+    def fly(self, flight: str = "nominal", **options) -> "Result":
+        """The same plan flown with ``conf/flight/<flight>.yaml`` (dotted-key ``options`` under ``flight``)."""
+        args = [a for a in self.args if not a.startswith(("flight=", "flight."))]
+        args += [f"flight={flight}"] + _flat("flight", options)
+        cfg = _compose(args)
+        _, _, fc = validate(cfg)
+        if fc is None:
+            raise ConfigError(f"flight={flight} does not fly (flight.enabled is false)")
+        cols, flown = fly_and_check(cfg, self.scenario, fc, self.plan, self.status)
+        return dataclasses.replace(self, args=args, cfg=cfg, flight=flown, flight_metrics=cols)
+
+    def save(self, runs_dir: str | os.PathLike = "runs") -> Path:
+        """Write the run directory the CLI would write for this run into ``runs_dir``, and return its path.
+
+        A completed run already at that path is kept when this one did not complete (as the CLI does).
+        """
+        import shutil
+
+        from omegaconf import open_dict
+
+        cfg = self.cfg.copy()
+        with open_dict(cfg):
+            cfg.runs_dir = str(runs_dir)
+        runs = Path(runs_dir)
+        runs.mkdir(parents=True, exist_ok=True)
+        rundir.clean_stale(runs)
+        metrics = {**self.metrics, **(self.flight_metrics or {})}
+        stage = rundir.new_stage(runs)
+        try:
+            write_stage(cfg, stage, self.scenario, self.plan, self.status, metrics, self.runtime_s, self.flight,
+                        self.variant)
+        except BaseException:
+            shutil.rmtree(stage, ignore_errors=True)
+            raise
+        dest = run_dir_of(cfg, config_hash(cfg, self.scenario))
+        rundir.commit(stage, dest)
+        return dest
+
+    def __repr__(self) -> str:
+        r = self.metrics.get("robustness")
+        rob = f", robustness={r:+.3f}" if isinstance(r, float) else ""
+        return (f"Result({self.scenario.name} / {self.cfg.method.name} / seed {self.cfg.seed}: {self.status.value}, "
+                f"success={self.success}{rob}" + (", flown" if self.flight is not None else "") + ")")
+
+
+def plan(scenario: str, method: str = "stl", seed: int = 0, *, scenario_overrides: dict | None = None,
+         **method_options) -> Result:
+    """Plan ``conf/scenario/<scenario>.yaml`` with ``conf/method/<method>.yaml`` and judge it with the harness.
+
+    ``scenario_overrides``: dotted keys under ``scenario`` (``{"params.T": 45}``); keyword
+    arguments are method options (``max_iter=500``). Raises ``ConfigError`` / ``ScenarioError``
+    (ValueErrors naming the key and the value) before anything runs.
+    """
+    args = overrides_of(scenario, method, seed, scenario_overrides=scenario_overrides, method_options=method_options)
+    cfg = _compose(args)
+    scn, m, _ = validate(cfg)
+    result, status, metrics, runtime = plan_and_check(scn, m, int(cfg.seed))
+    return Result(args, cfg, scn, result, status, metrics, runtime)
