@@ -26,6 +26,8 @@ import tarfile
 import tempfile
 from pathlib import Path
 
+from tqdm import tqdm
+
 ROOT = Path(__file__).resolve().parents[1]
 
 # one plan through the harness, in whatever towerbench is first on sys.path; prints one JSON line
@@ -96,7 +98,7 @@ def main() -> int:
         old = checkout(a.baseline, Path(tmp) / "baseline") if a.baseline else None
         print(f"{'rep':>3} {'code':>8} {'build_s':>8} {'solve_s':>8} {'total_s':>8} {'iters':>6} {'robustness':>11}  status")
         new_t, ratios = [], []
-        for i in range(a.repeat):
+        for i in tqdm(range(a.repeat), desc="repetitions", unit="rep", file=sys.stderr):
             if old is not None:
                 r_old = run_one(old, a.scenario, a.method, [], env)
                 print(f"{i:>3} {a.baseline[:8]:>8} {fmt(r_old)}", flush=True)

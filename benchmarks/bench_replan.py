@@ -23,6 +23,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np  # noqa: E402
+from tqdm import tqdm  # noqa: E402
 
 from tests.conftest import load_scenario  # noqa: E402
 from towerbench.methods.stl_planner import STLPlanner  # noqa: E402
@@ -56,7 +57,7 @@ def main(argv=None) -> int:
     rp.prepare()
     prepare = time.perf_counter() - t0
     T = scn.params.T
-    for _ in range(args.n):
+    for _ in tqdm(range(args.n), desc="replans", unit="trigger", file=sys.stderr):
         rp.ref = Reference(plan)  # every trigger against the original plan
         while True:
             d = int(rng.integers(scn.n_drones))

@@ -25,6 +25,7 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 from hydra import compose, initialize_config_dir  # noqa: E402
+from tqdm import tqdm  # noqa: E402
 
 from towerbench.provenance import provenance  # noqa: E402
 from towerbench.run import build_method_from_cfg, plan_and_check  # noqa: E402
@@ -69,7 +70,7 @@ def main() -> int:
     print(f"{'drones':>6} {'targets':>7} {'build_s':>8} {'solve_s':>8} {'total_s':>8} {'iters':>6} {'ms/iter':>8} "
           f"{'robust':>8}  status")
     rows = []
-    for n in a.sizes:
+    for n in tqdm(a.sizes, desc="fleet sizes", unit="size", file=sys.stderr):
         r = one(n, a.seed, cfg.method)
         rows.append(r)
         print(f"{n:>6} {2 * n:>7} {r['build_s']:8.2f} {r['solve_s']:8.2f} {r['total_s']:8.2f} {r['iters']:>6} "

@@ -1,7 +1,8 @@
 """Rebuild every paper figure and table from saved results: ``python -m paper_figs.make_all [RESULTS]``.
 
 Reads RESULTS/runs.csv (default ``results``) and the run directories it points to; never
-plans. Writes RESULTS/figures/*.png and RESULTS/summary.{md,tex}. With no results it says
+plans. Writes RESULTS/figures/*.png, the fleet animation RESULTS/figures/fleet_2d4t.gif and
+RESULTS/summary.{md,tex}. With no results it says
 which commands to run first and exits non-zero.
 """
 
@@ -13,7 +14,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from paper_figs import fig_disturbances, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
+from paper_figs import animate, fig_disturbances, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
 from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
 from towerbench.claims import tradeoff_rows
 from towerbench.collect import variants, write_tables
@@ -44,6 +45,8 @@ DISTURBANCES = [
     ("fig06b_disturbances_hold.png", "power_tower_2d4t", "stl",
      ("flight.replanner.hold_force_N=3.0,flight=paper_disturbances",), "replanner_hold"),
 ]
+# the README's animation of the main result: (file, scenario, method, variant), paper_figs.animate
+ANIMATION = ("fleet_2d4t.gif", "power_tower_2d4t", "stl", "flight=nominal")
 
 
 def pick_flight(df: pd.DataFrame, scenario: str, method: str, variant) -> pd.Series | None:
@@ -152,6 +155,20 @@ def main(argv: list[str] | None = None) -> int:
             return (f"needs `towerbench experiment={experiment}`" if row is None
                     else fig_disturbances.make(load_flight(root / row["run_dir"])))
         attempt(name, dist)
+
+    name, scenario, method, var = ANIMATION
+    row = pick_flight(df, scenario, method, var)
+    if row is None:
+        missing.append(f"{name} (needs `towerbench experiment=flight`)")
+    else:
+        try:
+            flight = load_flight(root / row["run_dir"])
+            fig, anim, n = animate.build(flight.run, flight, speed=6.0, fps=10.0, dpi=70)
+            animate.write(anim, n, root / "figures" / name, fps=10.0, dpi=70)
+            plt.close(fig)
+            made.append(root / "figures" / name)
+        except (MissingRunError, DamagedRunError) as e:
+            failed.append(f"{name}: {e}")
 
     made += write_tables(df, root)
     for m in made:
