@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 RUN := scenario=power_tower_2d4t method=stl seed=0
 
-.PHONY: run test smoke paper figures bench clean slurm-deps slurm-up slurm-down slurm-check
+.PHONY: run test smoke paper figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -37,6 +37,11 @@ SLURM_DIR ?= /tmp/towerbench-slurm
 slurm-deps:
 	@if [ "$$(id -u)" != 0 ]; then echo "make slurm-deps installs Debian packages and must run as root: apt-get install $(SLURM_PKGS)" >&2; exit 1; fi
 	apt-get install -y -q $(SLURM_PKGS) >/dev/null || { apt-get update -q >/dev/null && apt-get install -y -q $(SLURM_PKGS) >/dev/null; }
+
+# Debian's Chromium, for tests/test_view.py (the 3-D viewer in a real headless browser), as root
+browser-deps:
+	@if [ "$$(id -u)" != 0 ]; then echo "make browser-deps installs Debian's chromium and must run as root" >&2; exit 1; fi
+	apt-get install -y -q chromium >/dev/null || { apt-get update -q >/dev/null && apt-get install -y -q chromium >/dev/null; }
 
 slurm-up:
 	scripts/slurm_cluster.sh up $(SLURM_DIR)
