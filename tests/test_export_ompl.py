@@ -1,0 +1,64 @@
+"""towerbench.export_ompl: sweeps in OMPL's benchmark log format, read by OMPL's own tool into Planner Arena's database."""
+
+import sqlite3
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from conftest import ROOT
+from towerbench.collect import replicates, variants
+
+TOOL = Path(sys.executable).parent / "ompl_benchmark_statistics"  # shipped in the ompl wheel
+
+
+def _export(*args):
+    return subprocess.run([sys.executable, "-m", "towerbench.export_ompl", *map(str, args)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_ompls_tool_reads_the_export_into_the_database_planner_arena_loads(tmp_path):
+    if not TOOL.exists():
+        pytest.skip(f"{TOOL} is not installed")
+    proc = _export(ROOT / "results" / "runs.csv", "--out", tmp_path / "tb.log")
+    assert proc.returncode == 0, proc.stderr
+    logs = sorted(tmp_path.glob("tb.*.log"))
+    df = pd.read_csv(ROOT / "results" / "runs.csv")
+    assert [p.name for p in logs] == [f"tb.{s}.log" for s in sorted(df["scenario"].unique())]
+    db = tmp_path / "tb.db"
+    tool = subprocess.run([sys.executable, str(TOOL), *map(str, logs), "-d", str(db)], capture_output=True,
+                          text=True, timeout=300)
+    assert tool.returncode == 0, tool.stderr
+    con = sqlite3.connect(db)
+    got = pd.read_sql_query(
+        "SELECT e.name AS scenario, p.name AS planner, r.time, r.solved, r.correct_solution, r.cost, r.seed, "
+        "r.robustness FROM runs r JOIN experiments e ON e.id = r.experimentid "
+        "JOIN plannerConfigs p ON p.id = r.plannerid", con)
+    assert set(got["scenario"]) == set(df["scenario"])
+    for method in ("stl", "rrtstar"):
+        want = replicates(df[(df["scenario"] == "power_tower_2d4t") & (df["method"] == method)
+                             & (variants(df) == "")]).sort_values("seed")
+        mine = got[(got["scenario"] == "power_tower_2d4t") & (got["planner"] == method)].sort_values("seed")
+        assert len(mine) == len(want) > 0
+        assert list(mine["seed"]) == list(want["seed"])
+        assert mine["time"].tolist() == pytest.approx(want["runtime_s"].tolist())
+        assert mine["cost"].tolist() == pytest.approx(want["path_length_m"].tolist())
+        assert mine["robustness"].tolist() == pytest.approx(want["robustness"].tolist())
+        assert mine["correct_solution"].tolist() == want["success"].astype(str).str.lower().eq("true").astype(int).tolist()
+    # the views Planner Arena reads were made
+    views = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type = 'view'")}
+    assert "bestPlannerConfigsPerExperiment" in views
+    # a variant is its own planner
+    assert any(p.startswith("stl [flight=") for p in got["planner"])
+
+
+def test_bad_input_is_an_error_with_nothing_written(tmp_path):
+    empty = tmp_path / "runs.csv"
+    empty.write_text("scenario,method\n")
+    proc = _export(empty, "--out", tmp_path / "x.log")
+    assert proc.returncode == 2 and "lacks columns" in proc.stderr
+    proc = _export(tmp_path / "nothing", "--out", tmp_path / "x.log")
+    assert proc.returncode == 2 and "no such" in proc.stderr
+    assert not list(tmp_path.glob("x*.log"))
