@@ -14,7 +14,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from paper_figs import animate, fig_disturbances, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
+from paper_figs import animate, fig_disturbances, fig_distributions, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
 from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
 from towerbench.claims import tradeoff_rows
 from towerbench.collect import variants, write_tables
@@ -133,6 +133,8 @@ def main(argv: list[str] | None = None) -> int:
         return (fig_power.make(runs) if len(runs) == len(labels)
                 else f"needs successful {scenario} runs of {', '.join(labels.values())}")
     attempt(name, power)
+
+    attempt("fig_distributions.png", lambda: fig_distributions.make(df))
 
     name, scenario = TRADEOFF
 

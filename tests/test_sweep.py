@@ -125,6 +125,13 @@ def test_committed_results_follow_the_schema_and_rebuild_the_figures(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert (copy / "figures" / "fig03_scene_stl.png").stat().st_size > 10_000
     assert (copy / "figures" / "fig10_states_stl.png").stat().st_size > 10_000
+    assert (copy / "figures" / "fig_distributions.png").stat().st_size > 10_000  # box plots over the seeds
+    gif = copy / "figures" / "fleet_2d4t.gif"
+    assert gif.read_bytes()[:6] == b"GIF89a" and gif.stat().st_size > 100_000
+    summary = (copy / "summary.md").read_text()
+    for col in ("success_rate", "runtime_iqr_s", "robustness_iqr", "path_length_median_m", "path_length_iqr_m",
+                "energy_proxy_iqr"):
+        assert col in summary, col
 
 
 def test_collect_warns_on_corrupt_and_partial_and_fails_when_empty(tmp_path):

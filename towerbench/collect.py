@@ -93,6 +93,10 @@ def replicates(g: pd.DataFrame) -> pd.DataFrame:
     return g[sha.isna() | ~sha.duplicated(keep="first")]
 
 
+def _iqr(x: pd.Series) -> float:
+    return x.quantile(0.75) - x.quantile(0.25)
+
+
 def summarize(df: pd.DataFrame) -> pd.DataFrame:
     """Per scenario, method and variant, over its distinct replicates: success rate, median / IQR / min.
 
@@ -110,11 +114,14 @@ def summarize(df: pd.DataFrame) -> pd.DataFrame:
         out.append({
             "scenario": scn, "method": meth, "variant": var or "-", "runs": len(rows), "replicates": len(g),
             "success_rate": succ.mean(),
-            "runtime_median_s": rt.median(), "runtime_iqr_s": rt.quantile(0.75) - rt.quantile(0.25),
-            "robustness_median": rob.median(), "robustness_iqr": rob.quantile(0.75) - rob.quantile(0.25),
+            "runtime_median_s": rt.median(), "runtime_iqr_s": _iqr(rt),
+            "robustness_median": rob.median(), "robustness_iqr": _iqr(rob),
             "robustness_min": rob.min(),
             "energy_proxy_median": numeric(g, "energy_proxy_m2ps3").median(),
+            "energy_proxy_iqr": _iqr(numeric(g, "energy_proxy_m2ps3")),
             "energy_J_median": numeric(g, "energy_J").median(),
+            "path_length_median_m": numeric(g, "path_length_m").median(),
+            "path_length_iqr_m": _iqr(numeric(g, "path_length_m")),
             "min_separation_m": numeric(g, "min_separation_m").min(),
             "min_clearance_m": numeric(g, "min_clearance_m").min(), "statuses": statuses,
         })
