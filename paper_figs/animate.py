@@ -28,7 +28,7 @@ from matplotlib import animation  # noqa: E402
 
 from towerbench.io import atomic_write_bytes  # noqa: E402
 from towerbench.metrics.checks import fcl_clearance  # noqa: E402
-from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run  # noqa: E402
+from towerbench.rundir import DamagedRunError, MissingRunError, load_run_and_flight  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
 
 
@@ -129,8 +129,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
     try:
-        data = load_run(args.run_dir)
-        flight = load_flight(data.path) if "flown.csv" in data.row["files"] else None
+        data, flight = load_run_and_flight(args.run_dir)
         out = Path(args.out) if args.out else data.path / "figures" / "fleet.gif"
         fig, anim, n = build(data, flight, speed=args.speed, fps=args.fps, dpi=args.dpi, azim=args.azim)
         write(anim, n, out, args.fps, args.dpi, progress=not args.no_progress)

@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from towerbench.collect import numeric, replicates, variants  # noqa: E402
+from towerbench.collect import numeric, replicates, succeeded, variants  # noqa: E402
 
 METRICS = [("runtime_s", "plan time (s)", True), ("robustness", "exact robustness", False),
            ("path_length_m", "path length (m)", False), ("energy_proxy_m2ps3", "energy proxy (m$^2$/s$^3$)", False)]
@@ -43,12 +43,12 @@ def make(df: pd.DataFrame):
             ax.boxplot(data, widths=0.5, showfliers=False)
             for i, (_, g) in enumerate(gs, start=1):
                 y = numeric(g, col)
-                ok = g["success"].astype(str).str.lower().eq("true")
+                ok = succeeded(g)
                 x = i + rng.uniform(-0.12, 0.12, len(g))
                 ax.plot(x[ok.to_numpy()], y[ok], "o", ms=3, color="tab:blue", alpha=0.7)
                 ax.plot(x[~ok.to_numpy()], y[~ok], "x", ms=5, color="tab:red")
             ax.set_xticks(range(1, len(gs) + 1))
-            ax.set_xticklabels([f"{m}\n{g['success'].astype(str).str.lower().eq('true').sum()}/{len(g)} ok"
+            ax.set_xticklabels([f"{m}\n{succeeded(g).sum()}/{len(g)} ok"
                                 for m, g in gs], fontsize=8)
             if log:
                 ax.set_yscale("log")

@@ -14,13 +14,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from towerbench.collect import succeeded  # noqa: E402
+
 PAPER = {2: 21.0, 4: 43.0}  # Silano et al. 2021, Sec. V: MATLAB + CasADi on an i7-8565U
 
 
 def make(df: pd.DataFrame):
     fig, ax = plt.subplots(figsize=(5.5, 4.0))
-    ok = df[df.success.astype(str).str.lower() == "true"]
-    bad = df[df.success.astype(str).str.lower() != "true"]
+    ok = df[succeeded(df)]
+    bad = df[~succeeded(df)]
     ax.loglog(df.drones, df.total_s, "-", color="tab:blue", alpha=0.5)
     ax.loglog(ok.drones, ok.total_s, "o", color="tab:blue", label="towerbench stl: plan() (success)")
     if len(bad):

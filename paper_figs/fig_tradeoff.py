@@ -8,6 +8,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from towerbench.collect import succeeded  # noqa: E402
+
 
 def make(sweep: pd.DataFrame, basic: pd.Series | None = None):
     """``sweep``: rows of stl_energy runs (one scenario) with p_method_energy_weight; ``basic``: the eq. (3) row."""
@@ -19,7 +21,7 @@ def make(sweep: pd.DataFrame, basic: pd.Series | None = None):
                            (axes[1], "robustness", "exact robustness [m]"),
                            (axes[2], "min_clearance_m", "min clearance to obstacles [m]")):
         y = s[col].astype(float) / (1000 if col == "energy_J" else 1)
-        ok = s["success"].astype(str).str.lower() == "true"
+        ok = succeeded(s)
         ax.plot(w, y, "o-", color="tab:green", label="energy-aware (eq. 4)")
         ax.plot(w[~ok], y[~ok], "x", color="tab:red", ms=9, label="not a checked success")
         if basic is not None:

@@ -17,7 +17,7 @@ import pandas as pd
 from paper_figs import animate, fig_disturbances, fig_distributions, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
 from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
 from towerbench.claims import tradeoff_rows
-from towerbench.collect import variants, write_tables
+from towerbench.collect import succeeded, variants, write_tables
 from towerbench.io import atomic_save_figure
 
 FIRST = ("towerbench experiment=paper hydra/launcher=joblib, then "
@@ -56,7 +56,7 @@ def pick_flight(df: pd.DataFrame, scenario: str, method: str, variant) -> pd.Ser
     if "flight_status" not in df:
         return None
     g = df[(df["scenario"] == scenario) & (df["method"] == method) & (variants(df).isin(wanted))
-           & (df["flight_status"] == "flown") & (df["success"].astype(str).str.lower() == "true")]
+           & (df["flight_status"] == "flown") & succeeded(df)]
     return g.sort_values("seed").iloc[0] if len(g) else None
 
 
@@ -71,7 +71,7 @@ def pick_run(df: pd.DataFrame, scenario: str, method: str) -> pd.Series | None:
     A run that is not a checked success is never drawn as a plan.
     """
     g = _default_options(df[(df["scenario"] == scenario) & (df["method"] == method)])
-    ok = g[g["success"].astype(str).str.lower() == "true"] if "success" in g else g.iloc[0:0]
+    ok = g[succeeded(g)]
     return ok.sort_values("seed").iloc[0] if len(ok) else None
 
 

@@ -15,7 +15,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 
 from paper_figs import fig_disturbances, fig_scene, fig_states, fig_tracking
-from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
+from towerbench.rundir import DamagedRunError, MissingRunError, load_run_and_flight
 from towerbench.io import atomic_save_figure
 
 
@@ -25,8 +25,7 @@ def main(argv: list[str] | None = None) -> int:
         print(__doc__.strip())
         return 0 if argv else 2
     try:
-        data = load_run(argv[0])
-        flight = load_flight(data.path) if "flown.csv" in data.row["files"] else None
+        data, flight = load_run_and_flight(argv[0])
     except (MissingRunError, DamagedRunError) as e:
         print(f"make_run_figs: error: {e}", file=sys.stderr)
         return 2

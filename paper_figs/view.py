@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from towerbench.io import atomic_write_text
-from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
+from towerbench.rundir import DamagedRunError, MissingRunError, load_run_and_flight
 from towerbench.stl.formula import Polytope, Separation, Signal
 
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"]
@@ -153,8 +153,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=None, help="the HTML file (default RUN_DIR/figures/view.html)")
     args = ap.parse_args(argv)
     try:
-        data = load_run(args.run_dir)
-        flight = load_flight(data.path) if "flown.csv" in data.row["files"] else None
+        data, flight = load_run_and_flight(args.run_dir)
     except (MissingRunError, DamagedRunError) as e:
         print(f"view: error: {e}", file=sys.stderr)
         return 2

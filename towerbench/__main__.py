@@ -78,9 +78,10 @@ def _within_slurm_job(cfg: DictConfig, hc) -> tuple[DictConfig, str]:
 
     The run then ends as a ``timeout`` row before Slurm ends the job, instead of leaving no row.
     """
-    if not os.environ.get("SLURM_JOB_ID") or not harness_of(cfg).isolate:
+    h = harness_of(cfg)
+    if not os.environ.get("SLURM_JOB_ID") or not h.isolate:
         return cfg, ""
-    timeout, why = slurm.timeout_within_job(harness_of(cfg).timeout_s,
+    timeout, why = slurm.timeout_within_job(h.timeout_s,
                                             slurm.launcher_signal_lead_s(hc.get("launcher")),
                                             slurm.job_time_left_s())
     if not why:

@@ -28,8 +28,8 @@ from omegaconf import DictConfig
 
 from towerbench import rundir
 from towerbench.contract import PlanResult, Status
-from towerbench.run import (ConfigError, config_hash, fly_and_check, plan_and_check, run_dir_of, validate,
-                            write_stage)
+from towerbench.run import (ConfigError, config_hash, fly_and_check, plan_and_check, prepare_runs_dir, run_dir_of,
+                            validate, write_stage)
 from towerbench.scenarios import Scenario
 
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
@@ -147,24 +147,15 @@ class Result:
 
         A completed run already at that path is kept when this one did not complete (as the CLI does).
         """
-        import shutil
-
         from omegaconf import open_dict
 
         cfg = self.cfg.copy()
         with open_dict(cfg):
             cfg.runs_dir = str(runs_dir)
-        runs = Path(runs_dir)
-        runs.mkdir(parents=True, exist_ok=True)
-        rundir.clean_stale(runs)
         metrics = {**self.metrics, **(self.flight_metrics or {})}
-        stage = rundir.new_stage(runs)
-        try:
+        with rundir.staged(prepare_runs_dir(cfg)) as stage:
             write_stage(cfg, stage, self.scenario, self.plan, self.status, metrics, self.runtime_s, self.flight,
                         self.variant)
-        except BaseException:
-            shutil.rmtree(stage, ignore_errors=True)
-            raise
         dest = run_dir_of(cfg, config_hash(cfg, self.scenario))
         rundir.commit(stage, dest)
         return dest

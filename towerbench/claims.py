@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from towerbench.collect import numeric, replicates, variants
+from towerbench.collect import numeric, replicates, succeeded, variants
 from towerbench.io import atomic_write_text
 
 BEGIN, END = "<!-- claims:begin -->", "<!-- claims:end -->"
@@ -36,10 +36,6 @@ def _med(g, col, fmt="{:.3g}") -> str:
     if len(x) == 1:
         return _f(float(x.iloc[0]), fmt)
     return f"{_f(float(x.median()), fmt)} [{_f(float(x.quantile(0.25)), fmt)}, {_f(float(x.quantile(0.75)), fmt)}]"
-
-
-def _ok(g) -> pd.Series:
-    return g["success"].astype(str).str.lower() == "true" if "success" in g else pd.Series(False, index=g.index)
 
 
 def _group(df, scenario, method, overrides="") -> pd.DataFrame:
@@ -93,7 +89,7 @@ def compute(df: pd.DataFrame) -> str:
             g = _group(df, scn, meth)
             if g.empty:
                 continue
-            ok = _ok(g)
+            ok = succeeded(g)
             paper = PAPER_RUNTIME_S.get((scn, meth))
             rows.append([scn, meth, f"{int(ok.sum())}/{len(g)}", _med(g, "runtime_s"),
                          _f(paper, "{:g}") if paper else "-", _med(g, "robustness", "{:+.3f}"),
@@ -146,7 +142,7 @@ def compute(df: pd.DataFrame) -> str:
             h = h.to_frame().T
             rows.append([_f(float(h["p_method_energy_weight"].iloc[0]), "{:g}"), _med(h, "energy_proxy_m2ps3"),
                          _med(h, "robustness", "{:+.3f}"), _med(h, "min_clearance_m"), _med(h, "runtime_s"),
-                         "yes" if _ok(h).all() else "no"])
+                         "yes" if succeeded(h).all() else "no"])
         out += _table(["energy weight", "energy proxy (m^2/s^3)", "exact robustness", "min clearance (m)",
                        "plan time (s)", "checked success"], rows) + [""]
 

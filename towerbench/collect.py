@@ -75,6 +75,11 @@ def numeric(df, col):
     return pd.to_numeric(df[col], errors="coerce") if col in df else pd.Series(np.nan, index=df.index)
 
 
+def succeeded(df: pd.DataFrame, col: str = "success") -> pd.Series:
+    """``df[col]`` read as booleans (True, "True" and "true" in a CSV), all False when the column is absent."""
+    return df[col].astype(str).str.lower().eq("true") if col in df else pd.Series(False, index=df.index)
+
+
 def variants(df: pd.DataFrame) -> pd.Series:
     """The overrides each run was made with beyond scenario, method and seed ("" for none): its variant."""
     if "overrides" not in df:
@@ -137,7 +142,7 @@ def summarize_flights(df: pd.DataFrame) -> pd.DataFrame:
     out = []
     for (scn, meth, var), g in df.groupby(["scenario", "method", "variant"], sort=True):
         flown = g[g["flight_status"] == "flown"]
-        ok = flown["flown_success"].astype(str).str.lower() == "true"
+        ok = succeeded(flown, "flown_success")
         out.append({
             "scenario": scn, "method": meth, "variant": var or "-", "runs": len(g), "flown": len(flown),
             "flown_success_rate": ok.mean() if len(flown) else math.nan,

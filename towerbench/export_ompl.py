@@ -28,7 +28,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from towerbench.collect import gather, numeric, replicates, variants
+from towerbench.collect import gather, numeric, replicates, succeeded, variants
 from towerbench.contract import Status
 from towerbench.io import atomic_write_text
 
@@ -80,10 +80,6 @@ def _value(v, kind: str) -> str:
     return repr(float(v))
 
 
-def _bool(s: pd.Series) -> pd.Series:
-    return s.astype(str).str.lower().eq("true")
-
-
 def planner_name(method: str, variant: str) -> str:
     return method if not variant else f"{method} [{variant}]"
 
@@ -133,7 +129,7 @@ def experiment_log(scenario: str, df: pd.DataFrame, source: Path) -> str:
             "time": numeric(g, "runtime_s"),
             "solved": status.isin([Status.SOLVED.value, Status.ACCEPTABLE.value]),
             "approximate solution": status.eq(Status.APPROXIMATE.value),
-            "correct solution": _bool(g["success"]),
+            "correct solution": succeeded(g),
             "cost": numeric(g, "path_length_m"),
             "status": status.map(lambda s: STATUSES.index(s) if s in STATUSES else math.nan),
             "seed": numeric(g, "seed"),

@@ -326,12 +326,8 @@ def _failed_stage(discard: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: P
     if fc is not None:
         cols, _ = fly_and_check(cfg, scn, fc, result, st)
         metrics = {**metrics, **cols}
-    stage = rundir.new_stage(runs_dir)
-    try:
+    with rundir.staged(runs_dir) as stage:  # a full disk: no half-written stage stays behind
         return stage, write_stage(cfg, stage, scn, result, st, metrics, elapsed, None, overrides)
-    except BaseException:  # a full disk: no half-written stage stays behind
-        shutil.rmtree(stage, ignore_errors=True)
-        raise
 
 
 # A child ended by one of these was stopped from outside (scancel, kill, a shutdown), not by its method: the
@@ -455,12 +451,8 @@ def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None, ti
     if isolate:
         stage, row = execute_in_child(cfg, scn, fc, runs, h.timeout_s, overrides, timeout_why)
     else:
-        stage = rundir.new_stage(runs)
-        try:
+        with rundir.staged(runs) as stage:
             row = execute(cfg, stage, overrides)
-        except BaseException:
-            shutil.rmtree(stage, ignore_errors=True)
-            raise
     return Outcome(row, dest, rundir.commit(stage, dest))
 
 

@@ -14,6 +14,7 @@ This is the one module that writes and reads run directories; ``paper_figs`` rea
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -70,6 +71,17 @@ def new_stage(runs_dir: str | Path) -> Path:
     path = root / f"{_host()}-{os.getpid()}-{secrets.token_hex(4)}"
     path.mkdir()
     return path
+
+
+@contextlib.contextmanager
+def staged(runs_dir: str | Path):
+    """A new stage (``new_stage``), removed when the block raises: no half-written stage stays behind."""
+    stage = new_stage(runs_dir)
+    try:
+        yield stage
+    except BaseException:
+        shutil.rmtree(stage, ignore_errors=True)
+        raise
 
 
 def _alive(pid: int) -> bool:
@@ -294,3 +306,9 @@ def load_flight(path: str | Path) -> FlightData:
     _, cols = _states(path, "flown.csv", FLOWN_COLUMNS, run.scenario.n_drones)
     return FlightData(run, _xyz(cols, ["x", "y", "z"]), _xyz(cols, ["vx", "vy", "vz"]),
                       _xyz(cols, ["ref_x", "ref_y", "ref_z"]), json.loads((path / "flight.json").read_text()))
+
+
+def load_run_and_flight(path: str | Path) -> tuple[RunData, FlightData | None]:
+    """A saved run (``load_run``) and, when it was flown, its flight (``load_flight``)."""
+    run = load_run(path)
+    return run, (load_flight(run.path) if "flown.csv" in run.row["files"] else None)
