@@ -73,3 +73,57 @@ def test_deterministic_per_seed_and_checked_by_the_harness(tmp_path):
     assert row["min_separation_m"] >= 3.0  # the space-time corridors
     if row["status"] == "approximate":
         assert row["success"] is False  # an approximate solution is not a solution
+
+
+def _straight_leg(p0, p1, rho=1.0):
+    from towerbench.methods.rrtstar import Segment
+
+    z = np.zeros(3)
+    tau = di.optimal_time(p0, z, p1, z, rho)
+    c2, c3 = di.coefficients(p0, z, p1, z, tau)
+    return [Segment(0.0, tau, np.asarray(p0, float), z.copy(), c2, c3)], tau
+
+
+def test_a_leg_waits_for_an_earlier_drone_and_holds_its_target_until_the_window_opens():
+    from towerbench.methods.rrtstar import KinodynamicRRTStar
+
+    m = KinodynamicRRTStar()
+    tgrid = np.linspace(0.0, 60.0, 1201)
+    start, goal = np.array([0.0, 0.0, 5.0]), np.array([10.0, 0.0, 5.0])
+    leg, tau = _straight_leg(start, goal)
+    state = np.concatenate([start, np.zeros(3)])
+    # an earlier drone hovers on the straight line until t = 8 s, then leaves far away
+    other = np.where((tgrid < 8.0)[:, None], [5.0, 0.0, 5.0], [5.0, 30.0, 5.0])
+    alone = m._schedule(tgrid, state, leg, 0.0, 0.0, 40.0, 1.5, [], 3.3)
+    assert alone.wait == 0.0
+    timed = m._schedule(tgrid, state, leg, 0.0, 0.0, 40.0, 1.5, [other], 3.3)
+    assert timed.min_sep >= 3.3
+    assert timed.wait > 0 and timed.wait % m.wait_step_s == 0
+    # without the wait the same leg comes closer than delta_min + margin
+    assert alone.min_sep == np.inf
+    from towerbench.methods.rrtstar import _min_separation
+    assert _min_separation(alone.segments, tgrid, 0.0, alone.t_end, alone.end_state, [other]) < 3.3
+    # a target whose window opens at 20 s: the drone arrives early and holds it from 20 s for the dwell
+    early = m._schedule(tgrid, state, leg, 0.0, 20.0, 40.0, 1.5, [], 3.3)
+    assert tau < 20.0 and early.t_end == pytest.approx(21.5)
+    # a wait that would miss the window's latest arrival is not taken: the best separation instead
+    late = m._schedule(tgrid, state, leg, 0.0, 0.0, tau + 1.0, 1.5, [other], 3.3)
+    assert late.wait <= 1.0 and late.min_sep < 3.3
+
+
+@pytest.mark.slow
+def test_the_fleet_of_four_is_coordinated_and_every_leg_keeps_its_ompl_outcome(tmp_path):
+    import json
+
+    proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_4d8t", "method=rrtstar", "seed=0",
+                           f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    row = json.loads(next(tmp_path.glob("power_tower_4d8t/rrtstar/seed0-*/result.json")).read_text())
+    assert row["success"] is True and row["status"] == "solved"  # judged by the harness, 4 drones, 8 targets
+    assert row["min_separation_m"] >= 3.0 and row["robustness"] > 0
+    status = row["solver_status"]
+    assert status.startswith("priority order ")
+    for d in range(1, 5):
+        for k in range(1, 4):
+            assert f"d{d} leg {k}: " in status  # OMPL's outcome, per leg
+    assert "waits" in status  # at least one leg waited for an earlier drone

@@ -11,4 +11,10 @@ separation_margin_m: 0.3
 hover_extra_s: 0.5          # hover at a target for dwell_s plus this
 range: 100.0
 check_dt_s: 0.05
-max_corridor_rounds: 4
+goal_bias: 0.05           # OMPL RRTstar goal bias (its default)
+leg_rounds: 2             # a leg without an exact solution gets up to this many budgets
+goal_joins: 25            # then the tree's 25 vertices nearest the goal try the direct connection
+replans: 3                # rounds of re-planning a conflicting leg around the earlier drones
+priority_orders: 3        # re-plan the fleet with the first failing drone first, up to this many orders
+max_wait_s: 20.0          # longest hover before a leg, to let an earlier drone pass
+wait_step_s: 0.25

@@ -49,6 +49,29 @@ class Segment:
     c3: np.ndarray
 
 
+@dataclass
+class _Timed:
+    """A leg placed in time: wait, flight and hold as segments, and its separation from the earlier drones."""
+    segments: list[Segment]
+    t_start: float
+    wait: float
+    t_end: float
+    end_state: np.ndarray
+    min_sep: float
+
+
+@dataclass
+class _Fleet:
+    """One priority order's plan: per drone its samples, per leg OMPL's outcome, and what failed."""
+    order: list[int]
+    sampled: dict
+    outcomes: list[str]
+    approx: list[str]
+    conflicts: list[str]
+    failed: list[int]
+    waited: float
+
+
 class _Checker:
     """Everything a connection must satisfy: workspace, obstacles, bounds, corridors."""
 
@@ -98,15 +121,29 @@ class KinodynamicRRTStar:
     hover_extra_s: float = 0.5
     range: float = 100.0  # OMPL's extension length: large, the steering decides
     check_dt_s: float = 0.05
-    max_corridor_rounds: int = 4
+    goal_bias: float = 0.05  # OMPL's RRTstar goal bias (OMPL's default)
+    leg_rounds: int = 2  # a leg without an exact solution gets up to this many budgets (OMPL's tree grows on)
+    goal_joins: int = 25  # a leg without an exact solution tries the tree's nearest vertices to the goal
+    replans: int = 3  # rounds of re-planning a leg around the earlier drones when no wait separates it
+    priority_orders: int = 3  # fleets re-planned with the first failing drone first, at most this many orders
+    max_wait_s: float = 20.0  # the longest hover before a leg to let an earlier drone pass
+    wait_step_s: float = 0.25
 
     def __post_init__(self):
-        for key in ("effort_weight", "goal_threshold", "range", "check_dt_s"):
+        for key in ("effort_weight", "goal_threshold", "range", "check_dt_s", "wait_step_s"):
             v = getattr(self, key)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
                 raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
         if not isinstance(self.motion_checks_per_leg, int) or self.motion_checks_per_leg < 10:
             raise ValueError(f"method.motion_checks_per_leg must be an integer >= 10 (got {self.motion_checks_per_leg!r})")
+        if isinstance(self.leg_rounds, bool) or not isinstance(self.leg_rounds, int) or self.leg_rounds < 1:
+            raise ValueError(f"method.leg_rounds must be an integer >= 1 (got {self.leg_rounds!r})")
+        for key, lo, hi in (("goal_bias", 0.0, 1.0), ("max_wait_s", 0.0, math.inf),
+                            ("separation_margin_m", 0.0, math.inf), ("clearance_m", 0.0, math.inf),
+                            ("hover_extra_s", 0.0, math.inf)):
+            v = getattr(self, key)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (lo <= v <= hi) or math.isnan(v):
+                raise ValueError(f"method.{key} must be a number in [{lo:g}, {hi:g}] (got {v!r})")
 
     def validate(self, scenario: Scenario) -> None:
         """Every option is checked when the method is built; none depends on the scenario."""
@@ -118,61 +155,126 @@ class KinodynamicRRTStar:
         ou.setLogLevel(ou.LogLevel.LOG_WARN)  # OMPL informs about every solve otherwise
         ou.RNG.setSeed(int(seed) + 1)  # OMPL rejects 0; once per process (the harness forks one per run)
         t0 = time.perf_counter()
-        scn, prm = scenario, scenario.params
+        scn = scenario
         chk = _Checker(scn, self.effort_weight, self.clearance_m, self.check_dt_s)
+        order = list(range(1, scn.n_drones + 1))
+        tried, best = [], None
+        for _ in range(self.priority_orders):
+            fleet = self._fleet(scn, chk, order)
+            tried.append(order)
+            if best is None or len(fleet.failed) < len(best.failed):
+                best = fleet
+            if not fleet.failed:
+                break
+            first = fleet.failed[0]  # the first drone that failed goes first next time
+            order = [first] + [d for d in order if d != first]
+            if order in tried:
+                break
+        tgrid = np.linspace(0.0, scn.params.T, scn.params.n_steps)
+        traj = Trajectory(tgrid, *(np.stack([best.sampled[d][i] for d in range(1, scn.n_drones + 1)])
+                                   for i in range(3)))
+        elapsed = time.perf_counter() - t0
+        status = Status.APPROXIMATE if best.failed else Status.SOLVED
+        msg = "; ".join(x for x in (
+            ("approximate: " + ", ".join(best.approx)) if best.approx else "",
+            ("separation not resolved: " + ", ".join(best.conflicts)) if best.conflicts else "") if x)
+        head = f"priority order {'-'.join(map(str, best.order))} ({len(tried)} tried); "
+        return PlanResult(status, traj, head + "; ".join(best.outcomes), None, elapsed, None, msg,
+                          {"motion_checks": chk.checks, "legs": len(best.outcomes), "wait_s": best.waited,
+                           "priority_orders": len(tried)})
+
+    def _fleet(self, scn: Scenario, chk: _Checker, order: list[int]) -> _Fleet:
+        """Every drone's legs, the drones in priority ``order``: each leg waits for, or is
+        re-planned around, the drones planned before it."""
+        prm = scn.params
         tgrid = np.linspace(0.0, prm.T, prm.n_steps)
+        need = prm.delta_min + self.separation_margin_m
         done_p: list[np.ndarray] = []
-        sampled: list[tuple] = []
-        outcomes, approx = [], []
-        for d in range(1, scn.n_drones + 1):
+        fleet = _Fleet(order, {}, [], [], [], [], 0.0)
+        for d in order:
             segs: list[Segment] = []
             state = np.concatenate([scn.home_of(d).start, np.zeros(3)])
             t = 0.0
-            goals = [(tg.region.center, prm.dwell_s + self.hover_extra_s) for tg in scn.route(d)]
-            goals.append((scn.home_of(d).start, 0.0))
-            for k, (goal_p, hover) in enumerate(goals):
+            # (goal, earliest start of the dwell, latest arrival, hold after arrival); home: hold to T
+            goals = [(tg.region.center, tg.window_s[0], tg.window_s[1] - prm.dwell_s - self.hover_extra_s,
+                      prm.dwell_s + self.hover_extra_s) for tg in scn.route(d)]
+            goals.append((scn.home_of(d).start, 0.0, scn.home_by(d), None))
+            for k, (goal_p, opens, latest, hold) in enumerate(goals):
                 goal = np.concatenate([goal_p, np.zeros(3)])
-                leg, outcome = self._leg(scn, chk, state, goal, t, done_p, tgrid)
-                outcomes.append(f"d{d} leg {k + 1}: {outcome}")
-                if outcome != "Exact solution":
-                    approx.append(f"d{d} leg {k + 1}")
-                for s in leg:
-                    s.t0 = t
-                    segs.append(s)
-                    t += s.tau
-                state = np.concatenate(_end(leg[-1])) if leg else state
-                if hover > 0:
-                    segs.append(Segment(t, hover, state[:3].copy(), np.zeros(3), np.zeros(3), np.zeros(3)))
-                    state[3:] = 0.0
-                    t += hover
-            sampled.append(_sample(segs, tgrid, state))
-            done_p.append(sampled[-1][0])
-        traj = Trajectory(tgrid, *(np.stack([s[i] for s in sampled]) for i in range(3)))
-        elapsed = time.perf_counter() - t0
-        status = Status.APPROXIMATE if approx else Status.SOLVED
-        msg = ("approximate: " + ", ".join(approx)) if approx else ""
-        return PlanResult(status, traj, "; ".join(outcomes), None, elapsed, None, msg,
-                          {"motion_checks": chk.checks, "legs": len(outcomes)})
+                name = f"d{d} leg {k + 1}"
+                leg, outcome = self._ompl_leg(scn, chk, state, goal)
+                plan = self._schedule(tgrid, state, leg, t, opens, latest, hold, done_p, need)
+                forbidden = np.zeros((0, 3))
+                for r in range(self.replans):  # waiting is not enough: re-plan around the others
+                    if plan.min_sep >= need or not done_p:
+                        break
+                    forbidden = np.concatenate([forbidden, _conflict_points(plan, tgrid, done_p, need)])
+                    leg2, outcome2 = self._leg_with_corridor(scn, chk, state, goal, forbidden, need)
+                    plan2 = self._schedule(tgrid, state, leg2, t, opens, latest, hold, done_p, need)
+                    if _reaches(outcome2) >= _reaches(outcome) and plan2.min_sep > plan.min_sep:
+                        leg, plan = leg2, plan2
+                        outcome = f"{outcome2} (re-planned around the other drones, round {r + 1})"
+                if plan.wait > 0:
+                    outcome += f", waits {plan.wait:g} s"
+                    fleet.waited += plan.wait
+                fleet.outcomes.append(f"{name}: {outcome}")
+                if not _reaches(outcome):
+                    fleet.approx.append(name)
+                if plan.min_sep < need:
+                    fleet.conflicts.append(f"{name} ({plan.min_sep:.2f} m)")
+                if (not _reaches(outcome) or plan.min_sep < need) and d not in fleet.failed:
+                    fleet.failed.append(d)
+                segs.extend(plan.segments)
+                t, state = plan.t_end, plan.end_state
+            fleet.sampled[d] = _sample(segs, tgrid, state)
+            done_p.append(fleet.sampled[d][0])
+        return fleet
 
     # ---------------------------------------------------------------------------------------
-    def _leg(self, scn, chk, start, goal, t_start, done_p, tgrid):
-        """Plan one leg (with corridor rounds); returns (segments, OMPL's outcome)."""
-        prm = scn.params
-        window = 3.0 * np.linalg.norm(goal[:3] - start[:3]) / (0.5 * prm.v_max) + 5.0
-        outcome, segs = "no attempt", []
-        for _ in range(self.max_corridor_rounds):
-            if done_p:
-                mask = (tgrid >= t_start - 1e-9) & (tgrid <= t_start + window + 1e-9)
-                pts = np.concatenate([p[mask] for p in done_p]) if mask.any() else np.zeros((0, 3))
-                chk.corridor = cKDTree(pts) if len(pts) else None
-                chk.corridor_r = prm.delta_min + self.separation_margin_m
-            segs, outcome = self._ompl_leg(scn, chk, start, goal)
-            dur = sum(s.tau for s in segs)
-            if dur <= window or not done_p:
-                break
-            window = dur + 5.0
-        chk.corridor = None
-        return segs, outcome
+    def _schedule(self, tgrid, start, leg, t, opens, latest, hold, done_p, need) -> _Timed:
+        """The leg in time: the first wait at its start (hovering) that keeps the separation.
+
+        The drone hovers at ``start`` for the wait, flies the leg, and holds its goal until the
+        dwell is done inside the target's window (``opens`` + ``hold`` at the earliest) or, for
+        the home leg (``hold`` None), until T. Waits run on a ``wait_step_s`` grid up to
+        ``max_wait_s`` and while the arrival is no later than ``latest``; the first one whose
+        samples are at least delta_min + separation_margin_m from every earlier drone's at the
+        same times is taken, else the one with the largest such distance.
+        """
+        T = float(tgrid[-1])
+        dur = sum(s.tau for s in leg)
+        end = np.concatenate(_end(leg[-1])) if leg else start.copy()
+        n_wait = int(math.floor(max(0.0, min(self.max_wait_s, latest - t - dur)) / self.wait_step_s + 1e-9))
+        best = None
+        for i in range(n_wait + 1):
+            w = i * self.wait_step_s
+            arrive = t + w + dur
+            t_end = T if hold is None else max(arrive, opens) + hold
+            segs = [Segment(t, w, start[:3].copy(), np.zeros(3), np.zeros(3), np.zeros(3))] if w > 0 else []
+            tt = t + w
+            for s in leg:
+                segs.append(Segment(tt, s.tau, s.p0, s.v0, s.c2, s.c3))
+                tt += s.tau
+            if t_end > arrive:
+                segs.append(Segment(arrive, t_end - arrive, end[:3].copy(), np.zeros(3), np.zeros(3), np.zeros(3)))
+            sep = _min_separation(segs, tgrid, t, min(t_end, T), end, done_p)
+            timed = _Timed(segs, t, w, min(t_end, T), np.concatenate([end[:3], np.zeros(3)]), sep)
+            if sep >= need:
+                return timed
+            if best is None or sep > best.min_sep:
+                best = timed
+        return best
+
+    def _leg_with_corridor(self, scn, chk, start, goal, forbidden, need):
+        """The leg again, with the earlier drones' positions where it conflicted as forbidden
+        points (within delta_min + separation_margin_m). They are a heuristic that steers the
+        tree away; ``_schedule`` checks the separation at equal times again."""
+        chk.corridor = cKDTree(forbidden) if len(forbidden) else None
+        chk.corridor_r = need
+        try:
+            return self._ompl_leg(scn, chk, start, goal)
+        finally:
+            chk.corridor = None
 
     def _ompl_leg(self, scn, chk, start, goal):
         from ompl import base as ob
@@ -222,16 +324,26 @@ class KinodynamicRRTStar:
         pdef.setOptimizationObjective(objective)
         planner = og.RRTstar(si)
         planner.setRange(self.range)
+        planner.setGoalBias(self.goal_bias)
         planner.setProblemDefinition(pdef)
         planner.setup()
-        budget = chk.checks + self.motion_checks_per_leg
-        planner.solve(ob.PlannerTerminationCondition(lambda: chk.checks >= budget))
+        rounds = 0
+        while rounds < self.leg_rounds and not pdef.hasExactSolution():
+            budget = chk.checks + self.motion_checks_per_leg
+            planner.solve(ob.PlannerTerminationCondition(lambda: chk.checks >= budget))
+            rounds += 1
         exact = pdef.hasExactSolution()
         if not pdef.hasSolution():
             return [], "No solution"
         path = pdef.getSolutionPath()
         states = [vec(path.getState(i)) for i in range(path.getStateCount())]
         outcome = "Exact solution" if exact else "Approximate solution"
+        if rounds > 1:
+            outcome += f" after {rounds} budgets"
+        if not exact and self.goal_joins > 0:
+            joined = self._join_goal(planner, si, chk, goal, vec)
+            if joined is not None:
+                states, outcome = joined, outcome + ", joined to the goal from its tree"
         if exact and not np.allclose(states[-1], goal):
             if chk.connect(states[-1], goal) is not None:  # finish at rest on the goal itself
                 states.append(goal.copy())
@@ -246,9 +358,65 @@ class KinodynamicRRTStar:
         return segs, outcome
 
 
+    def _join_goal(self, planner, si, chk, goal, vec):
+        """States from the root to the goal through the tree vertex nearest the goal (6-D) whose
+        optimal connection to the goal is valid; None if none of the ``goal_joins`` nearest is."""
+        from ompl import base as ob
+
+        data = ob.PlannerData(si)
+        planner.getPlannerData(data)
+        n = data.numVertices()
+        if n == 0:
+            return None
+        V = np.array([vec(data.getVertex(i).getState()) for i in range(n)])
+        root = data.getStartIndex(0)
+        for i in np.argsort(np.linalg.norm(V - goal, axis=1))[: self.goal_joins]:
+            if chk.connect(V[i], goal) is None:
+                continue
+            chain, j = [int(i)], int(i)
+            while j != root:
+                parents = data.getIncomingEdges(j)
+                if not parents or len(chain) > n:
+                    break
+                j = int(parents[0])
+                chain.append(j)
+            if j == root:
+                return [V[k] for k in reversed(chain)] + [goal.copy()]
+        return None
+
+
 def _end(seg: Segment):
     p, v, _ = di.sample(seg.p0, seg.v0, seg.c2, seg.c3, np.array([seg.tau]))
     return p[0], v[0]
+
+
+def _reaches(outcome: str) -> bool:
+    """The leg ends on its goal: OMPL's exact solution, or an approximate one joined to the goal."""
+    return outcome.startswith("Exact solution") or "joined to the goal" in outcome
+
+
+def _conflict_points(plan: _Timed, tgrid, done_p, need, pad_s: float = 1.0) -> np.ndarray:
+    """The earlier drones' positions within ``pad_s`` of the times at which ``plan`` comes closer than ``need``."""
+    m = (tgrid >= plan.t_start - 1e-9) & (tgrid <= plan.t_end + 1e-9)
+    idx = np.flatnonzero(m)
+    P = _sample(plan.segments, tgrid[m], plan.end_state)[0]
+    pad = int(round(pad_s / (tgrid[1] - tgrid[0])))
+    out = []
+    for q in done_p:
+        bad = idx[np.linalg.norm(P - q[m], axis=1) < need]
+        if bad.size:
+            near = np.unique(np.clip((bad[:, None] + np.arange(-pad, pad + 1)[None, :]).ravel(), 0, len(tgrid) - 1))
+            out.append(q[near])
+    return np.concatenate(out) if out else np.zeros((0, 3))
+
+
+def _min_separation(segs, tgrid, t0, t1, last_state, done_p) -> float:
+    """The least distance, at equal times in [t0, t1] on the grid, to any earlier drone (inf if none)."""
+    if not done_p:
+        return math.inf
+    m = (tgrid >= t0 - 1e-9) & (tgrid <= t1 + 1e-9)
+    P = _sample(segs, tgrid[m], np.concatenate([last_state[:3], np.zeros(3)]))[0]
+    return float(min(np.linalg.norm(P - q[m], axis=1).min() for q in done_p))
 
 
 def _sample(segs: list[Segment], tgrid: np.ndarray, last_state: np.ndarray):

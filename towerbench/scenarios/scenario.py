@@ -200,11 +200,13 @@ class Scenario:
         (inside at T only); writing "outside before t" into it instead caps the robustness at
         the few centimetres a drone moves in one Ts step as it crosses the boundary.
         """
-        h = self.home_of(drone)
-        a, T = h.window_s[0], self.params.T
-        b = max(a, math.floor((a + 3 * T) / 4 / HOME_GRID_S + 1e-9) * HOME_GRID_S)
         n = lambda x: format(float(x), ".10g")  # noqa: E731
-        return f"G[{n(b)},{n(T)}](in({h.region.name}))"
+        return f"G[{n(self.home_by(drone))},{n(self.params.T)}](in({self.home_of(drone).region.name}))"
+
+    def home_by(self, drone: int) -> float:
+        """The time from which the drone must stay inside its home region (``home_text``)."""
+        a, T = self.home_of(drone).window_s[0], self.params.T
+        return max(a, math.floor((a + 3 * T) / 4 / HOME_GRID_S + 1e-9) * HOME_GRID_S)
 
     def stated_mission_text(self) -> dict[str, str]:
         """The stated mission of Sec. V-A, in the mission language (not eq. 5, which is unsatisfiable).
