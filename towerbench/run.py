@@ -183,10 +183,16 @@ def result_row(cfg: DictConfig, scn: Scenario, result: PlanResult, status: Statu
         "runtime_s": runtime_s,
         "build_time_s": result.build_time_s if result.build_time_s is not None else nan,
         "solve_time_s": result.solve_time_s if result.solve_time_s is not None else nan,
+        "mip_gap": _number_or_nan(result.info.get("mip_gap")),
+        "solver_robustness": _number_or_nan(result.info.get("solver_robustness")),
     }
     row.update(metrics)
     row.update(provenance())
     return row
+
+
+def _number_or_nan(v) -> float:
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and v is not None else math.nan
 
 
 def flight_of(cfg: DictConfig, scn: Scenario):

@@ -69,6 +69,10 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("runtime_s", "float", "wall time of plan(), measured by the harness (s)"),
     ("build_time_s", "float", "time the method spent building its problem (s)"),
     ("solve_time_s", "float", "time the method spent in its solver (s)"),
+    ("mip_gap", "float", "relative MIP gap of the plan as the MILP solver reports it (stl_milp: HiGHS's mip_gap; "
+                         "NaN for other methods)"),
+    ("solver_robustness", "float", "the robustness the method's own model claims (stl_milp: the MILP's rho, a lower "
+                                   "bound of the exact robustness; NaN for other methods); `robustness` is what counts"),
     # flight (towerbench/sim; only in rows of flown runs, flight=... other than none)
     ("flight", "str", "flight config name (conf/flight/<name>.yaml)"),
     ("p_flight_<key>", "any", "flight option <key> (rate_hz, replanner_<option>; disturbances as JSON)"),

@@ -1,0 +1,23 @@
+# The exact mixed-integer STL planner (Raman et al. 2014; Belta and Sadraddini 2019): big-M
+# encoding of the same mission over the same jerk-optimal knot chain as stl, solved by HiGHS
+# (highspy). See towerbench/methods/stl_milp.py for the encoding and each knob.
+_target_: towerbench.methods.stl_milp.STLMILPPlanner
+name: stl_milp
+knot_dt: 2.0          # s between knots (a coarser chain than stl's 1 s: fewer continuous variables)
+f_grid_s: 1.0         # the start times an F may pick (the inner G holds on every Ts sample)
+hull_splits: 1        # Bernstein sub-intervals per segment for |v|, |a| bounds
+hull_pos_splits: 1    # sub-intervals per segment on whose position control points the lazy atoms (obstacles, workspace, separation) hold
+time_limit_s: 300.0   # HiGHS's time limit, all lazy rounds together; then status timeout with the incumbent
+mip_rel_gap: 1.0e-3
+big_m: null           # null: per row, the least M that is sound over the workspace box
+rho_floor: 20.0
+rho_cap: 5.0          # rho <= rho_cap, then <= the last optimal round's bound
+lazy_margin_m: 0.5    # left-out rows within this of rho enter the next round
+lazy_window_s: 5.0    # atoms under a G longer than this are lazy
+lazy_rounds: 12
+lazy_neighbours: 1    # an (atom, segment) that enters brings its neighbouring segments
+reg_weight: 0.0    # L1 of the knot accelerations, so that equally robust plans are calm
+rest_at_end: true
+threads: 1
+heuristic_effort: 0.5  # HiGHS mip_heuristic_effort
+mip_seed: true        # the run's seed is HiGHS's random_seed

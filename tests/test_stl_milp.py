@@ -1,0 +1,94 @@
+"""The mixed-integer STL planner (method=stl_milp): options, the soundness of its encoding, HiGHS's own words."""
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import ROOT
+from towerbench.methods.stl_milp import STLMILPPlanner, _Encoder
+
+MAST_ONLY = {"obstacles": [{"name": "mast", "box": {"lo": [3.0, 3.5, 0.0], "hi": [4.0, 4.5, 12.0]}}]}
+
+
+@pytest.mark.parametrize("key,value,msg", [
+    ("knot_dt", 0.0, "method.knot_dt must be a finite number > 0 (got 0.0)"),
+    ("time_limit_s", -1, "method.time_limit_s must be a finite number > 0 (got -1)"),
+    ("lazy_rounds", 0, "method.lazy_rounds must be an integer >= 1 (got 0)"),
+    ("rest_at_end", "yes", "method.rest_at_end must be true or false (got 'yes')"),
+    ("big_m", -3.0, "method.big_m must be a finite number > 0 or null (got -3.0)"),
+])
+def test_bad_options_name_the_key_and_the_value(key, value, msg):
+    with pytest.raises(ValueError) as e:
+        STLMILPPlanner(**{key: value})
+    assert str(e.value) == msg
+
+
+def test_grids_that_do_not_fit_the_horizon_are_refused():
+    import towerbench.api as tb
+
+    with pytest.raises(ValueError, match=r"method.knot_dt must divide the horizon T = 60.0 \(got 7.0\)"):
+        STLMILPPlanner(knot_dt=7.0).validate(tb.scenario("power_tower_2d4t"))
+
+
+def test_the_hull_values_never_exceed_the_sampled_values():
+    """What the lazy rows bound (every control point of a segment) is at most the atom's value at any
+    sample of that segment, and the separation's infinity norm is at most the Euclidean distance:
+    so a MILP solution's rho is a lower bound of the exact robustness."""
+    import towerbench.api as tb
+    from towerbench.stl.formula import Polytope, Separation
+
+    scn = tb.scenario("power_tower_2d4t")
+    enc = _Encoder(scn, STLMILPPlanner())
+    rng = np.random.default_rng(3)
+    x = np.zeros(enc.n_cols)
+    lo, hi = enc.box
+    for d in range(enc.D):
+        for axis in range(3):
+            x[enc.col(d, axis, 0, 0):enc.col(d, axis, 0, 0) + enc.K] = rng.uniform(lo[axis], hi[axis], enc.K)
+            x[enc.col(d, axis, 1, 0):enc.col(d, axis, 1, 0) + enc.K] = rng.uniform(-3, 3, enc.K)
+            x[enc.col(d, axis, 2, 0):enc.col(d, axis, 2, 0) + enc.K] = rng.uniform(-3, 3, enc.K)
+    CP, P = enc.control_points(x), enc.positions(x)
+    atoms = [n for n in enc.formula.walk() if isinstance(n, (Polytope, Separation))]
+    assert any(isinstance(a, Separation) for a in atoms) and any(not getattr(a, "inside", True) for a in atoms)
+    for atom in atoms:
+        hull = enc._hull_values(atom, CP)
+        if isinstance(atom, Polytope):
+            dist = atom.b[:, None] - atom.A @ P[atom.drone].T
+            sampled = dist.min(axis=0) if atom.inside else (-dist).max(axis=0)
+        else:
+            sampled = np.linalg.norm(P[atom.i] - P[atom.j], axis=1) - atom.d
+        for seg in range(enc.K - 1):
+            ks = slice(seg * enc.seg_steps, (seg + 1) * enc.seg_steps + 1)
+            assert hull[seg] <= sampled[ks].min() + 1e-9, (str(atom), seg)
+
+
+@pytest.mark.slow
+def test_a_milp_plan_is_optimal_sound_and_passes_the_harness():
+    import towerbench.api as tb
+
+    res = tb.plan("power_tower_2d4t_short", method="stl_milp", seed=0, scenario_overrides=MAST_ONLY)
+    info = res.plan.info
+    assert res.plan.solver_status == "Optimal"  # HiGHS's words, verbatim
+    assert res.status.value == "solved" and res.success
+    assert info["rounds"][-1]["added"] == 0  # every left-out row holds: the full problem's solution
+    assert 0 <= info["mip_gap"] <= STLMILPPlanner().mip_rel_gap
+    # the MILP's rho is a lower bound of the exact robustness the harness computes
+    assert res.metrics["robustness"] >= info["solver_robustness"] - 1e-6
+    assert info["solver_robustness"] > 0.9  # the targets are 2 m boxes: 1 m is the most there is
+    assert res.metrics["within_bounds"] and res.metrics["min_separation_m"] >= 3.0
+
+
+@pytest.mark.slow
+def test_a_time_limit_is_a_timeout_row_with_highs_words(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t", "method=stl_milp",
+                           "method.time_limit_s=3", f"runs_dir={tmp_path}"],
+                          cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 3, proc.stderr[-2000:]  # a run that is not a solution
+    row = json.loads(next(tmp_path.glob("power_tower_2d4t/stl_milp/seed0-*/result.json")).read_text())
+    assert row["status"] == "timeout" and row["success"] is False
+    assert "Time limit reached" in row["solver_status"]
+    assert row["mip_gap"] is None or (isinstance(row["mip_gap"], float) and not math.isnan(row["mip_gap"]))

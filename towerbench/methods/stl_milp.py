@@ -1,0 +1,578 @@
+"""The exact mixed-integer STL planner (Raman et al. 2014; Belta and Sadraddini 2019), solved by HiGHS.
+
+What is solved: maximise rho subject to rho <= robustness(mission) in the big-M encoding, over
+the same motion model as ``stl``: a chain of jerk-optimal primitives through knot states
+(position, velocity, acceleration per axis every ``knot_dt``), so that every position on the
+scenario's Ts grid is a linear function of the knots (``towerbench.dynamics.knots``).
+
+Encoding (lower-bound form, no auxiliary robustness variables): ``rho <= r(phi, k)`` is written
+by recursion on the formula in negation normal form. A conjunction (and, G, inside a polytope:
+the min over its faces) asks the same bound of every operand. A disjunction (or, F, outside a
+polytope: the max over its faces) gets one binary per operand, at least one of them 1, and asks
+``rho - M (1 - beta_i) <= r(operand_i)``. An affine leaf is one row. So the MILP's optimum is
+the exact robustness of the discrete-time mission on the Ts grid, up to two stated
+restrictions, each of which can only lower it:
+
+* separation ``||p_i - p_j|| - d`` is replaced by ``||p_i - p_j||_inf - d`` (six binaries per
+  pair and time: some axis and sign apart by d), which is never larger, so a MILP plan that is
+  separated is separated in the exact sense;
+* the start times an ``F`` may choose are those on a ``f_grid_s`` grid (the inner ``G`` of a
+  reach holds on every Ts sample of its dwell);
+* the atoms under a long ``G`` (workspace, obstacles and separation over the whole mission) hold
+  on every Bernstein control point of the position on each knot segment (``hull_pos_splits``
+  sub-intervals): by the convex-hull property on the whole segment, in continuous time, and with
+  one face (or one axis and sign) chosen per segment.
+
+|v| <= v_max and |a| <= a_max hold on the whole trajectory: every Bernstein coefficient of each
+segment's velocity and acceleration is bounded (convex hull), as in ``stl``.
+
+Lazy rows: those long-G atoms enter per (atom, segment), only where a solution comes within
+``lazy_margin_m`` of rho (with ``lazy_neighbours`` segments on each side). Leaving rows out
+relaxes the problem, so each round's optimum bounds the next from above (rho's upper bound
+shrinks to it, and the big-M values with it); the rounds stop when the solution satisfies every
+left-out row, and then it is the full problem's solution. HiGHS's status, MIP gap and dual bound
+of the last round are reported verbatim; the harness judges the plan with the exact robustness
+like any other.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse
+
+from towerbench.contract import PlanResult, Status, Trajectory
+from towerbench.dynamics import sample_piecewise
+from towerbench.dynamics.knots import bernstein_weights, hull_weights, per_segment, sample_map, segment_columns
+from towerbench.scenarios import Scenario
+from towerbench.stl.encoding import EncodingError, nnf
+from towerbench.stl.formula import Always, And, Eventually, Not, Or, Polytope, Separation, to_steps
+
+_SOLVED = ("Optimal",)
+_TIME = ("Time limit reached",)
+
+
+@dataclass
+class _Rows:
+    """Sparse rows lo <= A x <= hi, built column by column as dicts."""
+
+    cols: list = field(default_factory=list)
+    vals: list = field(default_factory=list)
+    lo: list = field(default_factory=list)
+    hi: list = field(default_factory=list)
+
+    def add(self, expr: dict, lo: float, hi: float) -> None:
+        self.cols.append(np.fromiter(expr.keys(), int, len(expr)))
+        self.vals.append(np.fromiter(expr.values(), float, len(expr)))
+        self.lo.append(lo)
+        self.hi.append(hi)
+
+    def matrix(self, n_cols: int) -> scipy.sparse.csr_matrix:
+        if not self.cols:
+            return scipy.sparse.csr_matrix((0, n_cols))
+        indptr = np.concatenate([[0], np.cumsum([c.size for c in self.cols])])
+        return scipy.sparse.csr_matrix((np.concatenate(self.vals), np.concatenate(self.cols), indptr),
+                                       shape=(len(self.cols), n_cols))
+
+
+@dataclass
+class STLMILPPlanner:
+    """Big-M MILP of the mission over the knot chain, solved by HiGHS (highspy)."""
+
+    name: str = "stl_milp"
+    knot_dt: float = 2.0  # knots every 2 s: the MILP's continuous variables (a coarser chain than stl's 1 s)
+    f_grid_s: float = 1.0  # the start times an F may pick
+    hull_splits: int = 1
+    hull_pos_splits: int = 1  # sub-intervals per segment on which the lazy atoms hold for every control point
+    time_limit_s: float = 300.0  # HiGHS's time limit, for all rounds together
+    mip_rel_gap: float = 1e-3
+    big_m: float | None = None  # None: per row, the least M that is sound over the workspace's box
+    rho_floor: float = 20.0  # rho >= -rho_floor keeps the problem feasible when the mission is not
+    rho_cap: float = 5.0  # rho <= rho_cap (then the first round's optimum, an upper bound of every later one)
+    lazy_margin_m: float = 0.5
+    lazy_window_s: float = 5.0  # atoms under a G longer than this are lazy
+    lazy_rounds: int = 12
+    lazy_neighbours: int = 1  # an (atom, segment) that enters brings this many segments on each side
+    reg_weight: float = 0.0  # weight of the L1 norm of the knot accelerations: among equally robust plans, the calmest
+    rest_at_end: bool = True
+    threads: int = 1
+    heuristic_effort: float = 0.5  # HiGHS's mip_heuristic_effort (its default is 0.05): incumbents matter most here
+    mip_seed: bool = True  # the run's seed is HiGHS's random_seed (branching ties); otherwise it is 0
+
+    def __post_init__(self):
+        for key in ("knot_dt", "f_grid_s", "time_limit_s", "mip_rel_gap", "rho_floor", "rho_cap", "lazy_margin_m",
+                    "lazy_window_s"):
+            v = getattr(self, key)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+                raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
+        for key, lo in (("hull_splits", 1), ("hull_pos_splits", 1), ("lazy_rounds", 1), ("threads", 1),
+                        ("lazy_neighbours", 0)):
+            v = getattr(self, key)
+            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
+                raise ValueError(f"method.{key} must be an integer >= {lo} (got {v!r})")
+        if isinstance(self.reg_weight, bool) or not isinstance(self.reg_weight, (int, float)) or not (
+                math.isfinite(self.reg_weight) and self.reg_weight >= 0):
+            raise ValueError(f"method.reg_weight must be a finite number >= 0 (got {self.reg_weight!r})")
+        if self.big_m is not None and (isinstance(self.big_m, bool) or not isinstance(self.big_m, (int, float))
+                                       or not math.isfinite(self.big_m) or self.big_m <= 0):
+            raise ValueError(f"method.big_m must be a finite number > 0 or null (got {self.big_m!r})")
+        for key in ("rest_at_end", "mip_seed"):
+            if not isinstance(getattr(self, key), bool):
+                raise ValueError(f"method.{key} must be true or false (got {getattr(self, key)!r})")
+
+    def validate(self, scenario: Scenario) -> None:
+        """Raise ValueError if the grids do not fit the scenario or the mission has no MILP encoding."""
+        p = scenario.params
+        for key, dt in (("knot_dt", self.knot_dt), ("f_grid_s", self.f_grid_s)):
+            n = p.T / dt
+            if abs(n - round(n)) > 1e-6:
+                raise ValueError(f"method.{key} must divide the horizon T = {p.T} (got {dt})")
+            to_steps(dt, p.Ts, f"method.{key}")
+        _check_encodable(nnf(scenario.mission))
+
+    # ---------------------------------------------------------------------------------------
+    def plan(self, scenario: Scenario, *, seed: int = 0) -> PlanResult:
+        import highspy
+
+        t0 = time.perf_counter()
+        enc = _Encoder(scenario, self)
+        build_s, solve_s, rounds = time.perf_counter() - t0, 0.0, []
+        raw, x, info, status = "not solved", None, {}, Status.ERROR
+        for rnd in range(self.lazy_rounds):
+            t1 = time.perf_counter()
+            h = enc.model(highspy)
+            left = self.time_limit_s - solve_s
+            h.setOptionValue("time_limit", float(max(1.0, left)))
+            h.setOptionValue("mip_rel_gap", float(self.mip_rel_gap))
+            h.setOptionValue("threads", int(self.threads))
+            h.setOptionValue("random_seed", int(seed % 2147483647) if self.mip_seed else 0)
+            h.setOptionValue("output_flag", False)
+            h.setOptionValue("mip_heuristic_effort", float(self.heuristic_effort))
+            build_s += time.perf_counter() - t1
+            t2 = time.perf_counter()
+            h.run()
+            solve_s += time.perf_counter() - t2
+            raw = h.modelStatusToString(h.getModelStatus())
+            hinfo = h.getInfo()
+            has_sol = hinfo.primal_solution_status == 2  # kSolutionStatusFeasible
+            info = {"mip_gap": float(hinfo.mip_gap) if has_sol else None,
+                    "mip_dual_bound": float(hinfo.mip_dual_bound),
+                    "objective": float(hinfo.objective_function_value) if has_sol else None,
+                    "mip_nodes": int(hinfo.mip_node_count)}
+            rounds.append({"round": rnd + 1, "status": raw, "binaries": enc.n_bin, "rows": enc.n_rows,
+                           "columns": enc.n_cols, "solve_s": round(time.perf_counter() - t2, 3), **info})
+            if not has_sol:
+                status = Status.TIMEOUT if raw in _TIME else (Status.INFEASIBLE if raw == "Infeasible" else Status.ERROR)
+                x = None
+                break
+            x = np.asarray(h.getSolution().col_value)
+            if raw in _SOLVED:  # rows are only added: this optimum bounds every later round's
+                enc.rho_hi = min(enc.rho_hi, float(hinfo.mip_dual_bound) + 1e-6)
+            status = Status.SOLVED if raw in _SOLVED else (Status.TIMEOUT if raw in _TIME else Status.ERROR)
+            t3 = time.perf_counter()
+            added = enc.add_violated(x)
+            build_s += time.perf_counter() - t3
+            rounds[-1]["added"] = added
+            if added == 0 or raw in _TIME:
+                break
+        else:
+            if enc.violated_count(x):
+                raw += f"; lazy rows still violated after {self.lazy_rounds} rounds"
+        traj = enc.trajectory(x) if x is not None else None
+        rho = float(x[enc.rho]) if x is not None else None
+        msg = (f"HiGHS: {raw}; MILP robustness {rho:+.4f}, gap {info.get('mip_gap')}, dual bound "
+               f"{info.get('mip_dual_bound'):.4f}" if x is not None else f"HiGHS: {raw}")
+        return PlanResult(status, traj, raw, sum(r.get("mip_nodes", 0) for r in rounds), solve_s, build_s, msg,
+                          {"rounds": rounds, "solver_robustness": rho, **info, "binaries": enc.n_bin,
+                           "lazy_rounds": len(rounds)})
+
+
+def _check_encodable(node) -> None:
+    for n in node.walk():
+        if isinstance(n, Not) and not isinstance(n.phi, Separation):
+            raise EncodingError(f"stl_milp cannot encode {n}")
+        if isinstance(n, Not):
+            raise EncodingError(f"stl_milp cannot encode a negated separation (a norm below a bound): {n}")
+        if not isinstance(n, (Always, Eventually, And, Or, Polytope, Separation)):
+            raise EncodingError(f"stl_milp has no encoding for {type(n).__name__}: {n}")
+
+
+class _Encoder:
+    """Columns: rho, the knot chain [drone][axis][p(K), v(K), a(K)], the L1 slacks, then binaries."""
+
+    def __init__(self, scn: Scenario, cfg: STLMILPPlanner):
+        self.scn, self.cfg = scn, cfg
+        p = scn.params
+        self.Ts, self.N = p.Ts, p.n_steps
+        self.K = int(round(p.T / cfg.knot_dt)) + 1
+        self.knot_t = np.linspace(0.0, p.T, self.K)
+        self.D = scn.n_drones
+        self.rho = 0
+        self.x0 = 1
+        self.n_knots = self.D * 3 * 3 * self.K
+        self.slack0 = self.x0 + self.n_knots
+        self.n_cont = self.slack0 + (self.D * 3 * self.K if cfg.reg_weight > 0 else 0)
+        self.n_cols = self.n_cont
+        lo, hi = scn.workspace.vertices.min(axis=0), scn.workspace.vertices.max(axis=0)
+        self.formula = nnf(scn.mission)
+        # position of drone d, axis x at every Ts sample: sparse (N, 3K) over its block
+        t = np.linspace(0.0, p.T, self.N)
+        seg = np.clip(np.searchsorted(self.knot_t, t, side="right") - 1, 0, self.K - 2)
+        pmap = sample_map(cfg.knot_dt, t - self.knot_t[seg], seg, self.K, "p").tocsr()
+        pmap.data[np.abs(pmap.data) < 1e-12] = 0.0  # round-off of the primitive's weights
+        pmap.eliminate_zeros()
+        self.pmap = pmap
+        self.box = (lo, hi)
+        self.seg_steps = int(round(cfg.knot_dt / p.Ts))
+        u = np.linspace(0.0, 1.0, cfg.hull_pos_splits + 1)
+        cpw = np.vstack([bernstein_weights(cfg.knot_dt, 5, "p", u0, u1) for u0, u1 in zip(u[:-1], u[1:])])
+        cpw[np.abs(cpw) < 1e-12] = 0.0
+        self.cp_W = cpw  # (splits * 6, 6) over (p0, v0, a0, p1, v1, a1)
+        self.rho_hi = cfg.rho_cap
+        self.fixed = _Rows()
+        self._dynamics(lo, hi)
+        self.active: set = set()  # (id(atom), segment) of the lazy atoms in the model
+        self._lazy_ids: set = set()
+        self._find_lazy(self.formula, False)
+
+    # -- columns ----------------------------------------------------------------------------
+    def col(self, d: int, axis: int, what: int, k: int) -> int:
+        return self.x0 + ((d * 3 + axis) * 3 + what) * self.K + k
+
+    def pos(self, d: int, k: int) -> list[dict]:
+        """Per axis, the position of drone d at sample k as {column: weight}."""
+        out = []
+        r0, r1 = self.pmap.indptr[k], self.pmap.indptr[k + 1]
+        cols, vals = self.pmap.indices[r0:r1], self.pmap.data[r0:r1]
+        for axis in range(3):
+            base = self.col(d, axis, 0, 0)
+            out.append({base + int(c): float(v) for c, v in zip(cols, vals)})
+        return out
+
+    # -- the motion model -------------------------------------------------------------------
+    def _dynamics(self, lo, hi) -> None:
+        cfg, prm, R = self.cfg, self.scn.params, self.fixed
+        W, kinds = hull_weights(cfg.knot_dt, cfg.hull_splits)
+        W[np.abs(W) < 1e-12] = 0.0
+        H = per_segment(W, self.K).tocsr()
+        H.eliminate_zeros()
+        bound = np.tile(np.where(kinds == "v", prm.v_max, prm.a_max), self.K - 1)
+        for d in range(self.D):
+            for axis in range(3):
+                base = self.col(d, axis, 0, 0)
+                for r in range(H.shape[0]):
+                    a, b = H.indptr[r], H.indptr[r + 1]
+                    R.add({base + int(c): float(v) for c, v in zip(H.indices[a:b], H.data[a:b])}, -bound[r], bound[r])
+        self.col_lo = np.full(self.n_cont, -np.inf)
+        self.col_hi = np.full(self.n_cont, np.inf)
+        self.col_lo[self.rho] = -cfg.rho_floor
+        for d in range(self.D):
+            start = self.scn.home_of(d + 1).start
+            for axis in range(3):
+                for k in range(self.K):
+                    c = self.col(d, axis, 0, k)
+                    self.col_lo[c], self.col_hi[c] = lo[axis], hi[axis]
+                    for what, bnd in ((1, prm.v_max), (2, prm.a_max)):
+                        c = self.col(d, axis, what, k)
+                        self.col_lo[c], self.col_hi[c] = -bnd, bnd
+                for what in range(3):
+                    c = self.col(d, axis, what, 0)
+                    self.col_lo[c] = self.col_hi[c] = start[axis] if what == 0 else 0.0
+                if cfg.rest_at_end:
+                    for what in (1, 2):
+                        c = self.col(d, axis, what, self.K - 1)
+                        self.col_lo[c] = self.col_hi[c] = 0.0
+                if cfg.reg_weight > 0:  # s >= |a| at every knot
+                    for k in range(self.K):
+                        s = self.slack0 + (d * 3 + axis) * self.K + k
+                        self.col_lo[s] = 0.0
+                        a = self.col(d, axis, 2, k)
+                        R.add({s: 1.0, a: -1.0}, 0.0, np.inf)
+                        R.add({s: 1.0, a: 1.0}, 0.0, np.inf)
+
+    # -- the mission ------------------------------------------------------------------------
+    def _find_lazy(self, node, under_long_g: bool) -> None:
+        if isinstance(node, (Polytope, Separation)):
+            if under_long_g:
+                self._lazy_ids.add(id(node))
+            return
+        if type(node) is Always:
+            under_long_g = under_long_g or (node.b - node.a) > self.cfg.lazy_window_s
+        for c in node.children:
+            self._find_lazy(c, under_long_g)
+
+    def model(self, highspy):
+        """The MILP with the rows that are active now, as a highspy.Highs."""
+        self.rows = _Rows()
+        self.n_bin = 0
+        self.n_cols = self.n_cont
+        self._atoms: dict = {}
+        self._shared: dict = {}
+        self._emitted: set = set()
+        self._bound(self.formula, 0, {self.rho: 1.0}, 0.0)
+        self.col_hi[self.rho] = self.rho_hi
+        A = scipy.sparse.vstack([self.fixed.matrix(self.n_cols), self.rows.matrix(self.n_cols)]).tocsc()
+        lo_r = np.concatenate([self.fixed.lo, self.rows.lo]) if self.rows.lo else np.asarray(self.fixed.lo, float)
+        hi_r = np.concatenate([self.fixed.hi, self.rows.hi]) if self.rows.hi else np.asarray(self.fixed.hi, float)
+        self.n_rows = A.shape[0]
+        inf = highspy.kHighsInf
+        clo = np.concatenate([self.col_lo, np.zeros(self.n_bin)])
+        chi = np.concatenate([self.col_hi, np.ones(self.n_bin)])
+        cost = np.zeros(self.n_cols)
+        cost[self.rho] = 1.0
+        if self.cfg.reg_weight > 0:
+            cost[self.slack0:self.n_cont] = -self.cfg.reg_weight * self.cfg.knot_dt
+        lp = highspy.HighsLp()
+        lp.num_col_, lp.num_row_ = int(self.n_cols), int(self.n_rows)
+        lp.col_cost_ = cost
+        lp.col_lower_ = np.where(np.isinf(clo), -inf, clo)
+        lp.col_upper_ = np.where(np.isinf(chi), inf, chi)
+        lp.row_lower_ = np.where(np.isinf(lo_r), -inf, lo_r)
+        lp.row_upper_ = np.where(np.isinf(hi_r), inf, hi_r)
+        lp.sense_ = highspy.ObjSense.kMaximize
+        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+        lp.a_matrix_.start_ = A.indptr.astype(np.int32)
+        lp.a_matrix_.index_ = A.indices.astype(np.int32)
+        lp.a_matrix_.value_ = A.data
+        lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = int(self.n_cols), int(self.n_rows)
+        lp.integrality_ = [highspy.HighsVarType.kContinuous] * self.n_cont + [highspy.HighsVarType.kInteger] * self.n_bin
+        h = highspy.Highs()
+        h.passModel(lp)
+        return h
+
+    def _binary(self) -> int:
+        c = self.n_cols
+        self.n_cols += 1
+        self.n_bin += 1
+        return c
+
+    def _bound(self, node, k: int, expr: dict, const: float) -> None:
+        """Rows that make ``expr + const <= r(node, k)`` (expr over columns)."""
+        if isinstance(node, (Polytope, Separation)):
+            if id(node) in self._lazy_ids:  # on the hull of its knot segment, once the segment is active
+                self._atoms.setdefault(id(node), node)
+                seg = min(k // self.seg_steps, self.K - 2)
+                key = (id(node), seg, tuple(sorted(expr.items())), const)
+                if (id(node), seg) in self.active and key not in self._emitted:
+                    self._emitted.add(key)
+                    self._atom_hull(node, seg, expr, const)
+                return
+            self._atom(node, k, expr, const)
+            return
+        if isinstance(node, And):
+            for c in node.phis:
+                self._bound(c, k, expr, const)
+            return
+        if isinstance(node, Or):
+            self._disjunction([(c, k) for c in node.phis], expr, const)
+            return
+        ka, kb = round(node.a / self.Ts), round(node.b / self.Ts)
+        ks = [k + j for j in range(ka, kb + 1) if k + j < self.N]
+        if type(node) is Always:
+            for kk in ks:
+                self._bound(node.phi, kk, expr, const)
+            return
+        step = max(1, round(self.cfg.f_grid_s / self.Ts))  # Eventually: start times on the f grid
+        ks = [kk for kk in ks if kk % step == 0] or ks[:1]
+        self._disjunction([(node.phi, kk) for kk in ks], expr, const)
+
+    def _disjunction(self, items, expr, const) -> None:
+        if len(items) == 1:
+            self._bound(items[0][0], items[0][1], expr, const)
+            return
+        betas = [self._binary() for _ in items]
+        self.rows.add({b: 1.0 for b in betas}, 1.0, np.inf)
+        for (c, kk), b in zip(items, betas):
+            M = self._big_m(self._lower(c))
+            e = dict(expr)
+            e[b] = e.get(b, 0.0) + M  # expr - M (1 - beta) <= r(c); expr's largest value stays rho_hi
+            self._bound(c, kk, e, const - M)
+
+    def _atom(self, node, k: int, expr: dict, const: float) -> None:
+        if isinstance(node, Polytope):
+            P = self.pos(node.drone, k)
+            faces = [(node.A[i], node.b[i]) for i in range(node.A.shape[0])]
+            if node.inside:  # expr + const <= b_i - a_i . p  for every face
+                for a, b in faces:
+                    self.rows.add(_plus(expr, P, a), -np.inf, b - const)
+            else:  # some face: expr + const <= a_i . p - b_i
+                betas = self._betas((id(node), "k", k), len(faces))
+                for (a, b), bb in zip(faces, betas):
+                    M = self._big_m(self._face_low(-a, -b))
+                    e = _plus(expr, P, -a)
+                    e[bb] = e.get(bb, 0.0) + M
+                    self.rows.add(e, -np.inf, -b - const + M)
+            return
+        # separation, in the infinity norm: some axis and sign with expr + const <= s (p_i - p_j) - d
+        Pi, Pj = self.pos(node.i, k), self.pos(node.j, k)
+        betas = self._betas((id(node), "k", k), 6)
+        for n, bb in enumerate(betas):
+            axis, s = divmod(n, 2)
+            sign = 1.0 if s == 0 else -1.0
+            e = dict(expr)
+            for c, v in Pi[axis].items():
+                e[c] = e.get(c, 0.0) - sign * v
+            for c, v in Pj[axis].items():
+                e[c] = e.get(c, 0.0) + sign * v
+            lo, hi = self.box
+            M = self._big_m(-(hi[axis] - lo[axis]) - node.d)
+            e[bb] = e.get(bb, 0.0) + M
+            self.rows.add(e, -np.inf, -node.d - const + M)
+
+    def _betas(self, key, n: int) -> list[int]:
+        """The n binaries of one disjunction, at least one of them 1 (made once per key and model)."""
+        if key not in self._shared:
+            betas = [self._binary() for _ in range(n)]
+            self.rows.add({bb: 1.0 for bb in betas}, 1.0, np.inf)
+            self._shared[key] = betas
+        return self._shared[key]
+
+    def cps(self, d: int, seg: int) -> list[list[dict]]:
+        """Per axis, the position's Bernstein control points on each sub-interval of segment seg, as {column: weight}."""
+        cols = segment_columns(seg, self.K)
+        out = []
+        for axis in range(3):
+            base = self.col(d, axis, 0, 0)
+            out.append([{base + c: float(w) for c, w in zip(cols, row) if w != 0.0} for row in self.cp_W])
+        return out
+
+    def _atom_hull(self, node, seg: int, expr: dict, const: float) -> None:
+        """Rows that make ``expr + const <= `` the atom on the whole of segment seg: each bound on
+        every control point of the position's sub-interval polynomials (convex hull). A
+        disjunction picks one face (or one axis and sign) for the whole segment."""
+        if isinstance(node, Polytope):
+            C = self.cps(node.drone, seg)
+            n_cp = len(C[0])
+            P = [[C[axis][j] for axis in range(3)] for j in range(n_cp)]
+            if node.inside:
+                for a, b in zip(node.A, node.b):
+                    for pj in P:
+                        self.rows.add(_plus(expr, pj, a), -np.inf, b - const)
+                return
+            betas = self._betas((id(node), seg), len(node.b))
+            for a, b, bb in zip(node.A, node.b, betas):
+                M = self._big_m(self._face_low(-a, -b))
+                for pj in P:
+                    e = _plus(expr, pj, -a)
+                    e[bb] = e.get(bb, 0.0) + M
+                    self.rows.add(e, -np.inf, -b - const + M)
+            return
+        Ci, Cj = self.cps(node.i, seg), self.cps(node.j, seg)
+        betas = self._betas((id(node), seg), 6)
+        lo, hi = self.box
+        for n, bb in enumerate(betas):
+            axis, sgn = divmod(n, 2)
+            sign = 1.0 if sgn == 0 else -1.0
+            M = self._big_m(-(hi[axis] - lo[axis]) - node.d)
+            for ci, cj in zip(Ci[axis], Cj[axis]):
+                e = dict(expr)
+                for c, v in ci.items():
+                    e[c] = e.get(c, 0.0) - sign * v
+                for c, v in cj.items():
+                    e[c] = e.get(c, 0.0) + sign * v
+                e[bb] = e.get(bb, 0.0) + M
+                self.rows.add(e, -np.inf, -node.d - const + M)
+
+    # -- big M: the least that is sound -----------------------------------------------------
+    def _big_m(self, lower: float) -> float:
+        """M for ``expr - M (1 - beta) <= r`` with expr <= rho_hi and r >= lower (plus 1 m of slack)."""
+        if self.cfg.big_m is not None:
+            return float(self.cfg.big_m)
+        return float(max(1.0, self.rho_hi - lower + 1.0))
+
+    def _face_low(self, a: np.ndarray, b: float) -> float:
+        """The least value of b - a . p over the workspace's bounding box."""
+        lo, hi = self.box
+        return float(b - np.sum(np.maximum(a * lo, a * hi)))
+
+    def _lower(self, node) -> float:
+        """A lower bound of r(node) at any time, for positions in the workspace's box."""
+        if isinstance(node, Polytope):
+            lows = [self._face_low(node.A[i], node.b[i]) if node.inside else self._face_low(-node.A[i], -node.b[i])
+                    for i in range(node.A.shape[0])]
+            return min(lows) if node.inside else max(lows)
+        if isinstance(node, Separation):
+            lo, hi = self.box
+            return float(-node.d)  # the infinity norm is >= 0
+        if isinstance(node, And):
+            return min(self._lower(c) for c in node.phis)
+        if isinstance(node, Or):
+            return max(self._lower(c) for c in node.phis)
+        return self._lower(node.phi)
+
+    # -- lazy rows --------------------------------------------------------------------------
+    def positions(self, x: np.ndarray) -> np.ndarray:
+        P = np.zeros((self.D, self.N, 3))
+        for d in range(self.D):
+            for axis in range(3):
+                base = self.col(d, axis, 0, 0)
+                P[d, :, axis] = self.pmap @ x[base:base + 3 * self.K]
+        return P
+
+    def control_points(self, x: np.ndarray) -> np.ndarray:
+        """(D, K-1, n_cp, 3): the control points of every segment's sub-interval polynomials."""
+        out = np.zeros((self.D, self.K - 1, self.cp_W.shape[0], 3))
+        for d in range(self.D):
+            for axis in range(3):
+                c = self.col(d, axis, 0, 0)
+                blk = x[c:c + 3 * self.K]
+                pp, vv, aa = blk[:self.K], blk[self.K:2 * self.K], blk[2 * self.K:]
+                ends = np.stack([pp[:-1], vv[:-1], aa[:-1], pp[1:], vv[1:], aa[1:]], axis=1)  # (K-1, 6)
+                out[d, :, :, axis] = ends @ self.cp_W.T
+        return out
+
+    def _hull_values(self, node, CP) -> np.ndarray:
+        """Per segment, the atom's value on the hull, in the MILP's semantics (the least the rows allow)."""
+        if isinstance(node, Polytope):
+            dist = node.b[None, None, :] - CP[node.drone] @ node.A.T  # (K-1, n_cp, faces)
+            if node.inside:
+                return dist.min(axis=(1, 2))
+            return (-dist).min(axis=1).max(axis=1)
+        diff = CP[node.i] - CP[node.j]  # (K-1, n_cp, 3)
+        return np.maximum(diff.min(axis=1), (-diff).min(axis=1)).max(axis=1) - node.d
+
+    def _lacking(self, x: np.ndarray, margin: float):
+        CP, rho = self.control_points(x), float(x[self.rho])
+        for key, node in self._atoms.items():
+            vals = self._hull_values(node, CP)
+            for seg in np.flatnonzero(vals < rho + margin):
+                if (key, int(seg)) not in self.active:
+                    yield key, int(seg)
+
+    def violated_count(self, x) -> int:
+        return sum(1 for _ in self._lacking(x, -1e-6))
+
+    def add_violated(self, x: np.ndarray) -> int:
+        """Activate every left-out (atom, segment) whose hull value comes within lazy_margin_m of rho; the count."""
+        new = set()
+        for key, seg in self._lacking(x, self.cfg.lazy_margin_m):
+            for sg in range(seg - self.cfg.lazy_neighbours, seg + self.cfg.lazy_neighbours + 1):
+                if 0 <= sg < self.K - 1 and (key, sg) not in self.active:
+                    new.add((key, sg))
+        self.active.update(new)
+        return len(new)
+
+    def trajectory(self, x: np.ndarray) -> Trajectory:
+        kn = np.zeros((self.D, 3, 3, self.K))
+        for d in range(self.D):
+            for axis in range(3):
+                for what in range(3):
+                    c = self.col(d, axis, what, 0)
+                    kn[d, axis, what] = x[c:c + self.K]
+        t = np.linspace(0.0, self.scn.params.T, self.N)
+        s = [sample_piecewise(self.knot_t, kn[d, :, 0], kn[d, :, 1], kn[d, :, 2], t) for d in range(self.D)]
+        return Trajectory(t, *(np.stack([si[k].T for si in s]) for k in ("p", "v", "a")))
+
+
+def _plus(expr: dict, P: list[dict], a: np.ndarray) -> dict:
+    """expr + a . p as {column: weight}."""
+    e = dict(expr)
+    for axis in range(3):
+        if a[axis] == 0.0:
+            continue
+        for c, v in P[axis].items():
+            e[c] = e.get(c, 0.0) + a[axis] * v
+    return e
