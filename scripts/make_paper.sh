@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 PY=${PY:-$ROOT/.venv/bin/python}
 COMMIT=${COMMIT:-HEAD}
-EXPERIMENTS=${EXPERIMENTS:-"paper energy energy_tradeoff allocation flight flight_4d8t disturbance replanner_sensitivity replanner_start replanner_hold"}
+EXPERIMENTS=${EXPERIMENTS:-"paper rrtstar20 milp milp_4d8t energy energy_tradeoff allocation flight flight_4d8t disturbance replanner_sensitivity replanner_start replanner_hold"}
 sha=$(git rev-parse "$COMMIT^{commit}")
 scratch=${SCRATCH:-$(mktemp -d "${TMPDIR:-/tmp}/towerbench-paper-XXXXXX")}
 tree="$scratch/tree"

@@ -82,7 +82,7 @@ def compute(df: pd.DataFrame) -> str:
     agree: list[str] = []
 
     # -- the paper sweep
-    out += ["## The paper sweep (`experiment=paper`)", ""]
+    out += ["## The paper sweep (`experiment=paper`; rrtstar's seeds 10-19 from `experiment=rrtstar20`)", ""]
     rows = []
     for scn in ("power_tower_2d4t", "power_tower_4d8t"):
         for meth in ("stl", "stl_energy", "rrtstar"):
@@ -95,15 +95,36 @@ def compute(df: pd.DataFrame) -> str:
                          _f(paper, "{:g}") if paper else "-", _med(g, "robustness", "{:+.3f}"),
                          _f(float(numeric(g, "robustness").min()), "{:+.3f}"), _med(g, "energy_proxy_m2ps3"),
                          _med(g, "min_clearance_m"), _med(g, "path_length_m")])
-            if meth == "rrtstar" and ok.mean() < 0.9:
-                disagree.append(f"The paper's kinodynamic RRT* plans the fleet (it reports 8 s); ours is a checked "
-                                f"solution in {int(ok.sum())} of {len(g)} replicates on {scn}.")
+            if meth == "rrtstar":
+                (disagree if ok.mean() < 0.9 else agree).append(
+                    f"The paper's kinodynamic RRT* plans the fleet (it reports 8 s); ours is a checked solution in "
+                    f"{int(ok.sum())} of {len(g)} replicates on {scn}, in {_f(float(numeric(g, 'runtime_s').median()))}"
+                    f" s (median) on this machine.")
             if paper and meth == "stl":
                 disagree.append(f"The paper's STL planner takes {paper:g} s on {scn} (MATLAB, i7-8565U); ours takes "
                                 f"{_f(float(numeric(g, 'runtime_s').median()))} s (median) on this machine, Python and "
                                 f"CasADi: a faster number, on other hardware.")
     out += _table(["scenario", "method", "successes / replicates", "plan time (s)", "paper (s)", "exact robustness",
                    "worst robustness", "energy proxy (m^2/s^3)", "min clearance (m)", "path length (m)"], rows) + [""]
+
+    # -- the exact mixed-integer planner against the smooth one
+    rows = []
+    for scn in ("power_tower_2d4t_short", "power_tower_2d4t", "power_tower_4d8t"):
+        for meth in ("stl", "stl_milp"):
+            g = _group(df, scn, meth)
+            if g.empty or not len(_group(df, scn, "stl_milp")):
+                continue
+            words = sorted(set(g["solver_status"].astype(str)))
+            rows.append([scn, meth, f"{int(succeeded(g).sum())}/{len(g)}", _med(g, "runtime_s"),
+                         _med(g, "robustness", "{:+.3f}"), _med(g, "solver_robustness", "{:+.3f}"),
+                         _med(g, "mip_gap", "{:.2g}"), "; ".join(words) if meth == "stl_milp" else "(IPOPT)"])
+    if rows:
+        out += ["## The exact MILP planner against the smooth one (`experiment=milp`, `experiment=milp_4d8t`)", "",
+                "`stl_milp`'s time limit is 300 s (HiGHS, one thread); its model robustness is the MILP's rho, a "
+                "lower bound of the exact robustness when every lazy row holds. `stl` rows of 2d4t and 4d8t are "
+                "the paper sweep's.", ""]
+        out += _table(["scenario", "method", "successes / replicates", "plan time (s)", "exact robustness",
+                       "MILP robustness", "MIP gap", "HiGHS status"], rows) + [""]
 
     # -- the energy-aware planner against the plain one
     out += ["## Energy-aware against plain (Sec. IV-C; paper: lower energy, lower robustness, closer to obstacles)",
