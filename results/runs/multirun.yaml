@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-YNpZQY/runs
+    - runs_dir=/tmp/towerbench-paper-S3WuMr/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-YNpZQY/tree
+    cwd: /tmp/towerbench-paper-S3WuMr/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-YNpZQY/tree/conf
+    - path: /tmp/towerbench-paper-S3WuMr/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -346,7 +346,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-YNpZQY/runs
+runs_dir: /tmp/towerbench-paper-S3WuMr/runs
 force: false
 harness:
   isolate: true
