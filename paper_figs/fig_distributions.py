@@ -54,7 +54,7 @@ def make(df: pd.DataFrame):
                 ax.set_yscale("log")
             ax.set_title(f"{scenario}: {label}" if c == 0 else label, fontsize=9)
             ax.grid(alpha=0.3)
-    fig.suptitle("Over the seeds of experiment=paper (distinct replicates; blue: checked solution, red x: not)",
+    fig.suptitle("Over the seeds of experiment=paper, and rrtstar20 for rrtstar (distinct replicates; blue: checked solution, red x: not)",
                  fontsize=10)
     fig.tight_layout()
     return fig
