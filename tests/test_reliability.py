@@ -130,20 +130,24 @@ def test_bad_fleet_sizes_through_the_cli(tmp_path, override, message):
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code):
     runs = tmp_path / "runs"
-    cmd = [sys.executable, "-m", "towerbench", "experiment=smoke", "method=stl", "seed=0,1", f"runs_dir={runs}"]
+    # the second job naps 20 s before it plans (tests/bad_methods.py), so the signal lands mid-plan
+    # however fast the first one is (stl on the short scenario takes about a second)
+    cmd = [sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF), "experiment=smoke",
+           "method=stl,slow_hover", "seed=0", f"runs_dir={runs}"]
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
     deadline = time.time() + 300
     while not list(runs.glob("power_tower_2d4t_short/stl/seed0-*/result.json")) and time.time() < deadline \
             and proc.poll() is None:
         time.sleep(0.2)
     first = next(runs.glob("power_tower_2d4t_short/stl/seed0-*/result.json"))
-    time.sleep(1.0)  # into the second job's planning
+    time.sleep(2.0)  # into the second job's planning
+    assert proc.poll() is None, "the sweep ended before the signal"
     proc.send_signal(sig)
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == code, (out, err)
     assert [p for p in runs.rglob("*.tmp")] == []
     assert list((runs / ".staging").iterdir()) == []  # the interrupted run's stage went with it
-    assert not list(runs.glob("power_tower_2d4t_short/stl/seed1-*"))  # nothing half-written in place
+    assert not (runs / "power_tower_2d4t_short" / "slow_hover").exists()  # nothing half-written in place
     json.loads(first.read_text())  # whole, parseable
     again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600, env=ENV)
     assert "2 runs: 1 cached, 1 to run" in again.stdout, again.stdout
