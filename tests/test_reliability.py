@@ -134,7 +134,10 @@ def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code)
     # however fast the first one is (stl on the short scenario takes about a second)
     cmd = [sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF), "experiment=smoke",
            "method=stl,slow_hover", "seed=0", f"runs_dir={runs}"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    # SIGINT as a terminal gives it: a shell without job control starts background jobs with SIGINT
+    # ignored, and Python then keeps ignoring it (so the test does not depend on how it is launched)
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.time() + 300
     while not list(runs.glob("power_tower_2d4t_short/stl/seed0-*/result.json")) and time.time() < deadline \
             and proc.poll() is None:
