@@ -73,7 +73,7 @@ def test_an_mrs_export_read_back_still_meets_the_mission(tmp_path):
 
 
 def test_a_run_that_is_no_solution_is_refused_unless_forced(tmp_path):
-    src = _run("rrtstar", False)
+    src = _run("stl_milp", False)  # a time-limited MILP incumbent (every committed rrtstar run succeeds)
     proc = _export(src, "--format", "mrs", "--out", tmp_path / "x")
     assert proc.returncode == 2
     assert "not a checked solution" in proc.stderr and "--force" in proc.stderr
