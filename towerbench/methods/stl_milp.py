@@ -392,35 +392,49 @@ class _Encoder:
             self._bound(c, kk, e, const - M)
 
     def _atom(self, node, k: int, expr: dict, const: float) -> None:
+        """Rows that make ``expr + const <=`` the atom at sample k."""
+        self._atom_rows(node, lambda d: [self.pos(d, k)], (id(node), "k", k), expr, const)
+
+    def _atom_hull(self, node, seg: int, expr: dict, const: float) -> None:
+        """Rows that make ``expr + const <=`` the atom on the whole of segment seg: each bound on
+        every control point of the position's sub-interval polynomials (convex hull). A
+        disjunction picks one face (or one axis and sign) for the whole segment."""
+        self._atom_rows(node, lambda d: self.cps(d, seg), (id(node), seg), expr, const)
+
+    def _atom_rows(self, node, points, key, expr: dict, const: float) -> None:
+        """The atom's rows at every point ``points(drone)`` gives (each a position as three
+        {column: weight}, one per axis); a disjunction's binaries are shared by all the points."""
         if isinstance(node, Polytope):
-            P = self.pos(node.drone, k)
-            faces = [(node.A[i], node.b[i]) for i in range(node.A.shape[0])]
+            pts = points(node.drone)
             if node.inside:  # expr + const <= b_i - a_i . p  for every face
-                for a, b in faces:
-                    self.rows.add(_plus(expr, P, a), -np.inf, b - const)
-            else:  # some face: expr + const <= a_i . p - b_i
-                betas = self._betas((id(node), "k", k), len(faces))
-                for (a, b), bb in zip(faces, betas):
-                    M = self._big_m(self._face_low(-a, -b))
-                    e = _plus(expr, P, -a)
+                for a, b in zip(node.A, node.b):
+                    for p in pts:
+                        self.rows.add(_plus(expr, p, a), -np.inf, b - const)
+                return
+            betas = self._betas(key, len(node.b))  # some face: expr + const <= a_i . p - b_i
+            for a, b, bb in zip(node.A, node.b, betas):
+                M = self._big_m(self._face_low(-a, -b))
+                for p in pts:
+                    e = _plus(expr, p, -a)
                     e[bb] = e.get(bb, 0.0) + M
                     self.rows.add(e, -np.inf, -b - const + M)
             return
         # separation, in the infinity norm: some axis and sign with expr + const <= s (p_i - p_j) - d
-        Pi, Pj = self.pos(node.i, k), self.pos(node.j, k)
-        betas = self._betas((id(node), "k", k), 6)
+        Pi, Pj = points(node.i), points(node.j)
+        betas = self._betas(key, 6)
+        lo, hi = self.box
         for n, bb in enumerate(betas):
-            axis, s = divmod(n, 2)
-            sign = 1.0 if s == 0 else -1.0
-            e = dict(expr)
-            for c, v in Pi[axis].items():
-                e[c] = e.get(c, 0.0) - sign * v
-            for c, v in Pj[axis].items():
-                e[c] = e.get(c, 0.0) + sign * v
-            lo, hi = self.box
+            axis, sgn = divmod(n, 2)
+            sign = 1.0 if sgn == 0 else -1.0
             M = self._big_m(-(hi[axis] - lo[axis]) - node.d)
-            e[bb] = e.get(bb, 0.0) + M
-            self.rows.add(e, -np.inf, -node.d - const + M)
+            for pi, pj in zip(Pi, Pj):
+                e = dict(expr)
+                for c, v in pi[axis].items():
+                    e[c] = e.get(c, 0.0) - sign * v
+                for c, v in pj[axis].items():
+                    e[c] = e.get(c, 0.0) + sign * v
+                e[bb] = e.get(bb, 0.0) + M
+                self.rows.add(e, -np.inf, -node.d - const + M)
 
     def _betas(self, key, n: int) -> list[int]:
         """The n binaries of one disjunction, at least one of them 1 (made once per key and model)."""
@@ -431,50 +445,11 @@ class _Encoder:
         return self._shared[key]
 
     def cps(self, d: int, seg: int) -> list[list[dict]]:
-        """Per axis, the position's Bernstein control points on each sub-interval of segment seg, as {column: weight}."""
+        """The position's Bernstein control points on each sub-interval of segment seg, each as
+        three {column: weight}, one per axis."""
         cols = segment_columns(seg, self.K)
-        out = []
-        for axis in range(3):
-            base = self.col(d, axis, 0, 0)
-            out.append([{base + c: float(w) for c, w in zip(cols, row) if w != 0.0} for row in self.cp_W])
-        return out
-
-    def _atom_hull(self, node, seg: int, expr: dict, const: float) -> None:
-        """Rows that make ``expr + const <= `` the atom on the whole of segment seg: each bound on
-        every control point of the position's sub-interval polynomials (convex hull). A
-        disjunction picks one face (or one axis and sign) for the whole segment."""
-        if isinstance(node, Polytope):
-            C = self.cps(node.drone, seg)
-            n_cp = len(C[0])
-            P = [[C[axis][j] for axis in range(3)] for j in range(n_cp)]
-            if node.inside:
-                for a, b in zip(node.A, node.b):
-                    for pj in P:
-                        self.rows.add(_plus(expr, pj, a), -np.inf, b - const)
-                return
-            betas = self._betas((id(node), seg), len(node.b))
-            for a, b, bb in zip(node.A, node.b, betas):
-                M = self._big_m(self._face_low(-a, -b))
-                for pj in P:
-                    e = _plus(expr, pj, -a)
-                    e[bb] = e.get(bb, 0.0) + M
-                    self.rows.add(e, -np.inf, -b - const + M)
-            return
-        Ci, Cj = self.cps(node.i, seg), self.cps(node.j, seg)
-        betas = self._betas((id(node), seg), 6)
-        lo, hi = self.box
-        for n, bb in enumerate(betas):
-            axis, sgn = divmod(n, 2)
-            sign = 1.0 if sgn == 0 else -1.0
-            M = self._big_m(-(hi[axis] - lo[axis]) - node.d)
-            for ci, cj in zip(Ci[axis], Cj[axis]):
-                e = dict(expr)
-                for c, v in ci.items():
-                    e[c] = e.get(c, 0.0) - sign * v
-                for c, v in cj.items():
-                    e[c] = e.get(c, 0.0) + sign * v
-                e[bb] = e.get(bb, 0.0) + M
-                self.rows.add(e, -np.inf, -node.d - const + M)
+        bases = [self.col(d, axis, 0, 0) for axis in range(3)]
+        return [[{base + c: float(w) for c, w in zip(cols, row) if w != 0.0} for base in bases] for row in self.cp_W]
 
     # -- big M: the least that is sound -----------------------------------------------------
     def _big_m(self, lower: float) -> float:
@@ -495,7 +470,6 @@ class _Encoder:
                     for i in range(node.A.shape[0])]
             return min(lows) if node.inside else max(lows)
         if isinstance(node, Separation):
-            lo, hi = self.box
             return float(-node.d)  # the infinity norm is >= 0
         if isinstance(node, And):
             return min(self._lower(c) for c in node.phis)
