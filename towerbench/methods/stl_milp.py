@@ -45,8 +45,8 @@ import numpy as np
 import scipy.sparse
 
 from towerbench.contract import PlanResult, Status, Trajectory
-from towerbench.dynamics import sample_piecewise
 from towerbench.dynamics.knots import bernstein_weights, hull_weights, per_segment, sample_map, segment_columns
+from towerbench.methods.stl_planner import STLPlanner
 from towerbench.scenarios import Scenario
 from towerbench.stl.encoding import EncodingError, nnf
 from towerbench.stl.formula import Always, And, Eventually, Not, Or, Polytope, Separation, to_steps
@@ -536,9 +536,7 @@ class _Encoder:
                 for what in range(3):
                     c = self.col(d, axis, what, 0)
                     kn[d, axis, what] = x[c:c + self.K]
-        t = np.linspace(0.0, self.scn.params.T, self.N)
-        s = [sample_piecewise(self.knot_t, kn[d, :, 0], kn[d, :, 1], kn[d, :, 2], t) for d in range(self.D)]
-        return Trajectory(t, *(np.stack([si[k].T for si in s]) for k in ("p", "v", "a")))
+        return STLPlanner.trajectory(self.scn, self.knot_t, kn)  # the same sampling of the same chain
 
 
 def _plus(expr: dict, P: list[dict], a: np.ndarray) -> dict:

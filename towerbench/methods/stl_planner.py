@@ -248,7 +248,8 @@ class STLPlanner:
         M = int(round(p.T / self.eval_dt)) + 1
         return np.linspace(0.0, p.T, K), np.linspace(0.0, p.T, M)
 
-    def trajectory(self, scn: Scenario, knot_t: np.ndarray, knots: np.ndarray) -> Trajectory:
+    @staticmethod
+    def trajectory(scn: Scenario, knot_t: np.ndarray, knots: np.ndarray) -> Trajectory:
         """Sample the knot chain (n_drones, 3, 3, K) on the scenario's Ts grid."""
         t = np.linspace(0.0, scn.params.T, scn.params.n_steps)
         s = [sample_piecewise(knot_t, knots[d, :, 0], knots[d, :, 1], knots[d, :, 2], t) for d in range(knots.shape[0])]
