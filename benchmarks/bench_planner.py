@@ -35,7 +35,8 @@ _ONE = r"""
 import json, os, sys
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 from hydra import compose, initialize_config_dir
-from towerbench.run import build_method_from_cfg, build_scenario_from_cfg, plan_and_check
+from towerbench.harness.config import build_method_from_cfg, build_scenario_from_cfg
+from towerbench.harness.execute import plan_and_check
 conf, scenario, method, *over = sys.argv[1:]
 with initialize_config_dir(config_dir=conf, version_base="1.3"):
     cfg = compose("config", overrides=[f"scenario={scenario}", f"method={method}", *over])
@@ -83,7 +84,7 @@ def main() -> int:
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides (current code only), e.g. method.tol=1e-6")
     a = ap.parse_args()
     sys.path.insert(0, str(ROOT))
-    from towerbench.provenance import provenance
+    from towerbench.harness.provenance import provenance
 
     prov = provenance()
     print(f"{a.scenario} / {a.method}, {a.repeat} repetitions, solver cache {a.cache}, git {prov.get('git_sha')}")

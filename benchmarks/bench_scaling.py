@@ -27,8 +27,9 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 from hydra import compose, initialize_config_dir  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from towerbench.provenance import provenance  # noqa: E402
-from towerbench.run import build_method_from_cfg, plan_and_check  # noqa: E402
+from towerbench.harness.provenance import provenance  # noqa: E402
+from towerbench.harness.config import build_method_from_cfg  # noqa: E402
+from towerbench.harness.execute import plan_and_check  # noqa: E402
 from towerbench.scenarios.generate import tower_family  # noqa: E402
 
 CONF = Path(__file__).resolve().parents[1] / "conf"

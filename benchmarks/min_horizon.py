@@ -22,7 +22,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 from omegaconf import OmegaConf  # noqa: E402
 
 from towerbench.methods.stl_planner import STLPlanner  # noqa: E402
-from towerbench.run import plan_and_check  # noqa: E402
+from towerbench.harness.execute import plan_and_check  # noqa: E402
 from towerbench.scenarios import build_scenario  # noqa: E402
 
 CONF = Path(__file__).resolve().parents[1] / "conf" / "scenario"

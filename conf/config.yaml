@@ -32,7 +32,7 @@ hydra:
   output_subdir: null   # the run writes its own composed config, atomically, after validation
   callbacks:
     sweep_progress:
-      _target_: towerbench.sweep.SweepProgress
+      _target_: towerbench.harness.sweep.SweepProgress
   job:
     chdir: false
     config:

@@ -8,7 +8,7 @@ robustness. For a flown run the drones are where they flew (the plan dotted).
 
 Writes a GIF with Pillow, or an MP4 where ffmpeg is installed (an MP4 without ffmpeg is a
 clear error). A progress bar with an ETA runs on stderr. It reads the run through
-``towerbench.rundir`` (checksums verified) and never plans; the file is written whole.
+``towerbench.harness.rundir`` (checksums verified) and never plans; the file is written whole.
 Default output: RUN_DIR/figures/fleet.gif.
 """
 
@@ -26,9 +26,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib import animation  # noqa: E402
 
-from towerbench.io import atomic_write_bytes  # noqa: E402
+from towerbench.harness.io import atomic_write_bytes  # noqa: E402
 from towerbench.metrics.checks import fcl_clearance  # noqa: E402
-from towerbench.rundir import DamagedRunError, MissingRunError, load_run_and_flight  # noqa: E402
+from towerbench.harness.rundir import DamagedRunError, MissingRunError, load_run_and_flight  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
 
 

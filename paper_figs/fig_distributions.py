@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from towerbench.collect import numeric, replicates, succeeded, variants  # noqa: E402
+from towerbench.report.frame import numeric, replicates, succeeded, variants  # noqa: E402
 
 METRICS = [("runtime_s", "plan time (s)", True), ("robustness", "exact robustness", False),
            ("path_length_m", "path length (m)", False), ("energy_proxy_m2ps3", "energy proxy (m$^2$/s$^3$)", False)]

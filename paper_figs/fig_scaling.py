@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from towerbench.collect import succeeded  # noqa: E402
+from towerbench.report.frame import succeeded  # noqa: E402
 
 PAPER = {2: 21.0, 4: 43.0}  # Silano et al. 2021, Sec. V: MATLAB + CasADi on an i7-8565U
 

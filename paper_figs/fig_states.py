@@ -7,7 +7,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from towerbench.rundir import RunData  # noqa: E402
+from towerbench.harness.rundir import RunData  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
 
 AXIS_COLOURS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}

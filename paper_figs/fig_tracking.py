@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from towerbench.rundir import FlightData  # noqa: E402
+from towerbench.harness.rundir import FlightData  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
 
 

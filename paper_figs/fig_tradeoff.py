@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from towerbench.collect import succeeded  # noqa: E402
+from towerbench.report.frame import succeeded  # noqa: E402
 
 
 def make(sweep: pd.DataFrame, basic: pd.Series | None = None):

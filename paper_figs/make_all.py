@@ -15,10 +15,11 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from paper_figs import animate, fig_disturbances, fig_distributions, fig_power, fig_scene, fig_states, fig_tracking, fig_tradeoff
-from towerbench.rundir import DamagedRunError, MissingRunError, load_flight, load_run
-from towerbench.claims import tradeoff_rows
-from towerbench.collect import succeeded, variants, write_tables
-from towerbench.io import atomic_save_figure
+from towerbench.harness.rundir import DamagedRunError, MissingRunError, load_flight, load_run
+from towerbench.report.claims import tradeoff_rows
+from towerbench.report.frame import succeeded, variants
+from towerbench.report.tables import write_tables
+from towerbench.harness.io import atomic_save_figure
 
 FIRST = ("towerbench experiment=paper hydra/launcher=joblib, then "
          "python -m towerbench.collect results/runs --out results")

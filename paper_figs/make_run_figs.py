@@ -15,8 +15,8 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 
 from paper_figs import fig_disturbances, fig_scene, fig_states, fig_tracking
-from towerbench.rundir import DamagedRunError, MissingRunError, load_run_and_flight
-from towerbench.io import atomic_save_figure
+from towerbench.harness.rundir import DamagedRunError, MissingRunError, load_run_and_flight
+from towerbench.harness.io import atomic_save_figure
 
 
 def main(argv: list[str] | None = None) -> int:

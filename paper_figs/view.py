@@ -11,7 +11,7 @@ default RUN_DIR/figures/view.html. It shows:
   named sub-formula that concerns the drone (its safety, targets, home and separations), as
   the harness computes it (Def. 1, evaluated from that t).
 
-It reads the run through ``towerbench.rundir`` (checksums verified) and never plans. Exit 2
+It reads the run through ``towerbench.harness.rundir`` (checksums verified) and never plans. Exit 2
 when the run cannot be read.
 """
 
@@ -23,8 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from towerbench.io import atomic_write_text
-from towerbench.rundir import DamagedRunError, MissingRunError, load_run_and_flight
+from towerbench.harness.io import atomic_write_text
+from towerbench.harness.rundir import DamagedRunError, MissingRunError, load_run_and_flight
 from towerbench.stl.formula import Polytope, Separation, Signal
 
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"]

@@ -3,7 +3,7 @@
 import pandas as pd
 
 from conftest import ROOT
-from towerbench.claims import BEGIN, END, compute, readme_block
+from towerbench.report.claims import BEGIN, END, compute, readme_block
 
 
 def test_committed_claims_are_what_the_committed_rows_say():

@@ -6,7 +6,7 @@ import pytest
 from hydra import compose, initialize_config_dir
 
 from conftest import CONF
-from towerbench.run import build_method_from_cfg, build_scenario_from_cfg
+from towerbench.harness.config import build_method_from_cfg, build_scenario_from_cfg
 
 
 def _options(group):
@@ -38,7 +38,7 @@ def test_groups_are_not_empty():
 
 @pytest.mark.parametrize("flight", _options("flight"))
 def test_every_flight_config_composes_and_validates(flight, tower):
-    from towerbench.run import flight_of
+    from towerbench.harness.config import flight_of
 
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose("config", overrides=[f"flight={flight}"])

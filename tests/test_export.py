@@ -10,9 +10,9 @@ from scipy.interpolate import CubicSpline
 
 from conftest import ROOT
 from towerbench.contract import PlanResult, Status, Trajectory
-from towerbench.export import read_mrs
+from towerbench.export.mrs import read_mrs
 from towerbench.metrics import evaluate_plan
-from towerbench.rundir import load_run, read_row
+from towerbench.harness.rundir import load_run, read_row
 
 RUNS = ROOT / "results" / "runs"
 

@@ -1,4 +1,4 @@
-"""towerbench.export_ompl: sweeps in OMPL's benchmark log format, read by OMPL's own tool into Planner Arena's database."""
+"""towerbench.export.ompl: sweeps in OMPL's benchmark log format, read by OMPL's own tool into Planner Arena's database."""
 
 import sqlite3
 import subprocess
@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT
-from towerbench.collect import replicates, variants
+from towerbench.report.frame import replicates, variants
 
 TOOL = Path(sys.executable).parent / "ompl_benchmark_statistics"  # shipped in the ompl wheel
 

@@ -190,7 +190,7 @@ def test_cli_flight_run_writes_flight_columns_and_files(tmp_path):
                           capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert figs.returncode == 0, figs.stderr
     assert all((tmp_path / "figs" / f"{n}.png").stat().st_size > 10_000 for n in ("flight", "tracking"))
-    from towerbench.schema import spec_of
+    from towerbench.harness.schema import spec_of
 
     assert sorted(c for c in row if spec_of(c) is None) == ["files", "row_sha256", "solver_info"]
     assert set(row["files"]) == {"config.yaml", "scenario.json", "trajectory.csv", "flown.csv", "flight.json"}
@@ -218,7 +218,7 @@ def test_a_trigger_stops_trying_when_its_budget_is_spent(mini):
 def test_collect_summarizes_flown_runs_apart():
     import pandas as pd
 
-    from towerbench.collect import summarize_flights
+    from towerbench.report.tables import summarize_flights
 
     rows = [{"scenario": "s", "method": "stl", "seed": k, "run_dir": f"runs/s/stl/seed{k}/flight=nominal",
              "flight": "nominal", "flight_status": "flown", "flown_success": k == 0, "track_rms_m": 0.1 * (k + 1),

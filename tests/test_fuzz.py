@@ -164,7 +164,7 @@ def test_overrides_validate_or_give_a_named_error(compose, flight, method, overr
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
-    from towerbench.run import validate
+    from towerbench.harness.config import validate
 
     _count("overrides")
     args = ["scenario=power_tower_2d4t_short", f"method={method}", f"flight={flight}",

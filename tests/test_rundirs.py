@@ -226,7 +226,7 @@ def test_a_sweep_into_an_unusable_runs_dir_is_a_clear_error(tmp_path):
 
 
 def test_header_only_csv_and_empty_tables_are_clear_errors(runs, tmp_path):
-    from towerbench import rundir
+    from towerbench.harness import rundir
 
     run = find_run(runs, "power_tower_2d4t_short", "stl")
     (run / "trajectory.csv").write_text(",".join(rundir.TRAJECTORY_COLUMNS) + "\n")
@@ -252,7 +252,7 @@ def test_kill_9_takes_the_worker_along_and_the_next_run_cleans_up(tmp_path):
     deadline = time.time() + 60
     child = None
     while child is None and time.time() < deadline:
-        out = subprocess.run(["pgrep", "-f", "towerbench.worker", "-P", str(proc.pid)], capture_output=True, text=True)
+        out = subprocess.run(["pgrep", "-f", "towerbench.harness.worker", "-P", str(proc.pid)], capture_output=True, text=True)
         child = int(out.stdout.split()[0]) if out.stdout.strip() else None
         time.sleep(0.2)
     assert child is not None

@@ -1,8 +1,8 @@
-"""The run's timeout inside a Slurm job (towerbench.slurm), without a cluster."""
+"""The run's timeout inside a Slurm job (towerbench.harness.slurm), without a cluster."""
 
 import pytest
 
-from towerbench import slurm
+from towerbench.harness import slurm
 
 
 @pytest.mark.parametrize("text, seconds", [("0:59", 59.0), ("1:00:00", 3600.0), ("2-03:04:05", 183845.0),

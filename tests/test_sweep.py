@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT
-from towerbench.schema import readme_text, spec_of
+from towerbench.harness.schema import readme_text, spec_of
 
 pytestmark = pytest.mark.slow
 

@@ -6,7 +6,7 @@ run could not be written (a full disk; what was on disk is unchanged). Inside a
 sweep (``-m`` or an experiment) bad input becomes a row with status ``error`` instead, and
 the sweep goes on. A run already in ``runs_dir`` with the same config hash is not repeated
 (``force=true`` repeats it) and exits as that run did. Runs live in
-``runs_dir/<scenario>/<method>/seed<seed>-<config hash>`` (``towerbench.rundir``).
+``runs_dir/<scenario>/<method>/seed<seed>-<config hash>`` (``towerbench.harness.rundir``).
 """
 
 from __future__ import annotations
@@ -22,12 +22,12 @@ from hydra.core.hydra_config import HydraConfig  # noqa: E402
 from hydra.types import RunMode  # noqa: E402
 from omegaconf import DictConfig, OmegaConf  # noqa: E402
 
-from towerbench import slurm  # noqa: E402
-from towerbench.run import (ConfigError, Stopped, cached_row, check_top, config_hash, error_row,  # noqa: E402
-                            harness_of, run, run_dir_of, summary)
+from towerbench.harness import slurm  # noqa: E402
+from towerbench.harness.config import CONF_DIR, ConfigError, check_top, config_hash, harness_of, run_dir_of  # noqa: E402
+from towerbench.harness.isolate import Stopped  # noqa: E402
+from towerbench.harness.run import cached_row, error_row, run  # noqa: E402
+from towerbench.harness.rows import summary  # noqa: E402
 from towerbench.scenarios import ScenarioError  # noqa: E402
-
-CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "conf")
 
 
 @hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="config")
@@ -74,7 +74,7 @@ def app(cfg: DictConfig) -> str:
 
 
 def _within_slurm_job(cfg: DictConfig, hc) -> tuple[DictConfig, str]:
-    """Inside a Slurm job, ``harness.timeout_s`` shrinks to what the job's time limit leaves (towerbench.slurm).
+    """Inside a Slurm job, ``harness.timeout_s`` shrinks to what the job's time limit leaves (towerbench.harness.slurm).
 
     The run then ends as a ``timeout`` row before Slurm ends the job, instead of leaving no row.
     """

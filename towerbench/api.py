@@ -26,10 +26,11 @@ from typing import Any
 import pandas as pd
 from omegaconf import DictConfig
 
-from towerbench import rundir
+from towerbench.harness import rundir
 from towerbench.contract import PlanResult, Status
-from towerbench.run import (ConfigError, config_hash, fly_and_check, plan_and_check, prepare_runs_dir, run_dir_of,
-                            validate, write_stage)
+from towerbench.harness.config import ConfigError, config_hash, run_dir_of, validate
+from towerbench.harness.execute import fly_and_check, plan_and_check, write_stage
+from towerbench.harness.run import prepare_runs_dir
 from towerbench.scenarios import Scenario
 
 CONF_DIR = Path(__file__).resolve().parent.parent / "conf"

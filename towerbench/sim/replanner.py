@@ -77,7 +77,7 @@ class ReplannerConfig:
 
     @classmethod
     def from_config(cls, spec: dict | None, Ts: float) -> "ReplannerConfig":
-        from towerbench.typed import check_fields
+        from towerbench.options import check_fields
 
         cfg = cls(**check_fields(cls, dict(spec or {}), "flight.replanner", ReplannerError))
         for k in ("T_e", "T_g", "eta", "knot_dt", "sample_dt", "c", "budget_ms"):

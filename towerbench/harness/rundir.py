@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from towerbench.io import _clean, atomic_write_bytes, atomic_write_json
+from towerbench.harness.io import _clean, atomic_write_bytes, atomic_write_json
 
 STAGING = ".staging"
 VOUCHED = ("config.yaml", "scenario.json", "trajectory.csv", "flown.csv", "flight.json")
@@ -191,7 +191,7 @@ def flight_json(flight, row: dict) -> dict:
 # reading
 def read_row(run_dir: str | Path, *, verify_files: bool = True) -> dict:
     """The verified result.json of ``run_dir``; DamagedRunError says what does not match."""
-    from towerbench.schema import type_errors
+    from towerbench.harness.schema import type_errors
 
     run_dir = Path(run_dir)
     path = run_dir / "result.json"

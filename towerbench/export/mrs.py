@@ -35,8 +35,8 @@ from pathlib import Path
 
 import numpy as np
 
-from towerbench.io import atomic_write_json
-from towerbench.rundir import DamagedRunError, MissingRunError, RunData, load_run
+from towerbench.harness.io import atomic_write_json
+from towerbench.harness.rundir import DamagedRunError, MissingRunError, RunData, load_run
 
 FORMATS = ("mrs", "csv")
 HEADING_MIN_SPEED = 0.2  # m/s: below this the heading is held

@@ -2,7 +2,7 @@
 
 JOB.json holds the resolved config, the staging directory and the overrides. The child
 plans, checks, flies and writes the whole run into the staging directory
-(``towerbench.run.execute``); the parent moves it into place. A native crash here kills only
+(``towerbench.harness.execute.execute``); the parent moves it into place. A native crash here kills only
 this process, and the parent turns it into a row with status ``crashed``; the parent's
 timeout covers all of it.
 
@@ -27,7 +27,7 @@ def main(argv: list[str]) -> int:
         signal.signal(sig, signal.SIG_IGN)
     from omegaconf import OmegaConf
 
-    from towerbench.run import execute
+    from towerbench.harness.execute import execute
 
     job = json.loads(Path(argv[0]).read_text())
     execute(OmegaConf.create(job["config"]), Path(job["stage"]), job.get("overrides", ""))

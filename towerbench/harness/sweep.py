@@ -48,7 +48,8 @@ def expand_jobs(config: DictConfig) -> list[list[str]]:
 def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
     from hydra import compose
 
-    from towerbench.run import cached_row, config_hash, harness_of, run_dir_of
+    from towerbench.harness.run import cached_row
+    from towerbench.harness.config import config_hash, harness_of, run_dir_of
 
     cached = 0
     for job in jobs:
@@ -67,7 +68,8 @@ class SweepProgress(Callback):
         import secrets
         import sys
 
-        from towerbench.run import ConfigError, prepare_runs_dir
+        from towerbench.harness.config import ConfigError
+        from towerbench.harness.run import prepare_runs_dir
 
         root = Path(config.hydra.sweep.dir)
         try:

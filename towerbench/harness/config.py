@@ -1,0 +1,168 @@
+"""A composed config checked and built: the scenario, the method and the flight of one run, its hash and its place.
+
+Everything here runs before anything is written: bad input raises ``ConfigError`` (or the
+scenario's and method's own ``ValueError``) naming the key and the value.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import hashlib
+import json
+import math
+import os
+from pathlib import Path
+
+from omegaconf import DictConfig, OmegaConf
+
+from towerbench.harness import rundir
+from towerbench.options import check_fields
+from towerbench.scenarios import Scenario
+
+# the configs: conf/ beside the package in a checkout
+CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "conf")
+
+
+SEED_MAX = 2**32 - 1  # OMPL's and numpy's seeds are 32-bit
+
+
+class ConfigError(ValueError):
+    """A config value that cannot be used; the message names the key and the value."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Harness:
+    """``harness.*``: how a run is executed (not part of what is planned, so not in the config hash)."""
+
+    isolate: bool = True  # plan, fly and check in a child process (needed for the timeout)
+    timeout_s: float = 3600.0  # the child is killed past this (plan, flight and checks together)
+
+
+def harness_of(cfg: DictConfig) -> Harness:
+    node = cfg.get("harness")
+    spec = OmegaConf.to_container(node, resolve=True) if node is not None else {}
+    h = Harness(**check_fields(Harness, dict(spec), "harness", ConfigError))
+    if not (math.isfinite(h.timeout_s) and 0 < h.timeout_s <= 1e6):
+        raise ConfigError(f"harness.timeout_s must be a number of seconds in (0, 1e6] (got {h.timeout_s!r})")
+    return h
+
+
+def check_top(cfg: DictConfig) -> None:
+    """seed, force and runs_dir: the keys of config.yaml itself."""
+    seed = cfg.get("seed")
+    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed <= SEED_MAX:
+        raise ConfigError(f"seed must be an integer in 0..{SEED_MAX} (got {seed!r})")
+    force = cfg.get("force", False)
+    if not isinstance(force, bool):
+        raise ConfigError(f"force must be true or false (got {force!r})")
+    runs = cfg.get("runs_dir")
+    if not isinstance(runs, str) or not runs.strip():
+        raise ConfigError(f"runs_dir must be a directory path (got {runs!r})")
+
+
+def _import(target: str):
+    import importlib
+
+    mod, _, attr = target.rpartition(".")
+    try:
+        return getattr(importlib.import_module(mod), attr)
+    except (ImportError, AttributeError, ValueError):
+        raise ConfigError(f"_target_ {target!r} cannot be imported") from None
+
+
+def build_scenario_from_cfg(node: DictConfig) -> Scenario:
+    kw = OmegaConf.to_container(node, resolve=True)
+    target = kw.pop("_target_", "towerbench.scenarios.build_scenario")
+    try:
+        return _import(target)(**kw)
+    except TypeError as e:
+        raise ConfigError(f"scenario: {e}") from None
+
+
+def build_method_from_cfg(node: DictConfig):
+    """The method, its options checked against the class's typed fields (a string is no bool)."""
+    kw = OmegaConf.to_container(node, resolve=True)
+    target = kw.pop("_target_", None)
+    if target is None:
+        raise ConfigError("method._target_ is missing")
+    cls = _import(target)
+    if dataclasses.is_dataclass(cls):
+        kw = check_fields(cls, kw, "method", ConfigError)
+    try:
+        return cls(**kw)
+    except TypeError as e:
+        raise ConfigError(f"method: {e}") from None
+
+
+def config_hash(cfg: DictConfig, scn: Scenario | None = None) -> str:
+    """Hash of the resolved scenario, method and seed (and flight, when flown): what makes two runs the same run.
+
+    The scenario's mission is generated from its config by code, so the hash covers the
+    mission text the scenario states too: a change of that code is a new run, not a cached one.
+    ``scn``, when given, is that config's scenario, already built.
+    """
+    data = {k: OmegaConf.to_container(cfg[k], resolve=True) for k in ("scenario", "method")}
+    data["mission"] = (dict(scn.mission_text) if scn is not None
+                       else _mission_text(json.dumps(data["scenario"], sort_keys=True)))
+    data["seed"] = int(cfg.seed)
+    flight = cfg.get("flight")
+    if flight is not None and flight.get("enabled"):  # unflown runs keep the hash they always had
+        data["flight"] = OmegaConf.to_container(flight, resolve=True)
+    return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
+
+
+@functools.lru_cache(maxsize=64)
+def _mission_text(scenario_json: str) -> dict:
+    node = OmegaConf.create(json.loads(scenario_json))
+    return dict(build_scenario_from_cfg(node).mission_text)
+
+
+def run_dir_of(cfg: DictConfig, chash: str | None = None) -> Path:
+    """``runs_dir/<scenario>/<method>/seed<seed>-<config hash>``: the hash decides, the names are for people."""
+    return rundir.run_path(cfg.runs_dir, cfg.scenario.name, cfg.method.name, int(cfg.seed),
+                           chash or config_hash(cfg))
+
+
+def _select(cfg: DictConfig, key: str, default: str = "?") -> str:
+    """A config value as text for an error row, whatever state the config is in."""
+    try:
+        return str(OmegaConf.select(cfg, key, default=default, throw_on_resolution_failure=False))
+    except Exception:
+        return default
+
+
+def _error_hash(cfg: DictConfig) -> str:
+    """The config hash, or (when the config cannot even be hashed: its values do not resolve or do not
+    build) a hash of its unresolved text, marked with a leading x."""
+    try:
+        return config_hash(cfg)
+    except Exception:
+        raw = {k: OmegaConf.to_container(cfg[k], resolve=False) for k in ("scenario", "method") if k in cfg}
+        raw["seed"] = str(cfg.get("seed")) if "seed" in cfg else None
+        return "x" + hashlib.sha256(json.dumps(raw, sort_keys=True, default=str).encode()).hexdigest()[:15]
+
+
+def flight_of(cfg: DictConfig, scn: Scenario):
+    """The run's FlightConfig (validated against the scenario), or None when the run is not flown."""
+    from towerbench.sim import FlightConfig
+
+    node = cfg.get("flight")
+    spec = OmegaConf.to_container(node, resolve=True) if node is not None else None
+    fc = FlightConfig.from_config(spec, scn, int(cfg.seed))
+    return fc if fc.enabled else None
+
+
+def validate(cfg: DictConfig):
+    """Check every value of the config and build scenario, method and flight (None: not flown).
+
+    Raises ``ConfigError`` / ``ScenarioError`` / ``ValueError`` naming the key, before anything
+    is written or run; a method's ``validate(scenario)`` checks what needs the scenario
+    (grids, an IPOPT linear solver that this build has).
+    """
+    check_top(cfg)
+    harness_of(cfg)
+    scn = build_scenario_from_cfg(cfg.scenario)
+    method = build_method_from_cfg(cfg.method)
+    method.validate(scn)  # the Method protocol (towerbench.contract)
+    return scn, method, flight_of(cfg, scn)

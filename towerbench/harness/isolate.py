@@ -1,0 +1,132 @@
+"""One run in a child process (``towerbench.harness.worker``) under the whole-run timeout.
+
+A crash or a timeout of the child becomes a row with its status, made from the scenario and
+flight the parent validated; a signal from outside abandons the attempt with no row.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+from omegaconf import DictConfig, OmegaConf
+
+from towerbench.contract import PlanResult, Status
+from towerbench.harness import rundir
+from towerbench.harness.execute import fly_and_check, write_stage
+from towerbench.metrics.checks import evaluate_plan
+from towerbench.scenarios import Scenario
+
+
+def _die_with_parent() -> None:  # pragma: no cover - runs in the child between fork and exec
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def _failed_stage(discard: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, status: Status, message: str,
+                  elapsed: float, overrides: str) -> tuple[Path, dict]:
+    """A fresh stage, in place of the child's (``discard``), holding the row of a run that did not finish."""
+    shutil.rmtree(discard, ignore_errors=True)
+    result = PlanResult(status, None, "", message=message)
+    st, metrics = evaluate_plan(scn, result)
+    if fc is not None:
+        cols, _ = fly_and_check(cfg, scn, fc, result, st)
+        metrics = {**metrics, **cols}
+    with rundir.staged(runs_dir) as stage:  # a full disk: no half-written stage stays behind
+        return stage, write_stage(cfg, stage, scn, result, st, metrics, elapsed, None, overrides)
+
+
+# A child ended by one of these was stopped from outside (scancel, kill, a shutdown), not by its method: the
+# attempt is abandoned, with no row, like the parent it belongs to.
+STOPPED_FROM_OUTSIDE = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+
+
+class Stopped(SystemExit):
+    """The run was stopped from outside (a signal to it or to its child); nothing of it was written."""
+
+
+def _stop(signum, frame):
+    raise Stopped(128 + signum)
+
+
+def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float,
+                     overrides: str = "", timeout_why: str = "") -> tuple[Path, dict]:
+    """``execute`` in a fresh interpreter (``towerbench.harness.worker``), killed past ``timeout_s`` or with its parent.
+
+    ``scn`` and ``fc`` are the config's scenario and flight as the parent validated them: the
+    row of a run that did not finish is made from them.
+
+    A subprocess rather than multiprocessing, so it works the same under every launcher
+    (joblib's loky workers cannot spawn multiprocessing children), and a fresh process per
+    run gives methods with process-wide state (OMPL's seed) a clean start.
+
+    SIGTERM to this process while the child runs (Slurm's scancel; submitit's job process
+    would otherwise ignore it), or a child killed by SIGTERM, SIGINT or SIGHUP, raises
+    ``Stopped``: the child goes, its stage is removed, and no row is written.
+    """
+    main = threading.current_thread() is threading.main_thread()
+    before = signal.signal(signal.SIGTERM, _stop) if main else None
+    try:
+        return _execute_in_child(cfg, scn, fc, runs_dir, timeout_s, overrides, timeout_why)
+    finally:
+        if main:
+            signal.signal(signal.SIGTERM, before if before is not None else signal.SIG_DFL)
+
+
+def _execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float, overrides: str,
+                      timeout_why: str) -> tuple[Path, dict]:
+    stage = rundir.new_stage(runs_dir)
+    job = stage.with_name(stage.name + ".job.json")
+    job.write_text(json.dumps({"config": OmegaConf.to_container(cfg, resolve=True), "stage": str(stage),
+                               "overrides": overrides}))
+    t0 = time.perf_counter()
+    try:
+        proc = subprocess.Popen([sys.executable, "-m", "towerbench.harness.worker", str(job)], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, start_new_session=True,
+                                preexec_fn=_die_with_parent)
+        try:
+            _, err = proc.communicate(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            _kill(proc)
+            elapsed = time.perf_counter() - t0
+            return _failed_stage(stage, cfg, scn, fc, runs_dir, Status.TIMEOUT,
+                                 f"harness timeout after {timeout_s:g} s (plan, flight and checks)"
+                                 + (f", set by {timeout_why}" if timeout_why else ""), elapsed, overrides)
+        except BaseException:  # Ctrl-C, SIGTERM, submitit's requeue: the child goes too, and its half-written stage
+            _kill(proc)
+            shutil.rmtree(stage, ignore_errors=True)
+            raise
+    finally:
+        job.unlink(missing_ok=True)
+    elapsed = time.perf_counter() - t0
+    if proc.returncode == 0:
+        try:
+            return stage, rundir.read_row(stage)
+        except (rundir.MissingRunError, rundir.DamagedRunError) as e:
+            err = f"{err}\n{e}"
+    code = proc.returncode
+    if code < 0 and -code in STOPPED_FROM_OUTSIDE:
+        shutil.rmtree(stage, ignore_errors=True)
+        raise Stopped(128 - code)
+    why = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
+    tail = " | ".join((err or "").strip().splitlines()[-3:])
+    return _failed_stage(stage, cfg, scn, fc, runs_dir, Status.CRASHED,
+                         f"run process {why}" + (f": {tail}" if tail else ""), elapsed, overrides)
+
+
+def _kill(proc: subprocess.Popen) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    proc.wait()

@@ -1,0 +1,1 @@
+"""What was measured: run directories gathered into rows, the summary tables, the README's claims, checks of rows."""

@@ -1,0 +1,94 @@
+"""Gather run directories into ``runs.csv`` and per-(scenario, method) summary tables.
+
+    python -m towerbench.collect [RUNS_DIR ...] [--out results]
+
+Every verified run directory under RUNS_DIR becomes one row (``towerbench.harness.rundir``: the
+checksums in result.json match its files and itself). A directory with run files but no
+result.json, or one that does not match it (partial, interrupted, damaged, edited), is
+skipped with a warning naming it. Exits non-zero when no row was found.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from towerbench.harness import rundir
+from towerbench.harness.io import atomic_write_text
+from towerbench.harness.schema import order, spec_of
+from towerbench.report.claims import compute
+from towerbench.report.tables import write_tables
+
+
+def _hidden(path: Path, root: Path) -> bool:
+    """Staging directories, submitit's logs, sweep progress: anything under a dot-directory."""
+    return any(part.startswith(".") for part in path.relative_to(root).parts)
+
+
+def gather(roots: list[Path], out: Path) -> tuple[pd.DataFrame, list[str]]:
+    """One row per verified run directory under ``roots`` (each directory once, however the roots overlap).
+
+    A directory whose result.json is missing, unreadable or does not match its files
+    (checksums, column types) is skipped with a warning naming it.
+    """
+    rows, warnings = [], []
+    dirs: dict[Path, Path] = {}
+    for root in roots:
+        if not root.is_dir():
+            warnings.append(f"{root}: not a directory, skipped")
+            continue
+        for f in (*rundir.VOUCHED, "result.json"):
+            for p in root.rglob(f):
+                if not _hidden(p.parent, root):
+                    dirs.setdefault(p.parent.resolve(), p.parent)
+    for real in sorted(dirs):
+        d = dirs[real]
+        try:
+            row = rundir.read_row(d)
+        except rundir.MissingRunError:
+            warnings.append(f"{d}: no result.json (partial or interrupted run), skipped")
+            continue
+        except rundir.DamagedRunError as e:
+            warnings.append(f"{e}; skipped")
+            continue
+        row["trajectory_sha256"] = row.get("files", {}).get("trajectory.csv")
+        for k in ("solver_info", "files", "row_sha256"):
+            row.pop(k, None)
+        row["run_dir"] = os.path.relpath(d, out)
+        unknown = sorted(c for c in row if spec_of(c) is None)
+        if unknown:
+            warnings.append(f"{d}: columns not in the schema dropped: {', '.join(unknown)}")
+            for c in unknown:
+                row.pop(c)
+        rows.append(row)
+    df = pd.DataFrame(rows)
+    if len(df):
+        df = df[order(df.columns)].sort_values(["scenario", "method", "seed"], kind="stable")
+    return df, warnings
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="gather run directories into runs.csv and summary tables")
+    ap.add_argument("runs", nargs="*", default=["runs"], help="run directories to search (default: runs)")
+    ap.add_argument("--out", default="results", help="where runs.csv and the tables go (default: results)")
+    args = ap.parse_args(argv)
+    out = Path(args.out)
+    df, warnings = gather([Path(r) for r in args.runs], out)
+    for w in warnings:
+        print(f"collect: warning: {w}", file=sys.stderr)
+    if df.empty:
+        print(f"collect: error: no run found under {', '.join(args.runs)}; run `towerbench experiment=smoke` "
+              f"(or another sweep) first", file=sys.stderr)
+        return 1
+    atomic_write_text(out / "runs.csv", df.to_csv(index=False))
+    written = [out / "runs.csv", *write_tables(df, out)]
+    # from the file just written, so that claims.md is what `python -m towerbench.claims` computes from it
+    atomic_write_text(out / "claims.md", compute(pd.read_csv(out / "runs.csv")))
+    written.append(out / "claims.md")
+    counts = ", ".join(f"{n} {s}" for s, n in df["status"].value_counts().sort_index().items())
+    print(f"collect: {len(df)} runs ({counts}) -> {', '.join(map(str, written))}")
+    return 0
