@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import load_scenario
-from towerbench.methods import nlp as nlpmod
+from towerbench.optim import nlp as nlpmod
 from towerbench.methods.stl_planner import STLPlanner
 from towerbench.metrics.checks import evaluate_plan
 

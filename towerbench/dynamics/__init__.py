@@ -5,6 +5,7 @@ from towerbench.dynamics.knots import (
     hull_weights,
     jerk_weights,
     per_segment,
+    sample_chain,
     sample_map,
     segment_columns,
     segment_weights,
@@ -19,5 +20,5 @@ from towerbench.dynamics.primitive import (
 )
 
 __all__ = ["EndState", "Primitive", "bernstein_weights", "hull_weights", "jerk_coefficients", "jerk_weights",
-           "per_segment", "sample_map", "sample_piecewise", "segment_columns", "segment_extrema", "segment_weights",
+           "per_segment", "sample_chain", "sample_map", "sample_piecewise", "segment_columns", "segment_extrema", "segment_weights",
            "to_dm"]

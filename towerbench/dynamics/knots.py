@@ -15,7 +15,7 @@ import casadi as ca
 import numpy as np
 import scipy.sparse
 
-from towerbench.dynamics.primitive import Primitive
+from towerbench.dynamics.primitive import Primitive, sample_piecewise
 
 
 def segment_weights(h: float, taus, what: str) -> np.ndarray:
@@ -89,3 +89,13 @@ def to_dm(m) -> ca.DM:
     m.sum_duplicates()
     m.sort_indices()
     return ca.DM(ca.Sparsity(m.shape[0], m.shape[1], m.indptr.tolist(), m.indices.tolist()), m.data.tolist())
+
+
+def sample_chain(knot_t: np.ndarray, knots: np.ndarray, t: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Positions, velocities and accelerations, each (n_drones, len(t), 3), of the knot chains ``knots``.
+
+    ``knots`` is (n_drones, 3 axes, 3 states (p, v, a), K) at the increasing times ``knot_t`` (K,);
+    every planner that optimises knots samples its plan here, on the scenario's Ts grid.
+    """
+    s = [sample_piecewise(knot_t, knots[d, :, 0], knots[d, :, 1], knots[d, :, 2], t) for d in range(knots.shape[0])]
+    return tuple(np.stack([si[k].T for si in s]) for k in ("p", "v", "a"))

@@ -45,8 +45,9 @@ import numpy as np
 import scipy.sparse
 
 from towerbench.contract import PlanResult, Status, Trajectory
-from towerbench.dynamics.knots import bernstein_weights, hull_weights, per_segment, sample_map, segment_columns
-from towerbench.methods.stl_planner import STLPlanner
+from towerbench.dynamics.knots import (bernstein_weights, hull_weights, per_segment, sample_chain, sample_map,
+                                      segment_columns)
+from towerbench.optim.lazy import solve_lazily
 from towerbench.scenarios import Scenario
 from towerbench.stl.encoding import EncodingError, nnf
 from towerbench.stl.formula import Always, And, Eventually, Not, Or, Polytope, Separation, to_steps
@@ -139,55 +140,73 @@ class STLMILPPlanner:
 
         t0 = time.perf_counter()
         enc = _Encoder(scenario, self)
-        build_s, solve_s, rounds = time.perf_counter() - t0, 0.0, []
-        raw, x, info, status = "not solved", None, {}, Status.ERROR
-        for rnd in range(self.lazy_rounds):
-            t1 = time.perf_counter()
-            h = enc.model(highspy)
-            left = self.time_limit_s - solve_s
-            h.setOptionValue("time_limit", float(max(1.0, left)))
-            h.setOptionValue("mip_rel_gap", float(self.mip_rel_gap))
-            h.setOptionValue("threads", int(self.threads))
-            h.setOptionValue("random_seed", int(seed % 2147483647) if self.mip_seed else 0)
-            h.setOptionValue("output_flag", False)
-            h.setOptionValue("mip_heuristic_effort", float(self.heuristic_effort))
-            build_s += time.perf_counter() - t1
-            t2 = time.perf_counter()
-            h.run()
-            solve_s += time.perf_counter() - t2
-            raw = h.modelStatusToString(h.getModelStatus())
-            hinfo = h.getInfo()
-            has_sol = hinfo.primal_solution_status == 2  # kSolutionStatusFeasible
-            info = {"mip_gap": float(hinfo.mip_gap) if has_sol else None,
-                    "mip_dual_bound": float(hinfo.mip_dual_bound),
-                    "objective": float(hinfo.objective_function_value) if has_sol else None,
-                    "mip_nodes": int(hinfo.mip_node_count)}
-            rounds.append({"round": rnd + 1, "status": raw, "binaries": enc.n_bin, "rows": enc.n_rows,
-                           "columns": enc.n_cols, "solve_s": round(time.perf_counter() - t2, 3), **info})
-            if not has_sol:
-                status = Status.TIMEOUT if raw in _TIME else (Status.INFEASIBLE if raw == "Infeasible" else Status.ERROR)
-                x = None
-                break
-            x = np.asarray(h.getSolution().col_value)
-            if raw in _SOLVED:  # rows are only added: this optimum bounds every later round's
-                enc.rho_hi = min(enc.rho_hi, float(hinfo.mip_dual_bound) + 1e-6)
-            status = Status.SOLVED if raw in _SOLVED else (Status.TIMEOUT if raw in _TIME else Status.ERROR)
-            t3 = time.perf_counter()
-            added = enc.add_violated(x)
-            build_s += time.perf_counter() - t3
-            rounds[-1]["added"] = added
-            if added == 0 or raw in _TIME:
-                break
-        else:
-            if enc.violated_count(x):
-                raw += f"; lazy rows still violated after {self.lazy_rounds} rounds"
+        run = _Rounds(self, enc, highspy, seed, build_s=time.perf_counter() - t0)
+        out = solve_lazily(self.lazy_rounds, run.solve, run.usable, run.grow)
+        raw, info = run.raw, run.info
+        if out.exhausted and enc.violated_count(run.x):
+            raw += f"; lazy rows still violated after {self.lazy_rounds} rounds"
+        x = run.x
         traj = enc.trajectory(x) if x is not None else None
         rho = float(x[enc.rho]) if x is not None else None
         msg = (f"HiGHS: {raw}; MILP robustness {rho:+.4f}, gap {info.get('mip_gap')}, dual bound "
                f"{info.get('mip_dual_bound'):.4f}" if x is not None else f"HiGHS: {raw}")
-        return PlanResult(status, traj, raw, sum(r.get("mip_nodes", 0) for r in rounds), solve_s, build_s, msg,
-                          {"rounds": rounds, "solver_robustness": rho, **info, "binaries": enc.n_bin,
-                           "lazy_rounds": len(rounds)})
+        return PlanResult(run.status, traj, raw, sum(r.get("mip_nodes", 0) for r in run.rounds), run.solve_s,
+                          run.build_s, msg, {"rounds": run.rounds, "solver_robustness": rho, **info,
+                                             "binaries": enc.n_bin, "lazy_rounds": len(run.rounds)})
+
+
+class _Rounds:
+    """The HiGHS solves of one plan, one per lazy round, for ``towerbench.optim.lazy.solve_lazily``."""
+
+    def __init__(self, cfg: STLMILPPlanner, enc: "_Encoder", highspy, seed: int, build_s: float):
+        self.cfg, self.enc, self.highspy, self.seed = cfg, enc, highspy, seed
+        self.build_s, self.solve_s, self.rounds = build_s, 0.0, []
+        self.raw, self.x, self.info, self.status = "not solved", None, {}, Status.ERROR
+
+    def solve(self, rnd: int) -> dict:
+        cfg, enc = self.cfg, self.enc
+        t1 = time.perf_counter()
+        h = enc.model(self.highspy)
+        left = cfg.time_limit_s - self.solve_s
+        h.setOptionValue("time_limit", float(max(1.0, left)))
+        h.setOptionValue("mip_rel_gap", float(cfg.mip_rel_gap))
+        h.setOptionValue("threads", int(cfg.threads))
+        h.setOptionValue("random_seed", int(self.seed % 2147483647) if cfg.mip_seed else 0)
+        h.setOptionValue("output_flag", False)
+        h.setOptionValue("mip_heuristic_effort", float(cfg.heuristic_effort))
+        self.build_s += time.perf_counter() - t1
+        t2 = time.perf_counter()
+        h.run()
+        self.solve_s += time.perf_counter() - t2
+        raw = self.raw = h.modelStatusToString(h.getModelStatus())
+        hinfo = h.getInfo()
+        has_sol = hinfo.primal_solution_status == 2  # kSolutionStatusFeasible
+        info = self.info = {"mip_gap": float(hinfo.mip_gap) if has_sol else None,
+                            "mip_dual_bound": float(hinfo.mip_dual_bound),
+                            "objective": float(hinfo.objective_function_value) if has_sol else None,
+                            "mip_nodes": int(hinfo.mip_node_count)}
+        self.rounds.append({"round": rnd + 1, "status": raw, "binaries": enc.n_bin, "rows": enc.n_rows,
+                            "columns": enc.n_cols, "solve_s": round(time.perf_counter() - t2, 3), **info})
+        if not has_sol:
+            self.status = Status.TIMEOUT if raw in _TIME else (Status.INFEASIBLE if raw == "Infeasible" else Status.ERROR)
+            self.x = None
+            return {"ok": False}
+        self.x = np.asarray(h.getSolution().col_value)
+        if raw in _SOLVED:  # rows are only added: this optimum bounds every later round's
+            enc.rho_hi = min(enc.rho_hi, float(hinfo.mip_dual_bound) + 1e-6)
+        self.status = Status.SOLVED if raw in _SOLVED else (Status.TIMEOUT if raw in _TIME else Status.ERROR)
+        return {"ok": True}
+
+    @staticmethod
+    def usable(step: dict) -> bool:
+        return step["ok"]
+
+    def grow(self, step: dict, rnd: int) -> bool:
+        t3 = time.perf_counter()
+        added = self.enc.add_violated(self.x)
+        self.build_s += time.perf_counter() - t3
+        self.rounds[-1]["added"] = added
+        return not (added == 0 or self.raw in _TIME)
 
 
 def _check_encodable(node) -> None:
@@ -536,7 +555,8 @@ class _Encoder:
                 for what in range(3):
                     c = self.col(d, axis, what, 0)
                     kn[d, axis, what] = x[c:c + self.K]
-        return STLPlanner.trajectory(self.scn, self.knot_t, kn)  # the same sampling of the same chain
+        t = np.linspace(0.0, self.scn.params.T, self.scn.params.n_steps)
+        return Trajectory(t, *sample_chain(self.knot_t, kn, t))  # the same sampling of the same chain as stl
 
 
 def _plus(expr: dict, P: list[dict], a: np.ndarray) -> dict:

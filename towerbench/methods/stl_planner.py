@@ -26,23 +26,15 @@ import casadi as ca
 import numpy as np
 import scipy.sparse
 
-from towerbench.dynamics import sample_piecewise
-from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_map, to_dm
+from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_chain, sample_map, to_dm
 from towerbench.contract import PlanResult, Status, Trajectory
 from towerbench.methods.initial_guess import knot_guess
-from towerbench.methods.nlp import NLPBuilder, ipopt_rejects
+from towerbench.optim import ipopt
+from towerbench.optim.lazy import solve_lazily
+from towerbench.optim.nlp import NLPBuilder
 from towerbench.scenarios import Scenario
 from towerbench.stl.encoding import Affine, Blocks, MissionEncoding
 from towerbench.stl.formula import MAX
-
-_IPOPT_STATUS = {
-    "Solve_Succeeded": Status.SOLVED,
-    "Solved_To_Acceptable_Level": Status.ACCEPTABLE,
-    "Maximum_Iterations_Exceeded": Status.ITERATION_LIMIT,
-    "Maximum_CpuTime_Exceeded": Status.TIMEOUT,
-    "Maximum_WallTime_Exceeded": Status.TIMEOUT,
-    "Infeasible_Problem_Detected": Status.INFEASIBLE,
-}
 
 
 @dataclass
@@ -110,7 +102,7 @@ class STLPlanner:
         """Raise ValueError if this configuration cannot plan ``scenario`` (grids, intervals)."""
         self._grid(scenario)
         scenario.mission.check(self.eval_dt, scenario.params.T)
-        why = ipopt_rejects(self.linear_solver)
+        why = ipopt.rejects(self.linear_solver)
         if why is not None:
             raise ValueError(f"method.linear_solver = {self.linear_solver!r} cannot be used by this IPOPT ({why}); "
                              f"mumps always can")
@@ -138,102 +130,25 @@ class STLPlanner:
 
     @staticmethod
     def _solve(scenario: Scenario, cfg: "STLPlanner", seed: int = 0) -> PlanResult:
-        """Solve on a working set of rows, check every row exactly, add the violated ones, re-solve warm."""
-        t0 = time.perf_counter()
-        prob = Problem(scenario, cfg, seed=seed)
-        build_s, solve_s, iters, rounds, hits = time.perf_counter() - t0, 0.0, 0, [], 0
-        sol, raw = None, "not solved"
-        stages = ("smooth", "exact") if cfg.polish else ("smooth",)
-        for stage in stages:
-            if stage == "exact":
-                t1 = time.perf_counter()
-                smooth = prob
-                # the smooth robustness reached predicts the exact one: rows near it enter the working set
-                prob = Problem(scenario, cfg, "exact", start=smooth.knots(np.asarray(sol["x"]).ravel()).reshape(-1),
-                               r_hint=max(0.0, -float(sol["f"])))
-                build_s += time.perf_counter() - t1
-            w0, duals = prob.w0, None
-            for rnd in range(cfg.lazy_rounds):
-                t1 = time.perf_counter()
-                nlp = prob.assemble()
-                opts = cfg._ipopt_options()
-                if stage == "exact":
-                    opts["ipopt.tol"] = cfg.exact_tol
-                keys = nlp.row_keys()
-                args = {}
-                if duals is not None and cfg.warm_duals:
-                    # a re-solve with more rows: start from the last solution's multipliers
-                    opts.update({"ipopt.warm_start_init_point": "yes", "ipopt.mu_init": cfg.warm_mu_init,
-                                 "ipopt.warm_start_bound_push": 1e-6, "ipopt.warm_start_slack_bound_push": 1e-6,
-                                 "ipopt.warm_start_mult_bound_push": 1e-6})
-                    args = {"lam_x0": duals[0], "lam_g0": np.array([duals[1].get(k, 0.0) for k in keys])}
-                solver, hit = nlp.solver(opts)
-                hits += int(hit)
-                bnd = nlp.bounds()
-                build_s += time.perf_counter() - t1
-                t2 = time.perf_counter()
-                cand = solver(x0=w0, lbx=bnd["lbx"], ubx=bnd["ubx"], lbg=bnd["lbg"], ubg=bnd["ubg"], **args)
-                solve_s += time.perf_counter() - t2
-                stats = solver.stats()
-                cand_raw = str(stats.get("return_status", "unknown"))
-                iters += int(stats.get("iter_count", 0))
-                w = np.asarray(cand["x"]).ravel()
-                rounds.append({"stage": stage, "build_s": round(t2 - t1, 4), "solve_s": round(time.perf_counter() - t2, 4),
-                               "rows": int(bnd["lbg"].size), "variables": int(w.size),
-                               "iterations": int(stats.get("iter_count", 0)), "status": cand_raw,
-                               "cached_solver": bool(hit)})
-                if time.perf_counter() - t0 > cfg.max_wall_time_s and cand_raw != "Maximum_WallTime_Exceeded":
-                    # max_wall_time_s is the budget of the whole plan, every stage and round together
-                    cand_raw = "Maximum_WallTime_Exceeded"
-                    rounds[-1]["status"] = f"{rounds[-1]['status']}; plan budget of {cfg.max_wall_time_s:g} s spent"
-                ok = _IPOPT_STATUS.get(cand_raw) in (Status.SOLVED, Status.ACCEPTABLE) and np.all(np.isfinite(w))
-                if stage == "exact" and not ok and cand_raw != "Maximum_WallTime_Exceeded":
-                    prob = smooth  # keep the smooth stage's plan
-                    break
-                sol, raw = cand, cand_raw
-                if not ok:
-                    break
-                added = prob.add_violated(w, last=rnd == cfg.lazy_rounds - 2)
-                rounds[-1]["added"] = added
-                moved = stage == "exact" and rnd < cfg.lazy_rounds - 1 and prob.at_trust_bound(w)
-                rounds[-1]["trust_recentred"] = bool(moved)
-                if added == 0 and not moved:
-                    break
-                w0 = w
-                duals = (np.asarray(cand["lam_x"]).ravel(), dict(zip(keys, np.asarray(cand["lam_g"]).ravel())))
-            if _IPOPT_STATUS.get(raw) not in (Status.SOLVED, Status.ACCEPTABLE) or rounds[-1].get("added", 0):
-                break
-        status = _IPOPT_STATUS.get(raw, Status.ERROR)
-        x = np.asarray(sol["x"]).ravel()
-        info = {"n_variables": int(x.size), "n_constraints": rounds[-1]["rows"], "n_aux": len(prob.enc.blocks),
-                "n_candidate_rows": prob.n_candidates(), "rounds": rounds, "cached_solvers": hits,
-                "c": prob.c, "objective_smooth": -float(sol["f"]), "attempts": 1,
-                "costs": [n for n, _ in nlp.costs], "rows_by_piece": nlp.constraint_sizes()}
-        if not np.all(np.isfinite(x)):
-            return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
-                              "solver returned NaN or inf", info)
-        if status.has_plan and rounds[-1].get("added", 0):
-            status, raw = Status.ERROR, f"{raw}; rows still violated after {cfg.lazy_rounds} rounds"
-        traj = cfg.trajectory(scenario, prob.knot_t, prob.knots(x))
-        if not traj.is_finite():
-            return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
-                              "trajectory has NaN or inf", info)
-        return PlanResult(status, traj, raw, iters, solve_s, build_s, "", info)
+        """The smooth stage, then (``polish``) the exact stage from its plan: each a lazy-rounds solve."""
+        solves = _Solves(cfg)
+        prob = solves.build(lambda: Problem(scenario, cfg, seed=seed))
+        sol, raw, _ = solves.stage(prob, None, "not solved")
+        if cfg.polish and ipopt.converged(raw) and not solves.rounds[-1].get("added", 0):
+            smooth, x = prob, np.asarray(sol["x"]).ravel()
+            # the smooth robustness reached predicts the exact one: rows near it enter the working set
+            prob = solves.build(lambda: Problem(scenario, cfg, "exact", start=smooth.knots(x).reshape(-1),
+                                                r_hint=max(0.0, -float(sol["f"]))))
+            sol, raw, reverted = solves.stage(prob, sol, raw)
+            if reverted:  # the exact stage failed: the smooth stage's problem stands
+                prob = smooth
+        return solves.result(scenario, prob, sol, raw)
 
     # ---------------------------------------------------------------------------------------
     def _ipopt_options(self) -> dict:
-        return {
-            "print_time": False,
-            "ipopt.print_level": self.print_level,
-            "ipopt.sb": "yes",
-            "ipopt.max_iter": self.max_iter,
-            "ipopt.max_wall_time": self.max_wall_time_s,
-            "ipopt.tol": self.tol,
-            "ipopt.linear_solver": self.linear_solver,
-            **({"ipopt.mumps_pivot_order": self.mumps_pivot_order} if self.linear_solver == "mumps" else {}),
-            "ipopt.mu_strategy": self.mu_strategy,
-            **({"ipopt.print_timing_statistics": "yes"} if self.print_level >= 3 else {}),
-        }
+        return ipopt.options(max_iter=self.max_iter, tol=self.tol, mu_strategy=self.mu_strategy,
+                             max_wall_time=self.max_wall_time_s, print_level=self.print_level,
+                             linear_solver=self.linear_solver, mumps_pivot_order=self.mumps_pivot_order)
 
     def _grid(self, scn: Scenario):
         p = scn.params
@@ -252,8 +167,108 @@ class STLPlanner:
     def trajectory(scn: Scenario, knot_t: np.ndarray, knots: np.ndarray) -> Trajectory:
         """Sample the knot chain (n_drones, 3, 3, K) on the scenario's Ts grid."""
         t = np.linspace(0.0, scn.params.T, scn.params.n_steps)
-        s = [sample_piecewise(knot_t, knots[d, :, 0], knots[d, :, 1], knots[d, :, 2], t) for d in range(knots.shape[0])]
-        return Trajectory(t, *(np.stack([si[k].T for si in s]) for k in ("p", "v", "a")))
+        return Trajectory(t, *sample_chain(knot_t, knots, t))
+
+
+class _Solves:
+    """The IPOPT solves of one plan: build and solve time, iterations, cached solvers, one record per round."""
+
+    WALL = "Maximum_WallTime_Exceeded"
+
+    def __init__(self, cfg: "STLPlanner"):
+        self.cfg, self.t0 = cfg, time.perf_counter()
+        self.build_s, self.solve_s, self.iters, self.hits, self.rounds = 0.0, 0.0, 0, 0, []
+        self.nlp = None  # the last problem assembled
+
+    def build(self, make):
+        t1 = time.perf_counter()
+        out = make()
+        self.build_s += time.perf_counter() - t1
+        return out
+
+    def stage(self, prob: "Problem", sol, raw: str):
+        """Lazy rounds on ``prob``: (solution, IPOPT status, reverted). ``sol`` and ``raw`` are the previous
+        stage's, kept when this stage's first solve is discarded (an exact stage that fails)."""
+        cfg, warm = self.cfg, {"w0": prob.w0, "duals": None}
+
+        def solve(rnd: int):
+            cand, cand_raw, w, keys = self._round(prob, warm["w0"], warm["duals"])
+            ok = ipopt.converged(cand_raw) and bool(np.all(np.isfinite(w)))
+            if prob.exact and not ok and cand_raw != self.WALL:
+                return None
+            return cand, cand_raw, w, keys, ok
+
+        def grow(step, rnd: int) -> bool:
+            cand, _, w, keys, _ = step
+            added = prob.add_violated(w, last=rnd == cfg.lazy_rounds - 2)
+            self.rounds[-1]["added"] = added
+            moved = prob.exact and rnd < cfg.lazy_rounds - 1 and prob.at_trust_bound(w)
+            self.rounds[-1]["trust_recentred"] = bool(moved)
+            if added == 0 and not moved:
+                return False
+            warm["w0"] = w
+            warm["duals"] = (np.asarray(cand["lam_x"]).ravel(), dict(zip(keys, np.asarray(cand["lam_g"]).ravel())))
+            return True
+
+        out = solve_lazily(cfg.lazy_rounds, solve, lambda step: step[4], grow)
+        if out.solution is not None:
+            sol, raw = out.solution[0], out.solution[1]
+        return sol, raw, out.discarded
+
+    def _round(self, prob: "Problem", w0: np.ndarray, duals):
+        """One solve of ``prob``'s working set from w0 (warm from ``duals`` when given)."""
+        cfg = self.cfg
+        t1 = time.perf_counter()
+        nlp = self.nlp = prob.assemble()
+        opts = cfg._ipopt_options()
+        if prob.exact:
+            opts["ipopt.tol"] = cfg.exact_tol
+        keys = nlp.row_keys()
+        args = {}
+        if duals is not None and cfg.warm_duals:
+            # a re-solve with more rows: start from the last solution's multipliers
+            opts.update(ipopt.warm_start(cfg.warm_mu_init))
+            args = {"lam_x0": duals[0], "lam_g0": np.array([duals[1].get(k, 0.0) for k in keys])}
+        solver, hit = nlp.solver(opts)
+        self.hits += int(hit)
+        bnd = nlp.bounds()
+        self.build_s += time.perf_counter() - t1
+        t2 = time.perf_counter()
+        cand = solver(x0=w0, lbx=bnd["lbx"], ubx=bnd["ubx"], lbg=bnd["lbg"], ubg=bnd["ubg"], **args)
+        self.solve_s += time.perf_counter() - t2
+        stats = solver.stats()
+        cand_raw = str(stats.get("return_status", "unknown"))
+        self.iters += int(stats.get("iter_count", 0))
+        w = np.asarray(cand["x"]).ravel()
+        self.rounds.append({"stage": prob.stage, "build_s": round(t2 - t1, 4),
+                            "solve_s": round(time.perf_counter() - t2, 4), "rows": int(bnd["lbg"].size),
+                            "variables": int(w.size), "iterations": int(stats.get("iter_count", 0)),
+                            "status": cand_raw, "cached_solver": bool(hit)})
+        if time.perf_counter() - self.t0 > cfg.max_wall_time_s and cand_raw != self.WALL:
+            # max_wall_time_s is the budget of the whole plan, every stage and round together
+            cand_raw = self.WALL
+            self.rounds[-1]["status"] = f"{self.rounds[-1]['status']}; plan budget of {cfg.max_wall_time_s:g} s spent"
+        return cand, cand_raw, w, keys
+
+    def result(self, scenario: Scenario, prob: "Problem", sol, raw: str) -> PlanResult:
+        cfg, nlp, rounds = self.cfg, self.nlp, self.rounds
+        iters, solve_s, build_s = self.iters, self.solve_s, self.build_s
+        status = ipopt.STATUS.get(raw, Status.ERROR)
+        x = np.asarray(sol["x"]).ravel()
+        info = {"n_variables": int(x.size), "n_constraints": rounds[-1]["rows"], "n_aux": len(prob.enc.blocks),
+                "n_candidate_rows": prob.n_candidates(), "rounds": rounds, "cached_solvers": self.hits,
+                "c": prob.c, "objective_smooth": -float(sol["f"]), "attempts": 1,
+                "costs": [n for n, _ in nlp.costs], "rows_by_piece": nlp.constraint_sizes()}
+        if not np.all(np.isfinite(x)):
+            return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
+                              "solver returned NaN or inf", info)
+        if status.has_plan and rounds[-1].get("added", 0):
+            status, raw = Status.ERROR, f"{raw}; rows still violated after {cfg.lazy_rounds} rounds"
+        traj = cfg.trajectory(scenario, prob.knot_t, prob.knots(x))
+        if not traj.is_finite():
+            return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
+                              "trajectory has NaN or inf", info)
+        return PlanResult(status, traj, raw, iters, solve_s, build_s, "", info)
 
 
 # -------------------------------------------------------------------------------------------

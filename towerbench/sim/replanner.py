@@ -33,7 +33,8 @@ import numpy as np
 
 from towerbench.dynamics import Primitive, segment_extrema
 from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_map, to_dm
-from towerbench.methods.nlp import NLPBuilder
+from towerbench.optim import ipopt
+from towerbench.optim.nlp import NLPBuilder
 from towerbench.scenarios import Scenario
 from towerbench.stl import Signal
 from towerbench.sim.reference import Reference, Segment
@@ -186,7 +187,7 @@ class Replanner:
         Wp = to_dm(sample_map(1.0, s_all - seg, seg, K, "p"))
         nb = 3 * K
         D = scn.n_drones
-        # the planner's machinery (towerbench.methods.nlp, towerbench.dynamics.knots), in SX: this small
+        # the planner's machinery (towerbench.optim.nlp, towerbench.dynamics.knots), in SX: this small
         # problem is solved many times, and SX evaluates faster than MX there
         nlp = NLPBuilder(sym=ca.SX)
         x = nlp.add_vars("knots", 3 * nb)  # bounds and start come per trigger
@@ -218,9 +219,8 @@ class Replanner:
         nlp.add_cost("robustness", -weights[2] * r)
         # each waypoint gets an equal share of the trigger's budget: a hard case cannot hold the drone up
         share_s = cfg.budget_ms / 1e3 / (1 + cfg.lookahead)
-        opts = {"print_time": False, "ipopt.print_level": 0, "ipopt.sb": "yes", "ipopt.max_iter": cfg.max_iter,
-                "ipopt.tol": cfg.tol, "ipopt.mu_strategy": cfg.mu_strategy, "ipopt.max_wall_time": share_s}
-        solver, _ = nlp.solver(opts)
+        solver, _ = nlp.solver(ipopt.options(max_iter=cfg.max_iter, tol=cfg.tol, mu_strategy=cfg.mu_strategy,
+                                             max_wall_time=share_s))
         out = {"solver": solver, "K": K, "M": M, "s": s_all, "nb": nb,
                "kinds": kinds, "n_ws": (M - 2) * ws.b.size, "n_obs": (M - 2) * len(scn.obstacles),
                "n_sep": (M - 2) * (D - 1)}

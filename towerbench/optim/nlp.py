@@ -20,10 +20,8 @@ Lagrangian), which is most of the build time, so solvers are cached by the probl
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import os
-import sys
 import tempfile
 from collections import OrderedDict
 from dataclasses import dataclass, field
@@ -175,29 +173,3 @@ def cached_nlpsol(nlp: dict, options: dict) -> tuple[ca.Function, bool]:
     while len(_MEMORY) > MEMORY_SLOTS:
         _MEMORY.popitem(last=False)
     return solver, hit
-
-
-@functools.lru_cache(maxsize=16)
-def ipopt_rejects(linear_solver: str) -> str | None:
-    """None when this IPOPT build solves with ``linear_solver`` (a one-variable probe), else why not.
-
-    IPOPT only says so at the first solve, so a plan would fail after its build; the probe
-    takes a few milliseconds and lets ``validate`` reject the option before anything runs.
-    """
-    x = ca.SX.sym("x")
-    sys.stdout.flush()
-    saved = os.dup(1)  # IPOPT prints its option table to fd 1 when it rejects an option
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-        s = ca.nlpsol("probe", "ipopt", {"x": x, "f": (x - 1) ** 2},
-                      {"ipopt.linear_solver": linear_solver, "ipopt.print_level": 0, "print_time": 0,
-                       "ipopt.sb": "yes"})
-        s(x0=0)
-        status = s.stats().get("return_status", "")
-    except RuntimeError as e:
-        return str(e).strip().splitlines()[-1].split(": ")[-1]
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-    return None if status == "Solve_Succeeded" else status
