@@ -30,6 +30,7 @@ from towerbench.harness.io import atomic_write_bytes  # noqa: E402
 from towerbench.metrics.checks import fcl_clearance  # noqa: E402
 from towerbench.harness.rundir import DamagedRunError, MissingRunError, load_run_and_flight  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
+from paper_figs.registry import Rows, figure  # noqa: E402
 
 
 class AnimateError(ValueError):
@@ -139,6 +140,13 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     print(f"wrote {out} ({n} frames)")
     return 0
+
+
+@figure("fleet_2d4t.gif", "needs `towerbench experiment=flight`", kind="animation")
+def draw(rows: Rows):
+    """The README's animation of the main result: power_tower_2d4t / stl, flown nominally."""
+    flight = rows.flight("power_tower_2d4t", "stl", "flight=nominal")
+    return None if flight is None else build(flight.run, flight, speed=6.0, fps=10.0, dpi=70)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from towerbench.report.frame import numeric, replicates, succeeded, variants  # noqa: E402
+from paper_figs.registry import Rows, figure  # noqa: E402
 
 METRICS = [("runtime_s", "plan time (s)", True), ("robustness", "exact robustness", False),
            ("path_length_m", "path length (m)", False), ("energy_proxy_m2ps3", "energy proxy (m$^2$/s$^3$)", False)]
@@ -58,3 +59,8 @@ def make(df: pd.DataFrame):
                  fontsize=10)
     fig.tight_layout()
     return fig
+
+
+@figure("fig_distributions.png", "needs rows")
+def draw(rows: Rows):
+    return make(rows.df)

@@ -11,6 +11,7 @@ import numpy as np  # noqa: E402
 from towerbench.harness.rundir import FlightData  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
 from towerbench.sim.reference import Segment  # noqa: E402
+from paper_figs.registry import Rows, figure  # noqa: E402
 
 
 def _idx(t: np.ndarray, when: float) -> int:
@@ -84,3 +85,17 @@ def make(fl: FlightData):
                  f"{sum(t['replanned'] for t in trig)} replanned, largest latency {lat:.0f} ms", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def _disturbances(name: str, variants: tuple[str, ...], experiment: str) -> None:
+    @figure(name, f"needs `towerbench experiment={experiment}`")
+    def draw(rows: Rows):
+        flight = rows.flight("power_tower_2d4t", "stl", variants)
+        return None if flight is None else make(flight)
+
+
+# Fig. 6 of the paper (replanner off or on), and the replanner with a force threshold on hold
+_disturbances("fig06_disturbances.png",
+              ("flight=paper_disturbances", "flight.replanner.enabled=True,flight=paper_disturbances"), "disturbance")
+_disturbances("fig06b_disturbances_hold.png", ("flight.replanner.hold_force_N=3.0,flight=paper_disturbances",),
+              "replanner_hold")

@@ -9,6 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from towerbench.metrics.energy import QuadrotorEnergyModel, energy_profile  # noqa: E402
+from paper_figs.registry import Rows, figure  # noqa: E402
 
 
 def make(runs: dict):
@@ -34,3 +35,13 @@ def make(runs: dict):
     fig.suptitle(f"{first.row['scenario']}: rotor power and energy (momentum theory, DJI F450-class)", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+POWER_LABELS = {"basic (eq. 3)": "stl", "energy-aware (eq. 4)": "stl_energy"}
+
+
+@figure("fig07_power.png", "needs successful power_tower_2d4t_ea runs of stl, stl_energy")
+def draw(rows: Rows):
+    """Fig. 7: the two planners on the energy-aware scenario."""
+    runs = rows.runs(POWER_LABELS, "power_tower_2d4t_ea")
+    return None if runs is None else make(runs)

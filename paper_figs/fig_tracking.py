@@ -10,6 +10,7 @@ import numpy as np  # noqa: E402
 
 from towerbench.harness.rundir import FlightData  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
+from paper_figs.registry import Rows, figure  # noqa: E402
 
 
 def make(flights: dict[str, FlightData]):
@@ -49,3 +50,12 @@ def make(flights: dict[str, FlightData]):
     fig.suptitle("Planned (solid) against flown (dashed) positions; target window edges dotted", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+TRACKING_LABELS = {"kinodynamic RRT*": "rrtstar", "STL planner": "stl"}
+
+
+@figure("fig12_tracking.png", "needs `towerbench experiment=flight`")
+def draw(rows: Rows):
+    flights = rows.flights(TRACKING_LABELS, "power_tower_2d4t", "flight=nominal")
+    return None if flights is None else make(flights)

@@ -9,6 +9,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from towerbench.report.frame import succeeded  # noqa: E402
+from paper_figs.registry import Rows, figure  # noqa: E402
+from towerbench.report.claims import tradeoff_rows  # noqa: E402
 
 
 def make(sweep: pd.DataFrame, basic: pd.Series | None = None):
@@ -34,3 +36,9 @@ def make(sweep: pd.DataFrame, basic: pd.Series | None = None):
     fig.suptitle(f"{s['scenario'].iloc[0]}: energy-aware planner, weight sweep (seed 0)", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+@figure("fig_energy_tradeoff.png", "needs the energy_tradeoff sweep")
+def draw(rows: Rows):
+    sweep = tradeoff_rows(rows.df, "power_tower_2d4t_ea")
+    return make(sweep, rows.pick_run("power_tower_2d4t_ea", "stl")) if len(sweep) >= 2 else None
