@@ -104,102 +104,126 @@ def _pushed_multirotor():
 
 def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
     """Simulate every drone tracking ``plan`` under ``cfg``'s disturbances, with the replanner if enabled."""
-    from rotorpy.controllers.quadrotor_control import SE3Control
-
     wall0 = time.perf_counter()
-    prm = scn.params
-    dt = 1.0 / cfg.rate_hz
-    stride = int(round(prm.Ts / dt))
-    n_grid = prm.n_steps
-    n = (n_grid - 1) * stride
-    D = plan.n_drones
-    ref = Reference(plan)
-    replanner = None
-    prepare_s = 0.0
-    if cfg.replanner.enabled:
-        replanner = Replanner(scn, ref, cfg.replanner)
-        if cfg.replanner.prebuild:
-            replanner.prepare()
-            prepare_s = replanner.prepare_s
-        check_every = int(round(cfg.replanner.T_e / dt))
-    w_hover = hover_rotor_speed(F450)
-    vehicles, states = [], []
-    for d in range(D):
-        st = {"x": plan.p[d, 0].copy(), "v": plan.v[d, 0].copy(), "q": np.array([0.0, 0.0, 0.0, 1.0]),
-              "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.full(4, w_hover)}
-        vehicles.append(_pushed_multirotor()(F450, initial_state=st, control_abstraction="cmd_motor_speeds",
-                                             aero=True))
-        states.append({k: np.array(v, float) for k, v in st.items()})
-    controllers = [SE3Control(F450) for _ in range(D)]
-    P = np.empty((D, n_grid, 3))
-    V = np.empty((D, n_grid, 3))
-    R = np.empty((D, n_grid, 3))
-    A = np.empty((D, n_grid, 3))
-    v_prev = [s["v"].copy() for s in states]
-    a_meas = [np.zeros(3) for _ in range(D)]
-    energy = np.zeros(D)
-    tilt = 0.0
-    w_frac = 0.0
-    triggers: list[Trigger] = []
-    pending: list[Trigger] = []  # replans whose rejoin time has not come yet
-    k_m, w_max, k_eta, mass = F450["k_m"], F450["rotor_speed_max"], F450["k_eta"], F450["mass"]
-    f_ext = [np.zeros(3) for _ in range(D)]  # low-passed external force estimate (N)
-    held = 0
+    fleet = _Fleet(scn, plan, cfg)
+    dt, stride, n = fleet.dt, fleet.stride, fleet.n
     for k in range(n + 1):
         t = k * dt
-        now = [ref.at(d, t) for d in range(D)]  # the reference each drone tracks at t
+        now = [fleet.ref.at(d, t) for d in range(fleet.D)]  # the reference each drone tracks at t
         if k % stride == 0:
-            i = k // stride
-            for d in range(D):
-                P[d, i], V[d, i], A[d, i] = states[d]["x"], states[d]["v"], a_meas[d]
-                R[d, i] = now[d]["p"][0]
-            for tr in [tr for tr in pending if tr.rejoin_t <= t + 1e-9]:
-                err = float(np.linalg.norm(states[tr.drone - 1]["x"] - ref.planned(tr.drone - 1, [t])["p"][0]))
-                tr.rejoin_error_m = err
-                tr.rejoined = bool(err <= cfg.replanner.eta)
-                pending.remove(tr)
+            fleet.record(k // stride, t, now)
         if k == n:
             break
-        if replanner is not None and k > 0 and k % check_every == 0:
-            for d in range(D):
-                dev = float(np.linalg.norm(states[d]["x"] - now[d]["p"][0]))
-                hold = cfg.replanner.hold_force_N
-                if dev > cfg.replanner.eta and hold is not None and np.linalg.norm(f_ext[d]) > hold:
-                    held += 1  # a push is still acting: the controller fights it, the replanner waits
-                elif dev > cfg.replanner.eta:
-                    if cfg.replanner.start == "measured":  # Sec. IV-B: the measured state
-                        v0, a0 = states[d]["v"], a_meas[d]
-                    else:  # the measured position with the reference's velocity and acceleration
-                        v0, a0 = now[d]["v"][0], now[d]["a"][0]
-                    tr = replanner.replan(d, t, states[d]["x"], v0, a0, dev)
-                    triggers.append(tr)
-                    now[d] = ref.at(d, t)  # the new segment (or the plan again) from t on
-                    if tr.replanned:
-                        pending = [p for p in pending if p.drone != tr.drone]  # superseded
-                        pending.append(tr)
+        if fleet.replanner is not None and k > 0 and k % fleet.check_every == 0:
+            fleet.check(t, now)
+        fleet.step(t, now)
+    return fleet.result(time.perf_counter() - wall0)
+
+
+class _Fleet:
+    """The drones of one flight: their simulated vehicles, controllers and states, and what is measured of them."""
+
+    def __init__(self, scn: Scenario, plan: Trajectory, cfg: FlightConfig):
+        from rotorpy.controllers.quadrotor_control import SE3Control
+
+        prm = scn.params
+        self.prm, self.cfg = prm, cfg
+        self.dt = dt = 1.0 / cfg.rate_hz
+        self.stride = int(round(prm.Ts / dt))
+        self.n_grid = n_grid = prm.n_steps
+        self.n = (n_grid - 1) * self.stride
+        self.D = D = plan.n_drones
+        self.ref = Reference(plan)
+        self.replanner, self.prepare_s, self.check_every = None, 0.0, 0
+        if cfg.replanner.enabled:
+            self.replanner = Replanner(scn, self.ref, cfg.replanner)
+            if cfg.replanner.prebuild:
+                self.replanner.prepare()
+                self.prepare_s = self.replanner.prepare_s
+            self.check_every = int(round(cfg.replanner.T_e / dt))
+        w_hover = hover_rotor_speed(F450)
+        self.vehicles, self.states = [], []
         for d in range(D):
-            s = states[d]
+            st = {"x": plan.p[d, 0].copy(), "v": plan.v[d, 0].copy(), "q": np.array([0.0, 0.0, 0.0, 1.0]),
+                  "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.full(4, w_hover)}
+            self.vehicles.append(_pushed_multirotor()(F450, initial_state=st, control_abstraction="cmd_motor_speeds",
+                                                      aero=True))
+            self.states.append({k: np.array(v, float) for k, v in st.items()})
+        self.controllers = [SE3Control(F450) for _ in range(D)]
+        self.P, self.V, self.R, self.A = (np.empty((D, n_grid, 3)) for _ in range(4))
+        self.v_prev = [s["v"].copy() for s in self.states]
+        self.a_meas = [np.zeros(3) for _ in range(D)]
+        self.energy = np.zeros(D)
+        self.tilt = 0.0
+        self.w_frac = 0.0
+        self.triggers: list[Trigger] = []
+        self.pending: list[Trigger] = []  # replans whose rejoin time has not come yet
+        self.f_ext = [np.zeros(3) for _ in range(D)]  # low-passed external force estimate (N)
+        self.held = 0
+
+    def record(self, i: int, t: float, now: list) -> None:
+        """Sample i of the Ts grid: the measured states, the reference, and the rejoins that are due."""
+        for d in range(self.D):
+            self.P[d, i], self.V[d, i], self.A[d, i] = self.states[d]["x"], self.states[d]["v"], self.a_meas[d]
+            self.R[d, i] = now[d]["p"][0]
+        for tr in [tr for tr in self.pending if tr.rejoin_t <= t + 1e-9]:
+            err = float(np.linalg.norm(self.states[tr.drone - 1]["x"] - self.ref.planned(tr.drone - 1, [t])["p"][0]))
+            tr.rejoin_error_m = err
+            tr.rejoined = bool(err <= self.cfg.replanner.eta)
+            self.pending.remove(tr)
+
+    def check(self, t: float, now: list) -> None:
+        """The ground station's check every T_e: a drone off its reference by more than eta is replanned."""
+        rc = self.cfg.replanner
+        for d in range(self.D):
+            dev = float(np.linalg.norm(self.states[d]["x"] - now[d]["p"][0]))
+            hold = rc.hold_force_N
+            if dev > rc.eta and hold is not None and np.linalg.norm(self.f_ext[d]) > hold:
+                self.held += 1  # a push is still acting: the controller fights it, the replanner waits
+            elif dev > rc.eta:
+                if rc.start == "measured":  # Sec. IV-B: the measured state
+                    v0, a0 = self.states[d]["v"], self.a_meas[d]
+                else:  # the measured position with the reference's velocity and acceleration
+                    v0, a0 = now[d]["v"][0], now[d]["a"][0]
+                tr = self.replanner.replan(d, t, self.states[d]["x"], v0, a0, dev)
+                self.triggers.append(tr)
+                now[d] = self.ref.at(d, t)  # the new segment (or the plan again) from t on
+                if tr.replanned:
+                    self.pending = [p for p in self.pending if p.drone != tr.drone]  # superseded
+                    self.pending.append(tr)
+
+    def step(self, t: float, now: list) -> None:
+        """Every drone one step of dt: disturbances, controller, vehicle, and the measurements."""
+        cfg, dt = self.cfg, self.dt
+        k_m, w_max, k_eta, mass = F450["k_m"], F450["rotor_speed_max"], F450["k_eta"], F450["mass"]
+        for d in range(self.D):
+            s = self.states[d]
             s["wind"] = cfg.disturbances.wind(d + 1, t)
-            vehicles[d].f_ext = cfg.disturbances.force(d + 1, t)
-            u = controllers[d].update(t, s, flat_output(now[d]))
-            s = vehicles[d].step(s, u, dt)
-            states[d] = s
-            a_meas[d] = (s["v"] - v_prev[d]) / dt
-            v_prev[d] = s["v"].copy()
+            self.vehicles[d].f_ext = cfg.disturbances.force(d + 1, t)
+            u = self.controllers[d].update(t, s, flat_output(now[d]))
+            s = self.vehicles[d].step(s, u, dt)
+            self.states[d] = s
+            self.a_meas[d] = (s["v"] - self.v_prev[d]) / dt
+            self.v_prev[d] = s["v"].copy()
             w = s["rotor_speeds"]
             qx, qy, qz, qw = s["q"]
             b3 = np.array([2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx), 1 - 2 * (qx * qx + qy * qy)])
-            f_hat = mass * (a_meas[d] + np.array([0.0, 0.0, 9.81])) - k_eta * float(np.sum(w**2)) * b3
-            f_ext[d] += (dt / 0.1) * (f_hat - f_ext[d])
-            energy[d] += float(np.sum(k_m * np.abs(w) ** 3)) * dt
-            w_frac = max(w_frac, float(np.max(np.clip(u["cmd_motor_speeds"], 0, None))) / w_max)
-            tilt = max(tilt, math.degrees(math.acos(max(-1.0, min(1.0, b3[2])))))
-    for tr in pending:  # a rejoin time past the end of the flight
-        tr.rejoined = None
-    t_grid = np.linspace(0.0, prm.T, n_grid)
-    ref_traj = Trajectory(t_grid, R, *(np.stack([ref.at(d, t_grid)[key] for d in range(D)]) for key in ("v", "a")))
-    return FlightResult(Trajectory(t_grid, P, V, A), ref_traj, triggers, held, energy, tilt, w_frac,
-                        time.perf_counter() - wall0, prepare_s, cfg.replanner.enabled, ref)
+            f_hat = mass * (self.a_meas[d] + np.array([0.0, 0.0, 9.81])) - k_eta * float(np.sum(w**2)) * b3
+            self.f_ext[d] += (dt / 0.1) * (f_hat - self.f_ext[d])
+            self.energy[d] += float(np.sum(k_m * np.abs(w) ** 3)) * dt
+            self.w_frac = max(self.w_frac, float(np.max(np.clip(u["cmd_motor_speeds"], 0, None))) / w_max)
+            self.tilt = max(self.tilt, math.degrees(math.acos(max(-1.0, min(1.0, b3[2])))))
+
+    def result(self, wall_s: float) -> FlightResult:
+        for tr in self.pending:  # a rejoin time past the end of the flight
+            tr.rejoined = None
+        D, ref = self.D, self.ref
+        t_grid = np.linspace(0.0, self.prm.T, self.n_grid)
+        ref_traj = Trajectory(t_grid, self.R, *(np.stack([ref.at(d, t_grid)[key] for d in range(D)])
+                                                for key in ("v", "a")))
+        return FlightResult(Trajectory(t_grid, self.P, self.V, self.A), ref_traj, self.triggers, self.held,
+                            self.energy, self.tilt, self.w_frac, wall_s, self.prepare_s, self.cfg.replanner.enabled,
+                            ref)
 
 
 # flight metrics that are not harness checks of the flown path; each is NaN when a run is not flown
