@@ -44,7 +44,7 @@ def test_the_readme_example_runs_and_saves_the_run_the_cli_would_make(tmp_path):
 def test_bad_choices_are_the_clis_errors():
     import towerbench.api as tb
 
-    with pytest.raises(ValueError, match=r"scenario.params.T must be > 0 \(got -3.0\)"):
+    with pytest.raises(ValueError, match=r"scenario.params.T must be a finite number > 0 \(got -3.0\)"):
         tb.scenario("power_tower_2d4t_short", **{"params.T": -3})
     with pytest.raises(ValueError, match="Could not find 'scenario/no_such_tower'"):
         tb.plan("no_such_tower")

@@ -66,7 +66,7 @@ def test_a_bad_sweep_job_never_touches_a_finished_run(runs, tmp_path):
     before = _snapshot(run)
     conf = _scenario_file(tmp_path, "typo", "params:\n  v_max: 0.0\n")
     proc = _app("-m", "scenario=typo", f"runs_dir={runs}", conf=conf)
-    assert proc.returncode == 0 and "scenario.params.v_max must be > 0 (got 0.0)" in proc.stderr
+    assert proc.returncode == 0 and "scenario.params.v_max must be a finite number > 0 (got 0.0)" in proc.stderr
     assert _snapshot(run) == before
     rows = pd.read_csv(tmp_path / "t" / "runs.csv") if _collect(runs, out=tmp_path / "t").returncode == 0 else None
     assert sorted(rows["status"]) == ["error", "solved"]

@@ -93,15 +93,15 @@ def _cfg():
 
 
 @pytest.mark.parametrize("mutate, match", [
-    (lambda c: c["params"].update(Ts=0.0), r"scenario.params.Ts must be > 0 \(got 0.0\)"),
-    (lambda c: c["params"].update(Ts=-0.1), r"scenario.params.Ts must be > 0 \(got -0.1\)"),
-    (lambda c: c["params"].update(Ts=float("nan")), r"scenario.params.Ts must be finite \(got nan\)"),
-    (lambda c: c["params"].update(Ts="fast"), r"scenario.params.Ts must be a number \(got 'fast'\)"),
+    (lambda c: c["params"].update(Ts=0.0), r"scenario.params.Ts must be a finite number > 0 \(got 0.0\)"),
+    (lambda c: c["params"].update(Ts=-0.1), r"scenario.params.Ts must be a finite number > 0 \(got -0.1\)"),
+    (lambda c: c["params"].update(Ts=float("nan")), r"scenario.params.Ts must be a finite number > 0 \(got nan\)"),
+    (lambda c: c["params"].update(Ts="fast"), r"scenario.params.Ts must be a finite number > 0 \(got 'fast'\)"),
     (lambda c: c["params"].update(T=60.03), r"T must be a whole multiple of Ts \(got T = 60.03, Ts = 0.05\)"),
-    (lambda c: c["params"].update(v_max=float("inf")), r"scenario.params.v_max must be finite"),
-    (lambda c: c["params"].update(a_max=-3), r"scenario.params.a_max must be > 0 \(got -3.0\)"),
-    (lambda c: c["params"].update(delta_min=0), r"scenario.params.delta_min must be > 0"),
-    (lambda c: c["params"].update(c=0), r"scenario.params.c must be > 0"),
+    (lambda c: c["params"].update(v_max=float("inf")), r"scenario.params.v_max must be a finite number"),
+    (lambda c: c["params"].update(a_max=-3), r"scenario.params.a_max must be a finite number > 0 \(got -3.0\)"),
+    (lambda c: c["params"].update(delta_min=0), r"scenario.params.delta_min must be a finite number > 0"),
+    (lambda c: c["params"].update(c=0), r"scenario.params.c must be a finite number > 0"),
     (lambda c: c["homes"][0].update(start=[7.0, 9.0, 5.0]), r"home 'home1'.*inside obstacle 'tower'"),
     (lambda c: c["homes"][0].update(start=[-1.0, 2.0, 1.0]), r"home 'home1'.*outside the workspace"),
     (lambda c: c["targets"][0].update(box={"lo": [6, 8, 10], "hi": [8, 10, 12]}), r"target 'tr1' lies inside obstacle 'tower'"),

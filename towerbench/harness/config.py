@@ -10,14 +10,13 @@ import dataclasses
 import functools
 import hashlib
 import json
-import math
 import os
 from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
 from towerbench.harness import rundir
-from towerbench.options import check_fields
+from towerbench.options import check_fields, check_instance, option
 from towerbench.scenarios import Scenario
 
 # the configs: conf/ beside the package in a checkout
@@ -36,26 +35,29 @@ class Harness:
     """``harness.*``: how a run is executed (not part of what is planned, so not in the config hash)."""
 
     isolate: bool = True  # plan, fly and check in a child process (needed for the timeout)
-    timeout_s: float = 3600.0  # the child is killed past this (plan, flight and checks together)
+    timeout_s: float = option(3600.0, gt=0, le=1e6)  # the child is killed past this (plan, flight and checks together)
+
+    def __post_init__(self):
+        check_instance(self, "harness", ConfigError)
+
+
+@dataclasses.dataclass(frozen=True)
+class Top:
+    """The keys of config.yaml itself (``runs_dir`` is checked as a path)."""
+
+    seed: int = option(0, ge=0, le=SEED_MAX)
+    force: bool = False
 
 
 def harness_of(cfg: DictConfig) -> Harness:
     node = cfg.get("harness")
     spec = OmegaConf.to_container(node, resolve=True) if node is not None else {}
-    h = Harness(**check_fields(Harness, dict(spec), "harness", ConfigError))
-    if not (math.isfinite(h.timeout_s) and 0 < h.timeout_s <= 1e6):
-        raise ConfigError(f"harness.timeout_s must be a number of seconds in (0, 1e6] (got {h.timeout_s!r})")
-    return h
+    return Harness(**check_fields(Harness, dict(spec), "harness", ConfigError))
 
 
 def check_top(cfg: DictConfig) -> None:
     """seed, force and runs_dir: the keys of config.yaml itself."""
-    seed = cfg.get("seed")
-    if not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed <= SEED_MAX:
-        raise ConfigError(f"seed must be an integer in 0..{SEED_MAX} (got {seed!r})")
-    force = cfg.get("force", False)
-    if not isinstance(force, bool):
-        raise ConfigError(f"force must be true or false (got {force!r})")
+    check_fields(Top, {"seed": cfg.get("seed"), "force": cfg.get("force", False)}, "", ConfigError)
     runs = cfg.get("runs_dir")
     if not isinstance(runs, str) or not runs.strip():
         raise ConfigError(f"runs_dir must be a directory path (got {runs!r})")

@@ -36,6 +36,7 @@ from scipy.spatial import cKDTree
 
 from towerbench.dynamics import double_integrator as di
 from towerbench.contract import PlanResult, Status, Trajectory
+from towerbench.options import check_instance, option
 from towerbench.scenarios import Scenario
 
 
@@ -113,37 +114,24 @@ class _Checker:
 @dataclass
 class KinodynamicRRTStar:
     name: str = "rrtstar"
-    effort_weight: float = 1.0  # rho in J = tau + rho * integral ||a||^2 dt
-    motion_checks_per_leg: int = 1500  # deterministic budget per leg
-    goal_threshold: float = 0.6  # 6-D Euclidean distance to the goal state
-    clearance_m: float = 0.3  # margin kept from obstacles and workspace faces
-    separation_margin_m: float = 0.3  # added to delta_min for the corridors
-    hover_extra_s: float = 0.5
-    range: float = 100.0  # OMPL's extension length: large, the steering decides
-    check_dt_s: float = 0.05
-    goal_bias: float = 0.05  # OMPL's RRTstar goal bias (OMPL's default)
-    leg_rounds: int = 2  # a leg without an exact solution gets up to this many budgets (OMPL's tree grows on)
-    goal_joins: int = 25  # a leg without an exact solution tries the tree's nearest vertices to the goal
-    replans: int = 3  # rounds of re-planning a leg around the earlier drones when no wait separates it
-    priority_orders: int = 3  # fleets re-planned with the first failing drone first, at most this many orders
-    max_wait_s: float = 20.0  # the longest hover before a leg to let an earlier drone pass
-    wait_step_s: float = 0.25
+    effort_weight: float = option(1.0, gt=0)  # rho in J = tau + rho * integral ||a||^2 dt
+    motion_checks_per_leg: int = option(1500, ge=10)  # deterministic budget per leg
+    goal_threshold: float = option(0.6, gt=0)  # 6-D Euclidean distance to the goal state
+    clearance_m: float = option(0.3, ge=0)  # margin kept from obstacles and workspace faces
+    separation_margin_m: float = option(0.3, ge=0)  # added to delta_min for the corridors
+    hover_extra_s: float = option(0.5, ge=0)
+    range: float = option(100.0, gt=0)  # OMPL's extension length: large, the steering decides
+    check_dt_s: float = option(0.05, gt=0)
+    goal_bias: float = option(0.05, ge=0, le=1)  # OMPL's RRTstar goal bias (OMPL's default)
+    leg_rounds: int = option(2, ge=1)  # a leg without an exact solution gets up to this many budgets (OMPL's tree grows on)
+    goal_joins: int = option(25, ge=0)  # a leg without an exact solution tries the tree's nearest vertices to the goal
+    replans: int = option(3, ge=0)  # rounds of re-planning a leg around the earlier drones when no wait separates it
+    priority_orders: int = option(3, ge=1)  # fleets re-planned with the first failing drone first, at most this many orders
+    max_wait_s: float = option(20.0, ge=0)  # the longest hover before a leg to let an earlier drone pass
+    wait_step_s: float = option(0.25, gt=0)
 
     def __post_init__(self):
-        for key in ("effort_weight", "goal_threshold", "range", "check_dt_s", "wait_step_s"):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
-        if not isinstance(self.motion_checks_per_leg, int) or self.motion_checks_per_leg < 10:
-            raise ValueError(f"method.motion_checks_per_leg must be an integer >= 10 (got {self.motion_checks_per_leg!r})")
-        if isinstance(self.leg_rounds, bool) or not isinstance(self.leg_rounds, int) or self.leg_rounds < 1:
-            raise ValueError(f"method.leg_rounds must be an integer >= 1 (got {self.leg_rounds!r})")
-        for key, lo, hi in (("goal_bias", 0.0, 1.0), ("max_wait_s", 0.0, math.inf),
-                            ("separation_margin_m", 0.0, math.inf), ("clearance_m", 0.0, math.inf),
-                            ("hover_extra_s", 0.0, math.inf)):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (lo <= v <= hi) or math.isnan(v):
-                raise ValueError(f"method.{key} must be a number in [{lo:g}, {hi:g}] (got {v!r})")
+        check_instance(self, "method")
 
     def validate(self, scenario: Scenario) -> None:
         """Every option is checked when the method is built; none depends on the scenario."""

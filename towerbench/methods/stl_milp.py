@@ -37,7 +37,6 @@ like any other.
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
@@ -48,6 +47,7 @@ from towerbench.contract import PlanResult, Status, Trajectory
 from towerbench.dynamics.knots import (bernstein_weights, hull_weights, per_segment, sample_chain, sample_map,
                                       segment_columns)
 from towerbench.optim.lazy import solve_lazily
+from towerbench.options import check_instance, option
 from towerbench.scenarios import Scenario
 from towerbench.stl.encoding import EncodingError, nnf
 from towerbench.stl.formula import Always, And, Eventually, Not, Or, Polytope, Separation, to_steps
@@ -84,45 +84,27 @@ class STLMILPPlanner:
     """Big-M MILP of the mission over the knot chain, solved by HiGHS (highspy)."""
 
     name: str = "stl_milp"
-    knot_dt: float = 2.0  # knots every 2 s: the MILP's continuous variables (a coarser chain than stl's 1 s)
-    f_grid_s: float = 1.0  # the start times an F may pick
-    hull_splits: int = 1
-    hull_pos_splits: int = 1  # sub-intervals per segment on which the lazy atoms hold for every control point
-    time_limit_s: float = 300.0  # HiGHS's time limit, for all rounds together
-    mip_rel_gap: float = 1e-3
-    big_m: float | None = None  # None: per row, the least M that is sound over the workspace's box
-    rho_floor: float = 20.0  # rho >= -rho_floor keeps the problem feasible when the mission is not
-    rho_cap: float = 5.0  # rho <= rho_cap (then the first round's optimum, an upper bound of every later one)
-    lazy_margin_m: float = 0.5
-    lazy_window_s: float = 5.0  # atoms under a G longer than this are lazy
-    lazy_rounds: int = 12
-    lazy_neighbours: int = 1  # an (atom, segment) that enters brings this many segments on each side
-    reg_weight: float = 0.0  # weight of the L1 norm of the knot accelerations: among equally robust plans, the calmest
+    knot_dt: float = option(2.0, gt=0)  # knots every 2 s: the MILP's continuous variables (a coarser chain than stl's 1 s)
+    f_grid_s: float = option(1.0, gt=0)  # the start times an F may pick
+    hull_splits: int = option(1, ge=1)
+    hull_pos_splits: int = option(1, ge=1)  # sub-intervals per segment on which the lazy atoms hold for every control point
+    time_limit_s: float = option(300.0, gt=0)  # HiGHS's time limit, for all rounds together
+    mip_rel_gap: float = option(1e-3, gt=0)
+    big_m: float | None = option(None, gt=0)  # None: per row, the least M that is sound over the workspace's box
+    rho_floor: float = option(20.0, gt=0)  # rho >= -rho_floor keeps the problem feasible when the mission is not
+    rho_cap: float = option(5.0, gt=0)  # rho <= rho_cap (then the first round's optimum, an upper bound of every later one)
+    lazy_margin_m: float = option(0.5, gt=0)
+    lazy_window_s: float = option(5.0, gt=0)  # atoms under a G longer than this are lazy
+    lazy_rounds: int = option(12, ge=1)
+    lazy_neighbours: int = option(1, ge=0)  # an (atom, segment) that enters brings this many segments on each side
+    reg_weight: float = option(0.0, ge=0)  # weight of the L1 norm of the knot accelerations: among equally robust plans, the calmest
     rest_at_end: bool = True
-    threads: int = 1
-    heuristic_effort: float = 0.5  # HiGHS's mip_heuristic_effort (its default is 0.05): incumbents matter most here
+    threads: int = option(1, ge=1)
+    heuristic_effort: float = option(0.5, ge=0, le=1)  # HiGHS's mip_heuristic_effort (its default is 0.05): incumbents matter most here
     mip_seed: bool = True  # the run's seed is HiGHS's random_seed (branching ties); otherwise it is 0
 
     def __post_init__(self):
-        for key in ("knot_dt", "f_grid_s", "time_limit_s", "mip_rel_gap", "rho_floor", "rho_cap", "lazy_margin_m",
-                    "lazy_window_s"):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
-        for key, lo in (("hull_splits", 1), ("hull_pos_splits", 1), ("lazy_rounds", 1), ("threads", 1),
-                        ("lazy_neighbours", 0)):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
-                raise ValueError(f"method.{key} must be an integer >= {lo} (got {v!r})")
-        if isinstance(self.reg_weight, bool) or not isinstance(self.reg_weight, (int, float)) or not (
-                math.isfinite(self.reg_weight) and self.reg_weight >= 0):
-            raise ValueError(f"method.reg_weight must be a finite number >= 0 (got {self.reg_weight!r})")
-        if self.big_m is not None and (isinstance(self.big_m, bool) or not isinstance(self.big_m, (int, float))
-                                       or not math.isfinite(self.big_m) or self.big_m <= 0):
-            raise ValueError(f"method.big_m must be a finite number > 0 or null (got {self.big_m!r})")
-        for key in ("rest_at_end", "mip_seed"):
-            if not isinstance(getattr(self, key), bool):
-                raise ValueError(f"method.{key} must be true or false (got {getattr(self, key)!r})")
+        check_instance(self, "method")
 
     def validate(self, scenario: Scenario) -> None:
         """Raise ValueError if the grids do not fit the scenario or the mission has no MILP encoding."""

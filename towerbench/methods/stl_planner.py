@@ -18,9 +18,9 @@ predicates), so it is solved jointly, not per axis as eq. (3) suggests.
 from __future__ import annotations
 
 import dataclasses
-import math
 import time
 from dataclasses import dataclass
+from typing import Literal
 
 import casadi as ca
 import numpy as np
@@ -30,6 +30,7 @@ from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, s
 from towerbench.contract import PlanResult, Status, Trajectory
 from towerbench.methods.initial_guess import knot_guess
 from towerbench.optim import ipopt
+from towerbench.options import check_instance, option
 from towerbench.optim.lazy import solve_lazily
 from towerbench.optim.nlp import NLPBuilder
 from towerbench.scenarios import Scenario
@@ -42,61 +43,40 @@ class STLPlanner:
     """CasADi + IPOPT planner maximising the mission's smooth robustness (eq. 3)."""
 
     name: str = "stl"
-    knot_dt: float = 1.0
-    eval_dt: float = 0.5  # the smooth stage's grid; the exact stage uses the scenario's Ts
-    c: float | None = None  # LSE scaling; None takes the scenario's (Table I: 5)
-    hull_splits: int = 2
-    min_encoding: str = "epigraph"  # "epigraph" (exact min) or "lse" (Def. 2 for mins too)
-    fan_in: int = 16  # LSE blocks with more leaves become a tree of blocks (same value)
-    energy_weight: float = 0.0  # eq. (4): weight of eps' eps with eps >= a^2 on the eval grid; 0 is eq. (3)
-    reg_weight: float = 1e-4  # weight of the integral of jerk^2: among equally robust plans, the smoothest
+    knot_dt: float = option(1.0, gt=0)
+    eval_dt: float = option(0.5, gt=0)  # the smooth stage's grid; the exact stage uses the scenario's Ts
+    c: float | None = option(None, gt=0)  # LSE scaling; None takes the scenario's (Table I: 5)
+    hull_splits: int = option(2, ge=1)
+    min_encoding: Literal["epigraph", "lse"] = "epigraph"  # "epigraph" (exact min) or "lse" (Def. 2 for mins too)
+    fan_in: int = option(16, ge=2)  # LSE blocks with more leaves become a tree of blocks (same value)
+    energy_weight: float = option(0.0, ge=0)  # eq. (4): weight of eps' eps with eps >= a^2 on the eval grid; 0 is eq. (3)
+    reg_weight: float = option(1e-4, ge=0)  # weight of the integral of jerk^2: among equally robust plans, the smoothest
     rest_at_end: bool = True
-    cruise_mps: float = 1.5
-    guess_margin_m: float = 1.0
-    guess_jitter_m: float = 0.5  # seeds other than 0 aim the initial route up to this far from each target's centre
-    max_iter: int = 1000
-    max_wall_time_s: float = 300.0
-    tol: float = 1e-4  # the smooth stage's; the exact stage has exact_tol
-    print_level: int = 0
+    cruise_mps: float = option(1.5, gt=0)
+    guess_margin_m: float = option(1.0, ge=0)
+    guess_jitter_m: float = option(0.5, ge=0)  # seeds other than 0 aim the initial route up to this far from each target's centre
+    max_iter: int = option(1000, ge=1)
+    max_wall_time_s: float = option(300.0, gt=0)
+    tol: float = option(1e-4, gt=0)  # the smooth stage's; the exact stage has exact_tol
+    print_level: int = option(0, ge=0, le=12)
     linear_solver: str = "mumps"
     fallback: bool = True  # retry once from a slower initial route when IPOPT returns no plan
-    mumps_pivot_order: int = 6  # QAMD: handles the quasi-dense rows; 4d8t solve 29 s against 45 s with AMD
+    mumps_pivot_order: int = option(6, ge=0, le=7)  # QAMD: handles the quasi-dense rows; 4d8t solve 29 s against 45 s with AMD
     lazy: bool = True  # rows that cannot be active stay out of the solve until the exact check finds them violated
-    lazy_margin_m: float = 1.0  # a lazy row is in the working set when within this of its block's value
-    hull_frac: float = 0.5  # a hull row is in the working set beyond this fraction of its bound
-    lazy_min_leaves: int = 64  # epigraph blocks with this many leaves have lazy rows
-    lazy_rounds: int = 5  # solves at most; the last but one adds every row left out
+    lazy_margin_m: float = option(1.0, gt=0)  # a lazy row is in the working set when within this of its block's value
+    hull_frac: float = option(0.5, gt=0)  # a hull row is in the working set beyond this fraction of its bound
+    lazy_min_leaves: int = option(64, ge=2)  # epigraph blocks with this many leaves have lazy rows
+    lazy_rounds: int = option(5, ge=1)  # solves at most; the last but one adds every row left out
     polish: bool = True  # then fix each F/or to its best witness time and maximise the exact robustness
-    trust_m: float = 0.5  # the exact stage moves position knots at most this far per solve
-    exact_margin_m: float = 0.4  # the exact stage's lazy margin (it starts near its optimum, in a trust region)
-    mu_strategy: str = "adaptive"  # IPOPT's barrier update
+    trust_m: float = option(0.5, gt=0)  # the exact stage moves position knots at most this far per solve
+    exact_margin_m: float = option(0.4, gt=0)  # the exact stage's lazy margin (it starts near its optimum, in a trust region)
+    mu_strategy: Literal["adaptive", "monotone"] = "adaptive"  # IPOPT's barrier update
     warm_duals: bool = True  # a re-solve after rows were added starts from the last multipliers
-    warm_mu_init: float = 1e-4  # and from a small barrier parameter
-    exact_tol: float = 1e-6  # IPOPT's tol in the exact stage: at 1e-5 it stops about 0.005 m short on 2d4t
+    warm_mu_init: float = option(1e-4, gt=0)  # and from a small barrier parameter
+    exact_tol: float = option(1e-6, gt=0)  # IPOPT's tol in the exact stage: at 1e-5 it stops about 0.005 m short on 2d4t
 
     def __post_init__(self):
-        for key in ("knot_dt", "eval_dt", "max_wall_time_s", "tol", "cruise_mps", "lazy_margin_m", "hull_frac",
-                    "trust_m", "exact_tol", "exact_margin_m", "warm_mu_init"):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise ValueError(f"method.{key} must be a finite number > 0 (got {v!r})")
-        for key in ("lazy", "polish", "fallback", "rest_at_end", "warm_duals"):
-            if not isinstance(getattr(self, key), bool):
-                raise ValueError(f"method.{key} must be true or false (got {getattr(self, key)!r})")
-        for key, lo in (("hull_splits", 1), ("fan_in", 2), ("max_iter", 1), ("lazy_min_leaves", 2), ("lazy_rounds", 1)):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
-                raise ValueError(f"method.{key} must be an integer >= {lo} (got {v!r})")
-        for key in ("reg_weight", "energy_weight", "guess_jitter_m"):
-            v = getattr(self, key)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-                raise ValueError(f"method.{key} must be a finite number >= 0 (got {v!r})")
-        if self.c is not None and not (math.isfinite(self.c) and self.c > 0):
-            raise ValueError(f"method.c must be > 0 or null (got {self.c})")
-        if self.mu_strategy not in ("adaptive", "monotone"):
-            raise ValueError(f"method.mu_strategy must be 'adaptive' or 'monotone' (got {self.mu_strategy!r})")
-        if self.min_encoding not in ("epigraph", "lse"):
-            raise ValueError(f"method.min_encoding must be 'epigraph' or 'lse' (got {self.min_encoding!r})")
+        check_instance(self, "method")
 
     def validate(self, scenario: Scenario) -> None:
         """Raise ValueError if this configuration cannot plan ``scenario`` (grids, intervals)."""

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from towerbench.options import Range, check_value
 from towerbench.scenarios.scenario import Scenario, ScenarioError, build_scenario
 
 W, L, H = 14.0, 18.0, 23.0
@@ -94,8 +95,7 @@ def tower_family(n_drones: int, n_targets: int | None = None, seed: int = 0, T: 
     if n_targets is None and isinstance(n_drones, int) and not isinstance(n_drones, bool):
         n_targets = 2 * n_drones
     for key, v in (("n_drones", n_drones), ("n_targets", n_targets)):
-        if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-            raise ScenarioError(f"scenario.{key} must be an integer >= 1 (got {v!r})")
+        check_value(f"scenario.{key}", int, v, Range(lo=1), ScenarioError)
     if n_targets < n_drones:
         raise ScenarioError(f"scenario.n_targets = {n_targets} is fewer than n_drones = {n_drones}")
     rng = np.random.default_rng(seed)

@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from towerbench.options import check_fields, check_instance, option
 from towerbench.scenarios.geometry import GeometryError, Region
 from towerbench.stl import Formula, conjunction
 from towerbench.stl.formula import Separation, to_steps
@@ -26,20 +27,16 @@ class ScenarioError(ValueError):
 class Params:
     """Table I of the paper. Times in seconds, speeds in m/s, accelerations in m/s^2."""
 
-    Ts: float = 0.05
-    T: float = 60.0
-    v_max: float = 3.0
-    a_max: float = 3.0
-    delta_min: float = 3.0
-    c: float = 5.0
-    dwell_s: float = 1.0
+    Ts: float = option(0.05, gt=0)
+    T: float = option(60.0, gt=0)
+    v_max: float = option(3.0, gt=0)
+    a_max: float = option(3.0, gt=0)
+    delta_min: float = option(3.0, gt=0)
+    c: float = option(5.0, gt=0)
+    dwell_s: float = option(1.0, ge=0)
 
     def __post_init__(self):
-        for key in ("Ts", "T", "v_max", "a_max", "delta_min", "c"):
-            _positive_finite(f"scenario.params.{key}", getattr(self, key))
-        _finite("scenario.params.dwell_s", self.dwell_s)
-        if self.dwell_s < 0:
-            raise ScenarioError(f"scenario.params.dwell_s must be >= 0 (got {self.dwell_s})")
+        check_instance(self, "scenario.params", ScenarioError)
         steps = self.T / self.Ts
         if not math.isfinite(steps) or steps > MAX_STEPS:
             raise ScenarioError(f"scenario.params.T / Ts must be at most {MAX_STEPS} samples (got T = {self.T}, "
@@ -267,10 +264,8 @@ def build_scenario(name: str, params: dict, workspace: dict, obstacles: list, ta
     home's window, and the mission is the stated one for that allocation.
     """
     _shape(name, params, workspace, obstacles, targets, homes)
-    try:  # the params first: the allocation's windows follow from T
-        prm = Params(**{k: _number(f"scenario.params.{k}", v) for k, v in dict(params).items()})
-    except TypeError as e:
-        raise ScenarioError(f"scenario.params: {e}") from None
+    # the params first: the allocation's windows follow from T
+    prm = Params(**check_fields(Params, dict(params), "scenario.params", ScenarioError))
     if allocation is not None:
         grid = _number("scenario.window_grid_s", window_grid_s)
         if not (math.isfinite(grid) and 0 < grid <= prm.T):
@@ -390,17 +385,6 @@ def _number(key: str, v) -> float:
         return float(v)
     except OverflowError:
         raise ScenarioError(f"{key} must be a number of reasonable size (got {v!r})") from None
-
-
-def _finite(key: str, v: float) -> None:
-    if not math.isfinite(v):
-        raise ScenarioError(f"{key} must be finite (got {v})")
-
-
-def _positive_finite(key: str, v: float) -> None:
-    _finite(key, v)
-    if v <= 0:
-        raise ScenarioError(f"{key} must be > 0 (got {v})")
 
 
 def scenario_from_json(data: dict) -> Scenario:

@@ -14,6 +14,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from towerbench.options import Range, check_value
+
 
 class DisturbanceError(ValueError):
     """A disturbance spec that cannot be used; the message names the key and the value."""
@@ -30,9 +32,7 @@ def _vec3(key: str, v) -> np.ndarray:
 
 
 def _num(key: str, v, lo: float = 0.0, strict: bool = False) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < lo or (strict and v == lo):
-        raise DisturbanceError(f"{key} must be a finite number {'>' if strict else '>='} {lo:g} (got {v!r})")
-    return float(v)
+    return check_value(key, float, v, Range(lo, lo_open=strict), DisturbanceError)
 
 
 @dataclass(frozen=True)
@@ -165,8 +165,7 @@ def _random(spec: dict, n_drones: int, T: float, seed: int) -> tuple[list[Gust],
                             "push_duration_s"})
     n_g, n_p = spec.get("gusts", 0), spec.get("pushes", 0)
     for k, n in (("gusts", n_g), ("pushes", n_p)):
-        if isinstance(n, bool) or not isinstance(n, int) or n < 0:
-            raise DisturbanceError(f"{key}.{k} must be an integer >= 0 (got {n!r})")
+        check_value(f"{key}.{k}", int, n, Range(lo=0), DisturbanceError)
     sp = _range(f"{key}.gust_speed_mps", spec.get("gust_speed_mps", [3.0, 8.0]))
     gd = _range(f"{key}.gust_duration_s", spec.get("gust_duration_s", [1.0, 4.0]))
     pf = _range(f"{key}.push_force_N", spec.get("push_force_N", [5.0, 15.0]))

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from towerbench.contract import Trajectory
+from towerbench.options import check_fields, option
 from towerbench.scenarios import Scenario
 from towerbench.sim.disturbance import DisturbanceError, Disturbances
 from towerbench.sim.reference import Reference, flat_output
@@ -38,25 +39,15 @@ MAX_RATE_HZ = 2000.0  # the controller's rate; above this a flight takes hours a
 class FlightConfig:
     name: str = "none"
     enabled: bool = False
-    rate_hz: float = 100.0
+    rate_hz: float = option(100.0, ge=100, le=MAX_RATE_HZ)
     disturbances: Disturbances = field(default_factory=Disturbances)
     replanner: ReplannerConfig = field(default_factory=lambda: ReplannerConfig(enabled=False))
 
     @classmethod
     def from_config(cls, spec: dict | None, scn: Scenario, seed: int) -> "FlightConfig":
         """Validate ``flight.*`` against the scenario (rates, times, drone numbers)."""
-        spec = dict(spec or {})
-        known = {"name", "enabled", "rate_hz", "disturbances", "replanner"}
-        for k in spec:
-            if k not in known:
-                raise FlightError(f"flight.{k} is not an option (options: {', '.join(sorted(known))})")
-        enabled = spec.get("enabled", False)
-        if not isinstance(enabled, bool):
-            raise FlightError(f"flight.enabled must be true or false (got {enabled!r})")
-        rate = spec.get("rate_hz", 100.0)
-        if (isinstance(rate, bool) or not isinstance(rate, (int, float)) or not math.isfinite(rate)
-                or not 100 <= rate <= MAX_RATE_HZ):
-            raise FlightError(f"flight.rate_hz must be a number in [100, {MAX_RATE_HZ:g}] (got {rate!r})")
+        spec = check_fields(cls, dict(spec or {}), "flight", FlightError)
+        enabled, rate = spec.get("enabled", False), spec.get("rate_hz", 100.0)
         if not enabled:  # an unflown run: nothing below constrains it
             return cls(str(spec.get("name", "none")), False, float(rate), Disturbances(), ReplannerConfig(enabled=False))
         Ts = scn.params.Ts

@@ -27,18 +27,25 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import asdict, dataclass
+from typing import Literal
 
 import casadi as ca
 import numpy as np
 
 from towerbench.dynamics import Primitive, segment_extrema
-from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_map, to_dm
+from towerbench.dynamics.knots import (
+    hull_weights,
+    jerk_weights,
+    per_segment,
+    sample_map,
+    to_dm,
+)
 from towerbench.optim import ipopt
 from towerbench.optim.nlp import NLPBuilder
+from towerbench.options import check_fields, check_instance, option
 from towerbench.scenarios import Scenario
-from towerbench.stl import Signal
 from towerbench.sim.reference import Reference, Segment
-
+from towerbench.stl import Signal
 
 SEGMENT_LADDER = (1, 2, 3, 4, 6, 8, 12, 16, 24)  # chain lengths built (one NLP each)
 
@@ -50,59 +57,38 @@ class ReplannerError(ValueError):
 @dataclass(frozen=True)
 class ReplannerConfig:
     enabled: bool = True
-    T_e: float = 0.25  # event-check period (s), a multiple of Ts
-    T_g: float = 2.0  # topic waypoint period (s), a multiple of T_e
-    eta: float = 0.5  # trigger threshold on |p_measured - p_reference| (m)
-    min_lead_s: float = 1.5  # a rejoin at least this long after the trigger
-    lookahead: int = 3  # topic waypoints tried after the first
-    knot_dt: float = 0.5  # longest segment of the replanned chain (s)
-    sample_dt: float = 0.2  # grid of the obstacle and separation constraints (s); the exact check is on Ts
-    c: float = 20.0  # LSE scaling of the keep-out constraints
-    margin_m: float = 0.2  # keep-out and separation margin of the constraints (m)
-    track_weight: float = 1.0  # weight of the squared distance to the original plan
-    robustness_weight: float = 10.0  # weight of the keep-out margin reached (per m and s of window)
-    max_iter: int = 40  # a reconnection needs 10 to 30; more is spent proving infeasibility
-    tol: float = 1e-4  # IPOPT's tol (every segment is checked exactly before use, whatever IPOPT says)
-    mu_strategy: str = "adaptive"  # IPOPT's barrier update: adaptive or monotone
+    T_e: float = option(0.25, gt=0)  # event-check period (s), a multiple of Ts
+    T_g: float = option(2.0, gt=0)  # topic waypoint period (s), a multiple of T_e
+    eta: float = option(0.5, gt=0)  # trigger threshold on |p_measured - p_reference| (m)
+    min_lead_s: float = option(1.5, ge=0)  # a rejoin at least this long after the trigger
+    lookahead: int = option(3, ge=0)  # topic waypoints tried after the first
+    knot_dt: float = option(0.5, gt=0)  # longest segment of the replanned chain (s)
+    sample_dt: float = option(0.2, gt=0)  # grid of the obstacle and separation constraints (s); the exact check is on Ts
+    c: float = option(20.0, gt=0)  # LSE scaling of the keep-out constraints
+    margin_m: float = option(0.2, ge=0)  # keep-out and separation margin of the constraints (m)
+    track_weight: float = option(1.0, ge=0)  # weight of the squared distance to the original plan
+    robustness_weight: float = option(10.0, ge=0)  # weight of the keep-out margin reached (per m and s of window)
+    max_iter: int = option(40, ge=1)  # a reconnection needs 10 to 30; more is spent proving infeasibility
+    tol: float = option(1e-4, gt=0, lt=1)  # IPOPT's tol (every segment is checked exactly before use, whatever IPOPT says)
+    mu_strategy: Literal["adaptive", "monotone"] = "adaptive"  # IPOPT's barrier update: adaptive or monotone
     prebuild: bool = True  # build every window's NLP before the flight
     # where a replanned segment starts: "measured" (position, velocity, acceleration: Sec. IV-B) or
     # "position" (measured position, the reference's velocity and acceleration: the controller keeps
     # damping the velocity a push gave the drone instead of the new reference adopting it)
-    start: str = "measured"
-    budget_ms: float = 500.0
+    start: Literal["measured", "position"] = "measured"
+    budget_ms: float = option(500.0, gt=0)  # wall time a trigger may spend on waypoints before going back to the plan
     # beyond the paper: hold triggers while the estimated external force on the drone (mass times
     # measured acceleration minus thrust and gravity, low-passed over 0.1 s; drag and wind count)
     # exceeds this many newtons, so the controller fights a push that is still acting and the
     # replanner plans once it has passed. None: trigger as Sec. IV-B does.
-    hold_force_N: float | None = None  # wall time a trigger may spend on waypoints before going back to the plan
+    hold_force_N: float | None = option(None, gt=0)
+
+    def __post_init__(self):
+        check_instance(self, "flight.replanner", ReplannerError)
 
     @classmethod
     def from_config(cls, spec: dict | None, Ts: float) -> "ReplannerConfig":
-        from towerbench.options import check_fields
-
         cfg = cls(**check_fields(cls, dict(spec or {}), "flight.replanner", ReplannerError))
-        for k in ("T_e", "T_g", "eta", "knot_dt", "sample_dt", "c", "budget_ms"):
-            v = getattr(cfg, k)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise ReplannerError(f"flight.replanner.{k} must be a finite number > 0 (got {v!r})")
-        for k in ("min_lead_s", "margin_m", "track_weight", "robustness_weight"):
-            v = getattr(cfg, k)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-                raise ReplannerError(f"flight.replanner.{k} must be a finite number >= 0 (got {v!r})")
-        for k, lo in (("lookahead", 0), ("max_iter", 1)):
-            v = getattr(cfg, k)
-            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
-                raise ReplannerError(f"flight.replanner.{k} must be an integer >= {lo} (got {v!r})")
-        h = cfg.hold_force_N
-        if h is not None and (isinstance(h, bool) or not isinstance(h, (int, float)) or not math.isfinite(h) or h <= 0):
-            raise ReplannerError(f"flight.replanner.hold_force_N must be a number > 0 or null (got {h!r})")
-        if cfg.mu_strategy not in ("adaptive", "monotone"):
-            raise ReplannerError("flight.replanner.mu_strategy must be 'adaptive' or 'monotone' "
-                                 f"(got {cfg.mu_strategy!r})")
-        if isinstance(cfg.tol, bool) or not isinstance(cfg.tol, (int, float)) or not (0 < cfg.tol < 1):
-            raise ReplannerError(f"flight.replanner.tol must be a number in (0, 1) (got {cfg.tol!r})")
-        if cfg.start not in ("measured", "position"):
-            raise ReplannerError(f"flight.replanner.start must be 'measured' or 'position' (got {cfg.start!r})")
         if not _multiple(cfg.T_e, Ts):
             raise ReplannerError(f"flight.replanner.T_e must be a multiple of Ts = {Ts:g} s (got {cfg.T_e!r})")
         if not _multiple(cfg.T_g, cfg.T_e):
