@@ -25,7 +25,8 @@ import numpy as np
 
 from towerbench.harness.io import atomic_write_text
 from towerbench.harness.rundir import DamagedRunError, MissingRunError, load_run_and_flight
-from towerbench.stl.formula import Polytope, Separation, Signal
+from towerbench.stl.formula import Signal
+from towerbench.stl.visitor import Drones
 
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"]
 MAX_HOVER_POINTS = 600  # per drone: the path is drawn from every sample, hover points are thinned to this
@@ -64,13 +65,7 @@ def _edges(go, region, colour: str, name: str):
 
 def concerns(node) -> set[int]:
     """The 0-based drones a (sub-)formula speaks of."""
-    out: set[int] = set()
-    for n in node.walk():
-        if isinstance(n, Polytope):
-            out.add(n.drone)
-        elif isinstance(n, Separation):
-            out.update((n.i, n.j))
-    return out
+    return Drones().visit(node)
 
 
 def robustness_at_every_t(scn, p: np.ndarray) -> dict[str, tuple[set[int], np.ndarray]]:

@@ -50,7 +50,8 @@ from towerbench.optim.lazy import solve_lazily
 from towerbench.options import check_instance, option
 from towerbench.scenarios import Scenario
 from towerbench.stl.encoding import EncodingError, nnf
-from towerbench.stl.formula import Always, And, Eventually, Not, Or, Polytope, Separation, to_steps
+from towerbench.stl.formula import to_steps
+from towerbench.stl.visitor import Visitor
 
 _SOLVED = ("Optimal",)
 _TIME = ("Time limit reached",)
@@ -192,16 +193,84 @@ class _Rounds:
 
 
 def _check_encodable(node) -> None:
-    for n in node.walk():
-        if isinstance(n, Not) and not isinstance(n.phi, Separation):
-            raise EncodingError(f"stl_milp cannot encode {n}")
-        if isinstance(n, Not):
-            raise EncodingError(f"stl_milp cannot encode a negated separation (a norm below a bound): {n}")
-        if not isinstance(n, (Always, Eventually, And, Or, Polytope, Separation)):
-            raise EncodingError(f"stl_milp has no encoding for {type(n).__name__}: {n}")
+    _Encodable().visit(node)
 
 
-class _Encoder:
+class _Encodable(Visitor):
+    """Refuses, at the first node in pre-order, what the MILP cannot encode (on the nnf formula)."""
+
+    def unhandled(self, node):
+        raise EncodingError(f"stl_milp has no encoding for {type(node).__name__}: {node}")
+
+    def visit_not(self, node):
+        if node.phi.op != "separation":
+            raise EncodingError(f"stl_milp cannot encode {node}")
+        raise EncodingError(f"stl_milp cannot encode a negated separation (a norm below a bound): {node}")
+
+    def visit_polytope(self, node):
+        pass
+
+    visit_separation = visit_polytope
+
+    def visit_and(self, node):
+        for c in node.children:
+            self.visit(c)
+
+    visit_or = visit_always = visit_eventually = visit_and
+
+
+class _LazyAtoms(Visitor):
+    """The atoms under a G longer than ``window_s``: ``visit(node, under_long_g)`` adds their ids to ``ids``."""
+
+    def __init__(self, window_s: float):
+        self.window_s, self.ids = window_s, set()
+
+    def visit_polytope(self, node, under_long_g: bool) -> None:
+        if under_long_g:
+            self.ids.add(id(node))
+
+    visit_separation = visit_polytope
+
+    def visit_always(self, node, under_long_g: bool) -> None:
+        self.visit(node.phi, under_long_g or (node.b - node.a) > self.window_s)
+
+    def visit_and(self, node, under_long_g: bool) -> None:
+        for c in node.children:
+            self.visit(c, under_long_g)
+
+    visit_or = visit_eventually = visit_not = visit_until = visit_and
+
+
+class _LowerBound(Visitor):
+    """A lower bound of r(node) at any time, for positions in the workspace's box (the big-M's input).
+
+    ``face_low(a, b)`` is the least value of b - a . p over the box.
+    """
+
+    def __init__(self, face_low):
+        self.face_low = face_low
+
+    def visit_polytope(self, node) -> float:
+        lows = [self.face_low(node.A[i], node.b[i]) if node.inside else self.face_low(-node.A[i], -node.b[i])
+                for i in range(node.A.shape[0])]
+        return min(lows) if node.inside else max(lows)
+
+    def visit_separation(self, node) -> float:
+        return float(-node.d)  # the infinity norm is >= 0
+
+    def visit_and(self, node) -> float:
+        return min(self.visit(c) for c in node.phis)
+
+    def visit_or(self, node) -> float:
+        return max(self.visit(c) for c in node.phis)
+
+    def visit_always(self, node) -> float:
+        return self.visit(node.phi)
+
+    visit_eventually = visit_not = visit_always
+
+
+class _Encoder(Visitor):
     """Columns: rho, the knot chain [drone][axis][p(K), v(K), a(K)], the L1 slacks, then binaries."""
 
     def __init__(self, scn: Scenario, cfg: STLMILPPlanner):
@@ -236,8 +305,9 @@ class _Encoder:
         self.fixed = _Rows()
         self._dynamics(lo, hi)
         self.active: set = set()  # (id(atom), segment) of the lazy atoms in the model
-        self._lazy_ids: set = set()
-        self._find_lazy(self.formula, False)
+        lazy = _LazyAtoms(cfg.lazy_window_s)
+        lazy.visit(self.formula, False)
+        self._lazy_ids: set = lazy.ids
 
     # -- columns ----------------------------------------------------------------------------
     def col(self, d: int, axis: int, what: int, k: int) -> int:
@@ -295,16 +365,6 @@ class _Encoder:
                         R.add({s: 1.0, a: 1.0}, 0.0, np.inf)
 
     # -- the mission ------------------------------------------------------------------------
-    def _find_lazy(self, node, under_long_g: bool) -> None:
-        if isinstance(node, (Polytope, Separation)):
-            if under_long_g:
-                self._lazy_ids.add(id(node))
-            return
-        if type(node) is Always:
-            under_long_g = under_long_g or (node.b - node.a) > self.cfg.lazy_window_s
-        for c in node.children:
-            self._find_lazy(c, under_long_g)
-
     def model(self, highspy):
         """The MILP with the rows that are active now, as a highspy.Highs."""
         self.rows = _Rows()
@@ -352,31 +412,39 @@ class _Encoder:
 
     def _bound(self, node, k: int, expr: dict, const: float) -> None:
         """Rows that make ``expr + const <= r(node, k)`` (expr over columns)."""
-        if isinstance(node, (Polytope, Separation)):
-            if id(node) in self._lazy_ids:  # on the hull of its knot segment, once the segment is active
-                self._atoms.setdefault(id(node), node)
-                seg = min(k // self.seg_steps, self.K - 2)
-                key = (id(node), seg, tuple(sorted(expr.items())), const)
-                if (id(node), seg) in self.active and key not in self._emitted:
-                    self._emitted.add(key)
-                    self._atom_hull(node, seg, expr, const)
-                return
-            self._atom(node, k, expr, const)
+        self.visit(node, k, expr, const)
+
+    def visit_polytope(self, node, k: int, expr: dict, const: float) -> None:
+        if id(node) in self._lazy_ids:  # on the hull of its knot segment, once the segment is active
+            self._atoms.setdefault(id(node), node)
+            seg = min(k // self.seg_steps, self.K - 2)
+            key = (id(node), seg, tuple(sorted(expr.items())), const)
+            if (id(node), seg) in self.active and key not in self._emitted:
+                self._emitted.add(key)
+                self._atom_hull(node, seg, expr, const)
             return
-        if isinstance(node, And):
-            for c in node.phis:
-                self._bound(c, k, expr, const)
-            return
-        if isinstance(node, Or):
-            self._disjunction([(c, k) for c in node.phis], expr, const)
-            return
+        self._atom(node, k, expr, const)
+
+    visit_separation = visit_polytope
+
+    def visit_and(self, node, k: int, expr: dict, const: float) -> None:
+        for c in node.phis:
+            self._bound(c, k, expr, const)
+
+    def visit_or(self, node, k: int, expr: dict, const: float) -> None:
+        self._disjunction([(c, k) for c in node.phis], expr, const)
+
+    def _window(self, node, k: int) -> list[int]:
         ka, kb = round(node.a / self.Ts), round(node.b / self.Ts)
-        ks = [k + j for j in range(ka, kb + 1) if k + j < self.N]
-        if type(node) is Always:
-            for kk in ks:
-                self._bound(node.phi, kk, expr, const)
-            return
-        step = max(1, round(self.cfg.f_grid_s / self.Ts))  # Eventually: start times on the f grid
+        return [k + j for j in range(ka, kb + 1) if k + j < self.N]
+
+    def visit_always(self, node, k: int, expr: dict, const: float) -> None:
+        for kk in self._window(node, k):
+            self._bound(node.phi, kk, expr, const)
+
+    def visit_eventually(self, node, k: int, expr: dict, const: float) -> None:
+        ks = self._window(node, k)
+        step = max(1, round(self.cfg.f_grid_s / self.Ts))  # start times on the f grid
         ks = [kk for kk in ks if kk % step == 0] or ks[:1]
         self._disjunction([(node.phi, kk) for kk in ks], expr, const)
 
@@ -405,7 +473,7 @@ class _Encoder:
     def _atom_rows(self, node, points, key, expr: dict, const: float) -> None:
         """The atom's rows at every point ``points(drone)`` gives (each a position as three
         {column: weight}, one per axis); a disjunction's binaries are shared by all the points."""
-        if isinstance(node, Polytope):
+        if node.op == "polytope":
             pts = points(node.drone)
             if node.inside:  # expr + const <= b_i - a_i . p  for every face
                 for a, b in zip(node.A, node.b):
@@ -466,17 +534,7 @@ class _Encoder:
 
     def _lower(self, node) -> float:
         """A lower bound of r(node) at any time, for positions in the workspace's box."""
-        if isinstance(node, Polytope):
-            lows = [self._face_low(node.A[i], node.b[i]) if node.inside else self._face_low(-node.A[i], -node.b[i])
-                    for i in range(node.A.shape[0])]
-            return min(lows) if node.inside else max(lows)
-        if isinstance(node, Separation):
-            return float(-node.d)  # the infinity norm is >= 0
-        if isinstance(node, And):
-            return min(self._lower(c) for c in node.phis)
-        if isinstance(node, Or):
-            return max(self._lower(c) for c in node.phis)
-        return self._lower(node.phi)
+        return _LowerBound(self._face_low).visit(node)
 
     # -- lazy rows --------------------------------------------------------------------------
     def positions(self, x: np.ndarray) -> np.ndarray:
@@ -501,7 +559,7 @@ class _Encoder:
 
     def _hull_values(self, node, CP) -> np.ndarray:
         """Per segment, the atom's value on the hull, in the MILP's semantics (the least the rows allow)."""
-        if isinstance(node, Polytope):
+        if node.op == "polytope":
             dist = node.b[None, None, :] - CP[node.drone] @ node.A.T  # (K-1, n_cp, faces)
             if node.inside:
                 return dist.min(axis=(1, 2))

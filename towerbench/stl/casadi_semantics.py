@@ -20,12 +20,13 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
-from towerbench.stl.formula import MAX, MIN, Always, Eventually, Formula, Not, Polytope, Separation, Until, _DUAL, _NAry
+from towerbench.stl.formula import MAX, MIN, _DUAL, Formula, Polytope
+from towerbench.stl.visitor import Visitor
 
 Block = Callable[[str, object], object]
 
 
-class CasadiSemantics:
+class CasadiSemantics(Visitor):
     """Smooth robustness of formulas over symbolic (or numeric) drone positions.
 
     ``share_nested_min``: inside a temporal operator that is itself evaluated at many times
@@ -93,28 +94,41 @@ class CasadiSemantics:
         key = (id(node), kind, k, nested)
         if key in self._terms:
             return self._terms[key]
-        if isinstance(node, Not):
-            out = [-x for x in self.terms(node.phi, _DUAL[kind], k, nested)]
-        elif node.kind != kind or (nested and kind == MIN and self.share_nested_min
-                                   and isinstance(node, (Always, Polytope))):
+        if node.op != "not" and (node.kind != kind or (nested and kind == MIN and self.share_nested_min
+                                                       and node.op in ("always", "polytope"))):
             out = [self.value(node, k)]
-        elif isinstance(node, Polytope):
-            d = self._face_distances(node)[:, k]
-            out = [d if node.inside else -d]
-        elif isinstance(node, _NAry):
-            out = [x for p in node.phis for x in self.terms(p, kind, k, nested)]
-        elif isinstance(node, (Always, Eventually)):
-            out = [x for kk in self._window(node, k) for x in self.terms(node.phi, kind, kk, True)]
-        elif isinstance(node, Until):
-            out = []
-            for kk in self._window(node, k):
-                inner = list(self.terms(node.psi, MIN, kk, True))
-                for j in range(k, kk + 1):
-                    inner.extend(self.terms(node.phi, MIN, j, True))
-                out.append(self.reduce(MIN, inner))
         else:
-            raise TypeError(f"no CasADi semantics for {type(node).__name__}")
+            out = self.visit(node, kind, k, nested)
         self._terms[key] = out
+        return out
+
+    def unhandled(self, node, *args):
+        raise TypeError(f"no CasADi semantics for {type(node).__name__}")
+
+    def visit_not(self, node, kind, k, nested):
+        return [-x for x in self.terms(node.phi, _DUAL[kind], k, nested)]
+
+    def visit_polytope(self, node, kind, k, nested):
+        d = self._face_distances(node)[:, k]
+        return [d if node.inside else -d]
+
+    def visit_and(self, node, kind, k, nested):
+        return [x for p in node.phis for x in self.terms(p, kind, k, nested)]
+
+    visit_or = visit_and
+
+    def visit_always(self, node, kind, k, nested):
+        return [x for kk in self._window(node, k) for x in self.terms(node.phi, kind, kk, True)]
+
+    visit_eventually = visit_always
+
+    def visit_until(self, node, kind, k, nested):
+        out = []
+        for kk in self._window(node, k):
+            inner = list(self.terms(node.psi, MIN, kk, True))
+            for j in range(k, kk + 1):
+                inner.extend(self.terms(node.phi, MIN, j, True))
+            out.append(self.reduce(MIN, inner))
         return out
 
     def _face_distances(self, node: Polytope):
@@ -133,11 +147,11 @@ class CasadiSemantics:
         return range(k + ka, min(k + kb, self.n_steps - 1) + 1)
 
     def _atom(self, node: Formula, k: int):
-        if isinstance(node, Separation):
+        if node.op == "separation":
             diff = self.P[node.i][:, k] - self.P[node.j][:, k]
             if self._numeric:
                 return float(np.linalg.norm(diff)) - node.d
             return ca.norm_2(diff) - node.d
-        if isinstance(node, Not):
+        if node.op == "not":
             return -self._atom(node.phi, k)
         raise TypeError(f"no CasADi semantics for atom {type(node).__name__}")

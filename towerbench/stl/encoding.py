@@ -29,8 +29,8 @@ import numpy as np
 import scipy.sparse
 
 from towerbench.dynamics.knots import to_dm
-from towerbench.stl.formula import (MAX, MIN, Always, And, Eventually, Formula, Not, Or, Polytope, Separation,
-                                    Until)
+from towerbench.stl.visitor import Visitor
+from towerbench.stl.formula import (MAX, MIN, Always, And, Eventually, Formula, Not, Or, Polytope, Until)
 
 
 class EncodingError(ValueError):
@@ -43,30 +43,44 @@ def nnf(node: Formula, negate: bool = False) -> Formula:
     !G phi = F !phi, !F phi = G !phi, !(a & b) = !a | !b, !in = out; a negated separation stays
     a negated atom. A negated until has no dual here (release) and is rejected.
     """
-    if isinstance(node, Not):
+    return _NNF().visit(node, negate)
+
+
+class _NNF(Visitor):
+    """Negation normal form: ``visit(node, negate)`` is ``node`` (or its negation) with negations at the atoms."""
+
+    def unhandled(self, node, negate):
+        raise EncodingError(f"no optimizer encoding for {type(node).__name__}: {node}")
+
+    def _named(self, out: Formula, node: Formula, negate: bool) -> Formula:
+        out.name = node.name if not negate else None
+        return out
+
+    def visit_not(self, node, negate):
         return nnf(node.phi, not negate)
-    if isinstance(node, Polytope):
-        if not negate:
-            return node
-        return Polytope(node.region, node.A, node.b, node.drone, inside=not node.inside)
-    if isinstance(node, Separation):
+
+    def visit_polytope(self, node, negate):
+        return Polytope(node.region, node.A, node.b, node.drone, inside=not node.inside) if negate else node
+
+    def visit_separation(self, node, negate):
         return Not(node) if negate else node
-    if isinstance(node, (And, Or)):
-        phis = [nnf(p, negate) for p in node.phis]
-        cls = (Or if isinstance(node, And) else And) if negate else type(node)
-        out = cls(*phis)
-    elif isinstance(node, (Always, Eventually)):
-        # Eventually subclasses Always: compare types, not isinstance
-        cls = (Eventually if type(node) is Always else Always) if negate else type(node)
-        out = cls(nnf(node.phi, negate), node.a, node.b)
-    elif isinstance(node, Until):
+
+    def visit_and(self, node, negate):
+        return self._named((Or if negate else And)(*[nnf(p, negate) for p in node.phis]), node, negate)
+
+    def visit_or(self, node, negate):
+        return self._named((And if negate else Or)(*[nnf(p, negate) for p in node.phis]), node, negate)
+
+    def visit_always(self, node, negate):
+        return self._named((Eventually if negate else Always)(nnf(node.phi, negate), node.a, node.b), node, negate)
+
+    def visit_eventually(self, node, negate):
+        return self._named((Always if negate else Eventually)(nnf(node.phi, negate), node.a, node.b), node, negate)
+
+    def visit_until(self, node, negate):
         if negate:
             raise EncodingError(f"the optimizer cannot encode a negated until: !{node}")
-        out = Until(nnf(node.phi), nnf(node.psi), node.a, node.b)
-    else:
-        raise EncodingError(f"no optimizer encoding for {type(node).__name__}: {node}")
-    out.name = node.name if not negate else None
-    return out
+        return self._named(Until(nnf(node.phi), nnf(node.psi), node.a, node.b), node, negate)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -220,7 +234,7 @@ class Block:
         raise IndexError(f"leaf {i} past the block's {self.size()} leaves")
 
 
-class MissionEncoding:
+class MissionEncoding(Visitor):
     """The blocks of a mission at t = 0 on a grid of ``n_steps`` samples ``Ts`` apart.
 
     ``blocks[-1]`` is the root; blocks are listed children first, so one pass in order evaluates
@@ -319,9 +333,9 @@ class MissionEncoding:
         """A chunk holding the value of ``node`` at sample k (an atom, or the z of its own block)."""
         key = (id(node), k)
         if key not in self._values:
-            if isinstance(node, Separation):
+            if node.op == "separation":
                 self._values[key] = Pairs(node.i, node.j, node.d, 1.0, [k])
-            elif isinstance(node, Not):  # nnf: a negated separation
+            elif node.op == "not":  # nnf: a negated separation
                 self._values[key] = Pairs(node.phi.i, node.phi.j, node.phi.d, -1.0, [k])
             else:
                 self._values[key] = self._reduce(node.kind, self._terms(node, node.kind, k, False))
@@ -334,25 +348,36 @@ class MissionEncoding:
         sees it) except in the root block, which is evaluated once, so flattening costs nothing.
         """
         epi_min = kind == MIN and self.epigraph
-        if isinstance(node, Polytope) and node.kind != kind and epi_min:
+        if node.op == "polytope" and node.kind != kind and epi_min:
             return [KeepOut(node.drone, node.A, node.b, self.c, [k])]
-        if node.kind != kind or (nested and epi_min and not root and isinstance(node, (Always, Polytope))):
+        if node.kind != kind or (nested and epi_min and not root and node.op in ("always", "polytope")):
             return [self._value(node, k)]
-        if isinstance(node, Polytope):
-            return [Faces(node.drone, node.A, node.b, 1.0 if node.inside else -1.0, [k])]
-        if isinstance(node, (And, Or)):
-            return [ch for p in node.phis for ch in self._terms(p, kind, k, root, nested)]
-        if isinstance(node, (Always, Eventually)):
-            return [ch for kk in self._window(node, k) for ch in self._terms(node.phi, kind, kk, root, True)]
-        if isinstance(node, Until):
-            out = []
-            for kk in self._window(node, k):
-                inner = list(self._terms(node.psi, MIN, kk, False, True))
-                for j in range(k, kk + 1):
-                    inner.extend(self._terms(node.phi, MIN, j, False, True))
-                out.append(self._reduce(MIN, inner))
-            return out
+        return self.visit(node, kind, k, root, nested)
+
+    def unhandled(self, node, *args):
         raise EncodingError(f"no optimizer encoding for {type(node).__name__}: {node}")
+
+    def visit_polytope(self, node, kind, k, root, nested):
+        return [Faces(node.drone, node.A, node.b, 1.0 if node.inside else -1.0, [k])]
+
+    def visit_and(self, node, kind, k, root, nested):
+        return [ch for p in node.phis for ch in self._terms(p, kind, k, root, nested)]
+
+    visit_or = visit_and
+
+    def visit_always(self, node, kind, k, root, nested):
+        return [ch for kk in self._window(node, k) for ch in self._terms(node.phi, kind, kk, root, True)]
+
+    visit_eventually = visit_always
+
+    def visit_until(self, node, kind, k, root, nested):
+        out = []
+        for kk in self._window(node, k):
+            inner = list(self._terms(node.psi, MIN, kk, False, True))
+            for j in range(k, kk + 1):
+                inner.extend(self._terms(node.phi, MIN, j, False, True))
+            out.append(self._reduce(MIN, inner))
+        return out
 
     def _window(self, node, k: int) -> range:
         ka, kb = node._steps(self.Ts)

@@ -79,6 +79,7 @@ class Formula:
 
     kind: str | None = None  # MIN or MAX for operators that are a min or max, None for atoms
     name: str | None = None
+    op = ""  # the operator's name, for towerbench.stl.visitor (each node class sets its own)
 
     @property
     def children(self) -> tuple["Formula", ...]:
@@ -192,6 +193,8 @@ class Formula:
 class Polytope(Formula):
     """Drone ``drone`` inside (or outside) the convex polytope {x : A x <= b} named ``region``."""
 
+    op = "polytope"
+
     def __init__(self, region: str, A, b, drone: int, inside: bool = True):
         A = np.atleast_2d(np.asarray(A, dtype=float))
         b = np.asarray(b, dtype=float).reshape(-1)
@@ -226,6 +229,8 @@ class Polytope(Formula):
 class Separation(Formula):
     """``||p_i - p_j|| >= d``: robustness ``||p_i - p_j|| - d``."""
 
+    op = "separation"
+
     def __init__(self, i: int, j: int, d: float):
         if not (np.isfinite(d) and d > 0):
             raise ValueError(f"separation distance must be > 0 (got {d})")
@@ -248,6 +253,8 @@ class Separation(Formula):
 
 
 class Not(Formula):
+    op = "not"
+
     def __init__(self, phi: Formula):
         self.phi = phi
         self.kind = _DUAL[phi.kind]
@@ -295,6 +302,7 @@ class _NAry(Formula):
 
 
 class And(_NAry):
+    op = "and"
     kind = MIN
     symbol = "&"
 
@@ -303,6 +311,7 @@ class And(_NAry):
 
 
 class Or(_NAry):
+    op = "or"
     kind = MAX
     symbol = "|"
 
@@ -349,9 +358,8 @@ class _Temporal(Formula):
         return f"[{self.a:g},{self.b:g}]"
 
 
-class Always(_Temporal):
-    kind = MIN
-    symbol = "G"
+class _UnaryTemporal(_Temporal):
+    """A temporal operator over one formula on a window: the base of G and F, which are siblings."""
 
     def __init__(self, phi: Formula, a: float, b: float):
         super().__init__(a, b)
@@ -361,30 +369,35 @@ class Always(_Temporal):
     def children(self):
         return (self.phi,)
 
-    def _exact_impl(self, s, memo):
-        return self._windows(self.phi._exact(s, memo), s.Ts, np.inf).min(axis=1)
-
     def _acc_block(self, s, c, kind, memo):
         return _lse(self._windows(self.phi._acc(s, c, kind, memo), s.Ts, -np.inf), axis=1)
 
     def __str__(self):
-        return f"G{self._interval()}({self.phi})"
+        return f"{self.symbol}{self._interval()}({self.phi})"
 
 
-class Eventually(Always):
+class Always(_UnaryTemporal):
+    op = "always"
+    kind = MIN
+    symbol = "G"
+
+    def _exact_impl(self, s, memo):
+        return self._windows(self.phi._exact(s, memo), s.Ts, np.inf).min(axis=1)
+
+
+class Eventually(_UnaryTemporal):
+    op = "eventually"
     kind = MAX
     symbol = "F"
 
     def _exact_impl(self, s, memo):
         return self._windows(self.phi._exact(s, memo), s.Ts, -np.inf).max(axis=1)
 
-    def __str__(self):
-        return f"F{self._interval()}({self.phi})"
-
 
 class Until(_Temporal):
     """``phi U[a,b] psi``: psi at some k' in k+[a,b], phi at every sample of [k, k']."""
 
+    op = "until"
     kind = MAX
     symbol = "U"
 
