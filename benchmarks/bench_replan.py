@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from tests.conftest import load_scenario  # noqa: E402
+import towerbench.api as tb  # noqa: E402
 from towerbench.methods.stl_planner import STLPlanner  # noqa: E402
 from towerbench.sim.reference import Reference  # noqa: E402
 from towerbench.sim.replanner import Replanner, ReplannerConfig  # noqa: E402
@@ -39,7 +39,7 @@ def main(argv=None) -> int:
     ap.add_argument("--set", nargs="*", default=[], metavar="KEY=VALUE",
                     help="replanner options, e.g. tol=1e-4 mu_strategy=monotone")
     args = ap.parse_args(argv)
-    scn = load_scenario(args.scenario)
+    scn = tb.scenario(args.scenario)
     res = STLPlanner().plan(scn)
     if res.trajectory is None:
         print(f"bench_replan: the plan failed ({res.solver_status})", file=sys.stderr)

@@ -65,3 +65,17 @@ class SlowHoverMethod(HoverMethod):
     def plan(self, scenario, *, seed: int):
         time.sleep(self.nap_s)
         return super().plan(scenario, seed=seed)
+
+
+class ClaimingHoverMethod(HoverMethod):
+    """Holds every drone at its start and claims a robustness, a gap and anytime progress: the harness records
+    the claims as the method's words and judges the plan by its own checks."""
+
+    def __init__(self, name: str = "claiming_hover"):
+        super().__init__(name)
+
+    def plan(self, scenario, *, seed: int):
+        import dataclasses
+
+        return dataclasses.replace(super().plan(scenario, seed=seed), claimed_robustness=0.75, gap=0.125,
+                                   progress=((0.5, 0.25), (1.0, 0.75)))

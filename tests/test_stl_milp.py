@@ -79,6 +79,11 @@ def test_a_milp_plan_is_optimal_sound_and_passes_the_harness():
     # the MILP's rho is a lower bound of the exact robustness the harness computes
     assert res.metrics["robustness"] >= info["solver_robustness"] - 1e-6
     assert info["solver_robustness"] > 0.9  # the targets are 2 m boxes: 1 m is the most there is
+    # the claims travel in the contract's fields (the harness reads only these)
+    assert res.plan.claimed_robustness == info["solver_robustness"] and res.plan.gap == info["mip_gap"]
+    times = [t for t, _ in res.plan.progress]
+    assert len(res.plan.progress) == len(info["rounds"]) and times == sorted(times) and times[0] > 0
+    assert res.plan.progress[-1][1] == info["solver_robustness"]
     assert res.metrics["within_bounds"] and res.metrics["min_separation_m"] >= 3.0
 
 

@@ -56,6 +56,17 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class PlanResult:
+    """What a method returns: its trajectory on the Ts grid and its own account of the solve.
+
+    Any method may fill the claim fields; the harness records them as the method's words
+    (row columns ``solver_robustness`` and ``mip_gap``, the run's ``progress.csv``) and judges
+    the plan by its own checks only:
+
+    * ``claimed_robustness``: the robustness (or the bound of it) the method's own model claims;
+    * ``gap``: the method's relative optimality gap (0: proven optimal in its model);
+    * ``progress``: anytime data, ``(seconds since plan() began, the claimed robustness then)``.
+    """
+
     status: Status
     trajectory: Trajectory | None
     solver_status: str = ""  # the solver's own words, kept as is (IPOPT return_status)
@@ -64,6 +75,9 @@ class PlanResult:
     build_time_s: float | None = None
     message: str = ""
     info: dict[str, Any] = field(default_factory=dict)
+    claimed_robustness: float | None = None
+    gap: float | None = None
+    progress: tuple[tuple[float, float], ...] = ()
 
 
 class Method(Protocol):
@@ -71,7 +85,8 @@ class Method(Protocol):
 
     ``validate`` raises ``ValueError`` naming the option when this configuration cannot plan
     ``scenario`` (before anything is written); ``plan`` returns a ``PlanResult`` and never
-    grades itself: the harness checks the trajectory.
+    grades itself: the harness checks the trajectory. What it claims of its plan goes in
+    ``PlanResult.claimed_robustness``, ``gap`` and ``progress``.
     """
 
     name: str

@@ -64,6 +64,8 @@ def write_stage(cfg: DictConfig, stage: Path, scn: Scenario, result: PlanResult,
     rundir.write_file(stage, "scenario.json", json.dumps(scn.to_json(), indent=2) + "\n")
     if result.trajectory is not None and status is not Status.INVALID_OUTPUT:
         rundir.write_file(stage, "trajectory.csv", rundir.trajectory_csv(result.trajectory))
+    if result.progress:
+        rundir.write_file(stage, "progress.csv", rundir.progress_csv(result.progress))
     if flight is not None:
         rundir.write_file(stage, "flown.csv", rundir.flown_csv(flight))
         rundir.write_file(stage, "flight.json", json.dumps(rundir.flight_json(flight, row), indent=2) + "\n")

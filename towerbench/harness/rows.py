@@ -42,8 +42,8 @@ def result_row(cfg: DictConfig, scn: Scenario, result: PlanResult, status: Statu
         "runtime_s": runtime_s,
         "build_time_s": result.build_time_s if result.build_time_s is not None else nan,
         "solve_time_s": result.solve_time_s if result.solve_time_s is not None else nan,
-        "mip_gap": _number_or_nan(result.info.get("mip_gap")),
-        "solver_robustness": _number_or_nan(result.info.get("solver_robustness")),
+        "mip_gap": _number_or_nan(result.gap),
+        "solver_robustness": _number_or_nan(result.claimed_robustness),
     }
     row.update(metrics)
     row.update(provenance())

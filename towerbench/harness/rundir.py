@@ -31,7 +31,7 @@ import pandas as pd
 from towerbench.harness.io import _clean, atomic_write_bytes, atomic_write_json
 
 STAGING = ".staging"
-VOUCHED = ("config.yaml", "scenario.json", "trajectory.csv", "flown.csv", "flight.json")
+VOUCHED = ("config.yaml", "scenario.json", "trajectory.csv", "progress.csv", "flown.csv", "flight.json")
 FAILED = ("error", "crashed", "timeout")  # rows that never replace a completed run
 KEYS = ("scenario", "method", "seed", "status", "config_hash")
 TRAJECTORY_COLUMNS = ["t", "drone", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"]
@@ -128,6 +128,12 @@ def seal(stage: Path, row: dict, solver_info: dict | None = None) -> dict:
     doc["row_sha256"] = _row_digest(doc)
     atomic_write_json(stage / "result.json", doc)
     return doc
+
+
+def progress_csv(progress) -> str:
+    """A method's anytime progress (PlanResult.progress) as CSV: time_s (since plan() began), claimed_robustness."""
+    lines = ["time_s,claimed_robustness"] + [f"{float(t)!r},{float(v)!r}" for t, v in progress]
+    return "\n".join(lines) + "\n"
 
 
 def write_file(stage: Path, name: str, text: str) -> None:

@@ -69,10 +69,11 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("runtime_s", "float", "wall time of plan(), measured by the harness (s)"),
     ("build_time_s", "float", "time the method spent building its problem (s)"),
     ("solve_time_s", "float", "time the method spent in its solver (s)"),
-    ("mip_gap", "float", "relative MIP gap of the plan as the MILP solver reports it (stl_milp: HiGHS's mip_gap; "
-                         "NaN for other methods)"),
-    ("solver_robustness", "float", "the robustness the method's own model claims (stl_milp: the MILP's rho, a lower "
-                                   "bound of the exact robustness; NaN for other methods); `robustness` is what counts"),
+    ("mip_gap", "float", "the method's own relative optimality gap, PlanResult.gap (stl_milp: HiGHS's mip_gap; "
+                         "NaN for a method that reports none)"),
+    ("solver_robustness", "float", "the robustness the method's own model claims, PlanResult.claimed_robustness "
+                                   "(stl_milp: the MILP's rho, a lower bound of the exact robustness; NaN for a method "
+                                   "that claims none); `robustness` is what counts"),
     # flight (towerbench/sim; only in rows of flown runs, flight=... other than none)
     ("flight", "str", "flight config name (conf/flight/<name>.yaml)"),
     ("p_flight_<key>", "any", "flight option <key> (rate_hz, replanner_<option>; disturbances as JSON)"),

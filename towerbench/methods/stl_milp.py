@@ -123,7 +123,7 @@ class STLMILPPlanner:
 
         t0 = time.perf_counter()
         enc = _Encoder(scenario, self)
-        run = _Rounds(self, enc, highspy, seed, build_s=time.perf_counter() - t0)
+        run = _Rounds(self, enc, highspy, seed, build_s=time.perf_counter() - t0, t0=t0)
         out = solve_lazily(self.lazy_rounds, run.solve, run.usable, run.grow)
         raw, info = run.raw, run.info
         if out.exhausted and enc.violated_count(run.x):
@@ -135,15 +135,17 @@ class STLMILPPlanner:
                f"{info.get('mip_dual_bound'):.4f}" if x is not None else f"HiGHS: {raw}")
         return PlanResult(run.status, traj, raw, sum(r.get("mip_nodes", 0) for r in run.rounds), run.solve_s,
                           run.build_s, msg, {"rounds": run.rounds, "solver_robustness": rho, **info,
-                                             "binaries": enc.n_bin, "lazy_rounds": len(run.rounds)})
+                                             "binaries": enc.n_bin, "lazy_rounds": len(run.rounds)},
+                          claimed_robustness=rho, gap=info.get("mip_gap"), progress=tuple(run.progress))
 
 
 class _Rounds:
     """The HiGHS solves of one plan, one per lazy round, for ``towerbench.optim.lazy.solve_lazily``."""
 
-    def __init__(self, cfg: STLMILPPlanner, enc: "_Encoder", highspy, seed: int, build_s: float):
-        self.cfg, self.enc, self.highspy, self.seed = cfg, enc, highspy, seed
+    def __init__(self, cfg: STLMILPPlanner, enc: "_Encoder", highspy, seed: int, build_s: float, t0: float):
+        self.cfg, self.enc, self.highspy, self.seed, self.t0 = cfg, enc, highspy, seed, t0
         self.build_s, self.solve_s, self.rounds = build_s, 0.0, []
+        self.progress: list[tuple[float, float]] = []  # (s since plan() began, the round's rho), rounds with a plan
         self.raw, self.x, self.info, self.status = "not solved", None, {}, Status.ERROR
 
     def solve(self, rnd: int) -> dict:
@@ -175,6 +177,7 @@ class _Rounds:
             self.x = None
             return {"ok": False}
         self.x = np.asarray(h.getSolution().col_value)
+        self.progress.append((time.perf_counter() - self.t0, float(self.x[enc.rho])))
         if raw in _SOLVED:  # rows are only added: this optimum bounds every later round's
             enc.rho_hi = min(enc.rho_hi, float(hinfo.mip_dual_bound) + 1e-6)
         self.status = Status.SOLVED if raw in _SOLVED else (Status.TIMEOUT if raw in _TIME else Status.ERROR)
