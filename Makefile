@@ -31,14 +31,14 @@ smoke: $(STAMP)
 
 # A single-node Slurm cluster on this machine (scripts/slurm_cluster.sh): its Debian packages
 # (as root), up and down, and CI's Slurm stage: the smoke sweep through hydra/launcher=slurm,
-# collected and checked, then tests/test_slurm.py; the cluster goes down whatever happens.
+# collected and checked, then tests/harness/test_slurm.py; the cluster goes down whatever happens.
 SLURM_PKGS := slurm-wlm slurmdbd munge mariadb-server mariadb-client
 SLURM_DIR ?= /tmp/towerbench-slurm
 slurm-deps:
 	@if [ "$$(id -u)" != 0 ]; then echo "make slurm-deps installs Debian packages and must run as root: apt-get install $(SLURM_PKGS)" >&2; exit 1; fi
 	apt-get install -y -q $(SLURM_PKGS) >/dev/null || { apt-get update -q >/dev/null && apt-get install -y -q $(SLURM_PKGS) >/dev/null; }
 
-# Debian's Chromium, for tests/test_view.py (the 3-D viewer in a real headless browser), as root
+# Debian's Chromium, for tests/figures/test_view.py (the 3-D viewer in a real headless browser), as root
 browser-deps:
 	@if [ "$$(id -u)" != 0 ]; then echo "make browser-deps installs Debian's chromium and must run as root" >&2; exit 1; fi
 	apt-get install -y -q chromium >/dev/null || { apt-get update -q >/dev/null && apt-get install -y -q chromium >/dev/null; }

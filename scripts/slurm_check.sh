@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CI's Slurm stage (make slurm-check): bring a single-node cluster up, run the smoke sweep through
 # the Slurm launcher (every method on the short scenario, one job array, at most 2 jobs at once),
-# collect and check its rows, then run the Slurm tests (tests/test_slurm.py: cancellation, the
+# collect and check its rows, then run the Slurm tests (tests/harness/test_slurm.py: cancellation, the
 # time limit, preemption). The cluster is taken down whatever happens.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,4 +30,4 @@ echo "slurm-check: job states: $(echo $states)"
 [[ $(sacct -X -n -P -o State | sort -u) == COMPLETED ]] || fail "not every job completed: $states"
 $BIN/python -m towerbench.collect "$RUNS" --out "$RUNS/tables"
 $BIN/python -m towerbench.check_runs "$RUNS/tables/runs.csv" --expect 6 --must-succeed stl,stl_energy
-$BIN/python -m pytest -q -m slurm tests/test_slurm.py
+$BIN/python -m pytest -q -m slurm tests/harness/test_slurm.py

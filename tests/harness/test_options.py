@@ -17,7 +17,7 @@ from towerbench.scenarios.scenario import Params
 from towerbench.sim.flight import FlightConfig
 from towerbench.sim.replanner import ReplannerConfig, ReplannerError
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 CLASSES = [(STLPlanner, "method", ValueError), (STLMILPPlanner, "method", ValueError),
            (KinodynamicRRTStar, "method", ValueError), (Harness, "harness", ConfigError), (Top, "", ConfigError),
            (ReplannerConfig, "flight.replanner", ReplannerError), (Params, "scenario.params", ScenarioError),
