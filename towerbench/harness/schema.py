@@ -1,6 +1,6 @@
 """The schema of a result row: one module owns every column, its type and its meaning.
 
-``results/README.md`` is generated from here (``python -m towerbench.schema``) and a test
+``results/README.md`` is generated from here (``python -m towerbench.harness.schema``) and a test
 checks that the committed file matches. Missing values are NaN (empty in CSV, null in JSON).
 """
 
@@ -160,7 +160,7 @@ def readme_text() -> str:
         "",
         "`runs.csv` holds one row per run, gathered by `python -m towerbench.collect` from the run",
         "directories (`result.json`). `summary.md` and `summary.tex` aggregate it per scenario and",
-        "method. This file is generated from `towerbench/schema.py` (`python -m towerbench.schema`).",
+        "method. This file is generated from `towerbench/harness/schema.py` (`python -m towerbench.harness.schema`).",
         "Missing values are empty (NaN), never 0.",
         "",
         "| column | type | meaning |",
