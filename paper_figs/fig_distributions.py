@@ -61,6 +61,6 @@ def make(df: pd.DataFrame):
     return fig
 
 
-@figure("fig_distributions.png", "needs rows")
+@figure("fig_distributions.png", "needs rows of power_tower_2d4t or power_tower_4d8t")
 def draw(rows: Rows):
     return make(rows.df)

@@ -44,8 +44,8 @@ def draw(entry: Entry, rows: Rows) -> Path | str | None:
     """Draw and write one registered figure: its path, the reason it was skipped (str), or None."""
     out = rows.root / "figures" / entry.name
     made = entry.draw(rows)
-    if made is None:
-        return entry.needs
+    if made is None or isinstance(made, str):  # a figure may say more precisely what it lacks
+        return made or entry.needs
     if entry.kind == "animation":
         fig, anim, n = made
         animate.write(anim, n, out, fps=10.0, dpi=70)

@@ -1,8 +1,8 @@
 """Figures register themselves: a name, the rows it needs, and how it draws from them.
 
-A figure module calls ``figure(name, needs)`` on a function ``draw(rows) -> Figure | None``;
+A figure module calls ``figure(name, needs)`` on a function ``draw(rows) -> Figure | str | None``;
 ``None`` means the rows it needs are not in this results folder, and ``needs`` says which
-(``make_all`` prints it as the reason for the skip). ``make_all`` imports every
+(``make_all`` prints it as the reason for the skip); a string is a more precise reason. ``make_all`` imports every
 ``paper_figs.fig_*`` module (and ``animate``), so a new figure is one module and nothing else
 to edit. ``Rows`` is what a figure may read: the runs table and the saved run directories it
 points to; a figure never plans.
