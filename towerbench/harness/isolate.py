@@ -9,7 +9,6 @@ from __future__ import annotations
 import ctypes
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -33,10 +32,10 @@ def _die_with_parent() -> None:  # pragma: no cover - runs in the child between 
         pass
 
 
-def _failed_stage(discard: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, status: Status, message: str,
+def _failed_stage(child_stage: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, status: Status, message: str,
                   elapsed: float, overrides: str) -> tuple[Path, dict]:
-    """A fresh stage, in place of the child's (``discard``), holding the row of a run that did not finish."""
-    shutil.rmtree(discard, ignore_errors=True)
+    """A fresh stage, in place of the child's (``child_stage``), holding the row of a run that did not finish."""
+    rundir.discard(child_stage)
     result = PlanResult(status, None, "", message=message)
     st, metrics = evaluate_plan(scn, result)
     if fc is not None:
@@ -104,7 +103,7 @@ def _execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeou
                                  + (f", set by {timeout_why}" if timeout_why else ""), elapsed, overrides)
         except BaseException:  # Ctrl-C, SIGTERM, submitit's requeue: the child goes too, and its half-written stage
             _kill(proc)
-            shutil.rmtree(stage, ignore_errors=True)
+            rundir.discard(stage)
             raise
     finally:
         job.unlink(missing_ok=True)
@@ -116,7 +115,7 @@ def _execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeou
             err = f"{err}\n{e}"
     code = proc.returncode
     if code < 0 and -code in STOPPED_FROM_OUTSIDE:
-        shutil.rmtree(stage, ignore_errors=True)
+        rundir.discard(stage)
         raise Stopped(128 - code)
     why = f"killed by signal {signal.Signals(-code).name}" if code < 0 else f"exited with code {code}"
     tail = " | ".join((err or "").strip().splitlines()[-3:])

@@ -55,7 +55,7 @@ def prepare_runs_dir(cfg: DictConfig) -> Path:
     try:
         runs.mkdir(parents=True, exist_ok=True)
         probe = rundir.new_stage(runs)
-        probe.rmdir()
+        rundir.discard(probe)
     except OSError as e:
         raise ConfigError(f"runs_dir = {str(runs)!r} cannot hold runs ({e.strerror or e})") from None
     rundir.clean_stale(runs)

@@ -15,6 +15,9 @@ This is the one module that writes and reads run directories; ``paper_figs`` rea
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import errno
+import fcntl
 import hashlib
 import json
 import os
@@ -64,13 +67,43 @@ def _host() -> str:
     return safe_name(platform.node() or "host", 32).replace("-", "_")
 
 
+# The process that made a stage holds an exclusive flock on ``.staging/<stage>.lock`` until the stage is
+# committed or discarded. The kernel drops the lock when the process dies (kill -9 included), in any PID
+# namespace and over NFS, so "its owner is gone" is "its lock can be taken", never a guess from a pid.
+_HELD: dict[str, int] = {}
+
+
 def new_stage(runs_dir: str | Path) -> Path:
-    """A fresh staging directory on the same filesystem as the runs (so the final rename is atomic)."""
+    """A fresh staging directory on the same filesystem as the runs (so the final rename is atomic), locked."""
     root = Path(runs_dir) / STAGING
     root.mkdir(parents=True, exist_ok=True)
     path = root / f"{_host()}-{os.getpid()}-{secrets.token_hex(4)}"
-    path.mkdir()
+    fd = os.open(root / f"{path.name}.lock", os.O_RDWR | os.O_CREAT, 0o644)
+    fcntl.flock(fd, fcntl.LOCK_EX)  # a new file: nobody else holds it
+    _HELD[str(path)] = fd
+    try:
+        path.mkdir()
+    except BaseException:
+        release(path)
+        raise
     return path
+
+
+def release(stage: Path) -> None:
+    """Give up the stage's lock (its directory has been committed or removed)."""
+    fd = _HELD.pop(str(stage), None)
+    lock = stage.with_name(stage.name + ".lock")
+    if fd is not None:
+        try:
+            lock.unlink(missing_ok=True)
+        finally:
+            os.close(fd)
+
+
+def discard(stage: Path) -> None:
+    """Remove a stage that will not be committed, and its lock."""
+    shutil.rmtree(stage, ignore_errors=True)
+    release(stage)
 
 
 @contextlib.contextmanager
@@ -80,7 +113,7 @@ def staged(runs_dir: str | Path):
     try:
         yield stage
     except BaseException:
-        shutil.rmtree(stage, ignore_errors=True)
+        discard(stage)
         raise
 
 
@@ -94,18 +127,95 @@ def _alive(pid: int) -> bool:
     return True
 
 
+_SUFFIXES = (".lock", ".dest", ".old", ".job.json")
+
+
+def _base(name: str) -> str:
+    """The stage an entry of .staging belongs to (its lock, sidecars, job file, or an atomic write's temp file)."""
+    if name.startswith(".") and name.endswith(".tmp"):  # atomic_write_bytes' ".<name>.<random>.tmp"
+        name = name[1:-len(".tmp")].rsplit(".", 1)[0]
+    for suffix in _SUFFIXES:
+        if name.endswith(suffix):
+            return name[: -len(suffix)]
+    return name
+
+
+def _owner_gone(root: Path, base: str):
+    """The lock fd of a stage whose owner is gone (the caller closes it), True for an unlocked legacy stage of a
+    dead process of this host, or None while its owner lives (or cannot be told)."""
+    lock = root / f"{base}.lock"
+    try:
+        fd = os.open(lock, os.O_RDWR)
+    except FileNotFoundError:  # a stage of a towerbench before locks (or one being created this instant)
+        host, _, rest = base.partition("-")
+        pid = rest.split("-", 1)[0]
+        if (root / base).is_dir() and host == _host() and pid.isdigit() and int(pid) != os.getpid() \
+                and not _alive(int(pid)):
+            return True
+        return None
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        os.close(fd)
+        return None
+    return fd
+
+
 def clean_stale(runs_dir: str | Path) -> list[Path]:
-    """Remove staging directories of this host whose process is gone (a ``kill -9`` leaves them)."""
+    """Clear the staging entries of processes that are gone, without ever losing a sealed run.
+
+    A stage that never reached ``commit`` is removed (the run at its destination is untouched). One
+    caught inside ``commit`` (its ``.dest`` names where it was going) is finished: when the destination
+    holds a whole run, the stage (the replaced run, or the new one not yet moved) goes, after its derived
+    files are carried over; when it does not, the stage's whole run is moved there.
+    """
     root, removed = Path(runs_dir) / STAGING, []
     if not root.is_dir():
         return removed
-    for d in root.iterdir():
-        host, _, rest = d.name.partition("-")
-        pid = rest.split("-", 1)[0]
-        if host == _host() and pid.isdigit() and int(pid) != os.getpid() and not _alive(int(pid)):
-            shutil.rmtree(d, ignore_errors=True) if d.is_dir() else d.unlink(missing_ok=True)
-            removed.append(d)
+    for base in sorted({_base(e.name) for e in root.iterdir()}):
+        gone = _owner_gone(root, base)
+        if gone is None:
+            continue
+        try:
+            removed += _finish(root, base)
+        finally:
+            if gone is not True:
+                (root / f"{base}.lock").unlink(missing_ok=True)
+                os.close(gone)
     return removed
+
+
+def _whole(path: Path) -> bool:
+    try:
+        read_row(path)
+        return True
+    except (MissingRunError, DamagedRunError, OSError):
+        return False
+
+
+def _finish(root: Path, base: str) -> list[Path]:
+    side = root / f"{base}.dest"
+    dest = Path(side.read_text().strip()) if side.is_file() else None
+    out = []
+    for entry in (root / base, root / f"{base}.old"):
+        if not entry.is_dir():
+            continue
+        if dest is not None and not _whole(dest) and _whole(entry):
+            if dest.exists():
+                shutil.rmtree(dest, ignore_errors=True)
+            os.rename(entry, dest)  # the only whole copy goes where a reader looks
+            continue
+        if dest is not None and _whole(dest):
+            carry_over(entry, dest)
+        shutil.rmtree(entry, ignore_errors=True)
+        out.append(entry)
+    leftovers = [root / f"{base}.job.json", side] + [e for e in root.iterdir()
+                                                    if e.name.startswith(f".{base}.") and e.name.endswith(".tmp")]
+    for f in leftovers:
+        if f.exists():
+            f.unlink()
+            out.append(f)
+    return out
 
 
 def sha256_file(path: Path) -> str:
@@ -140,28 +250,95 @@ def write_file(stage: Path, name: str, text: str) -> None:
     atomic_write_bytes(stage / name, text.encode())
 
 
+DERIVED_NOTE = "carried over from the run it replaced"
+
+
 def commit(stage: Path, dest: Path) -> bool:
     """Move a sealed staging directory to ``dest`` whole; False (and the stage removed) when kept out.
 
+    A reader finds the old run or the new one at ``dest``, never neither and never a mix: an absent
+    destination is one rename; a present one is swapped with the stage in one step (Linux's
+    ``renameat2(RENAME_EXCHANGE)``), and the replaced run is then removed from the stage's place.
+    Concurrent commits of one destination each swap atomically; the last one stands. Files that
+    tools wrote into the replaced run (figures, views, exports) are carried over into the new one.
     A failed row (error, crashed, timeout) does not replace a completed run already at ``dest``.
     """
     new = read_row(stage)
-    if dest.exists():
+    dest = Path(os.path.abspath(dest))
+    if new["status"] in FAILED and _completed(dest):
+        discard(stage)
+        return False
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    side = stage.with_name(stage.name + ".dest")
+    atomic_write_bytes(side, str(dest).encode())  # where it was going, for clean_stale after a crash
+    try:
         try:
-            old = read_row(dest)
-        except (DamagedRunError, MissingRunError):
-            old = None
-        if old is not None and old["status"] not in FAILED and new["status"] in FAILED:
-            shutil.rmtree(stage, ignore_errors=True)
+            os.rename(stage, dest)  # dest absent
+            return True
+        except OSError as e:
+            if e.errno not in (errno.EEXIST, errno.ENOTEMPTY):
+                raise
+        replaced = _swap(stage, dest)
+        if new["status"] in FAILED and _completed(replaced):  # a completed run arrived meanwhile: it stays
+            _swap(replaced, dest)
+            shutil.rmtree(replaced, ignore_errors=True)
             return False
-        trash = stage.with_name(stage.name + ".old")
-        os.rename(dest, trash)
-        os.rename(stage, dest)
-        shutil.rmtree(trash, ignore_errors=True)
-    else:
-        dest.parent.mkdir(parents=True, exist_ok=True)
-        os.rename(stage, dest)
-    return True
+        carry_over(replaced, dest)
+        shutil.rmtree(replaced, ignore_errors=True)
+        return True
+    finally:
+        side.unlink(missing_ok=True)
+        release(stage)
+
+
+def _completed(path: Path) -> bool:
+    try:
+        return read_row(path)["status"] not in FAILED
+    except (MissingRunError, DamagedRunError, OSError):
+        return False
+
+
+_RENAME_EXCHANGE = 2
+_AT_FDCWD = -100
+
+
+def _swap(stage: Path, dest: Path) -> Path:
+    """Exchange the stage and the run at ``dest`` atomically; returns where the replaced run now is.
+
+    Without ``renameat2`` (not Linux, or a filesystem that lacks it) it is two renames, the replaced run
+    kept as ``<stage>.old`` in between so that ``clean_stale`` can put it back after a crash.
+    """
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        fn = libc.renameat2
+    except (OSError, AttributeError):
+        fn = None
+    if fn is not None:
+        if fn(_AT_FDCWD, os.fsencode(stage), _AT_FDCWD, os.fsencode(dest), _RENAME_EXCHANGE) == 0:
+            return stage
+        err = ctypes.get_errno()
+        if err not in (errno.EINVAL, errno.ENOSYS, errno.EPERM):
+            raise OSError(err, os.strerror(err), str(dest))
+    old = stage.with_name(stage.name + ".old")
+    os.rename(dest, old)
+    os.rename(stage, dest)
+    return old
+
+
+def carry_over(old: Path, new: Path) -> list[str]:
+    """Move what tools wrote into the replaced run ``old`` (anything it does not vouch for) into ``new``."""
+    moved = []
+    for entry in sorted(old.iterdir()) if old.is_dir() else []:
+        if entry.name in VOUCHED or entry.name == "result.json" or (new / entry.name).exists():
+            continue
+        os.rename(entry, new / entry.name)
+        moved.append(entry.name + ("/" if (new / entry.name).is_dir() else ""))
+    if moved:
+        import sys
+
+        print(f"towerbench: {', '.join(moved)} {DERIVED_NOTE} into {new} (made from the replaced run's plan; "
+              f"rebuild them for this one)", file=sys.stderr)
+    return moved
 
 
 def trajectory_csv(tr) -> str:
@@ -196,10 +373,34 @@ def flight_json(flight, row: dict) -> dict:
 # ------------------------------------------------------------------------------------------
 # reading
 def read_row(run_dir: str | Path, *, verify_files: bool = True) -> dict:
-    """The verified result.json of ``run_dir``; DamagedRunError says what does not match."""
+    """The verified result.json of ``run_dir``; DamagedRunError says what does not match.
+
+    A commit may swap a new run in while this reads (a different directory at the same path): what
+    was read then mixes two runs and fails its checksums, so it is read again from the new one. Only a
+    run that fails while it stays in place is damaged.
+    """
+    run_dir = Path(run_dir)
+    for _ in range(16):
+        before = _identity(run_dir)
+        try:
+            return _read_row(run_dir, verify_files)
+        except (DamagedRunError, MissingRunError):
+            if before is None or _identity(run_dir) == before:
+                raise
+    return _read_row(run_dir, verify_files)
+
+
+def _identity(path: Path):
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return st.st_dev, st.st_ino
+
+
+def _read_row(run_dir: Path, verify_files: bool) -> dict:
     from towerbench.harness.schema import type_errors
 
-    run_dir = Path(run_dir)
     path = run_dir / "result.json"
     if not path.is_file():
         raise MissingRunError(f"{run_dir}: no saved run here (no result.json); run `towerbench` (or `make run`) "
