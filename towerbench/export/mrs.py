@@ -18,7 +18,8 @@ acceleration at both ends: exact for the jerk-limited primitives of the STL plan
 Heading: the direction of horizontal motion (atan2(vy, vx)), held while the horizontal speed
 is below 0.2 m/s; 0 (along +x) until the drone first moves.
 
-A run that is not a checked solution (``success`` false) is refused unless ``--force``. The
+A run that is not a checked solution (``success`` false) is refused unless ``--force``; a run whose
+row the harness's checks of its saved trajectory contradict (an edit, resealed) is refused always. The
 files are written into a new folder and renamed into place whole; an existing export folder
 is replaced, any other existing folder is refused. Exit codes: 0 written, 2 refused or bad input.
 """
@@ -36,6 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from towerbench.harness.io import atomic_write_json
+from towerbench.harness import judge
 from towerbench.harness.rundir import DamagedRunError, MissingRunError, RunData, load_run
 
 FORMATS = ("mrs", "csv")
@@ -98,6 +100,7 @@ def export(run_dir: str | Path, fmt: str, dt: float, out: str | Path | None = No
         raise ExportError(f"--format must be one of {', '.join(FORMATS)} (got {fmt!r})")
     try:
         run = load_run(run_dir)
+        judge.check(run_dir)  # the row's verdict, judged again on the saved trajectory: an edit is refused
     except (MissingRunError, DamagedRunError) as e:
         raise ExportError(str(e)) from None
     T = float(run.t[-1])

@@ -18,7 +18,7 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from towerbench.contract import Status
-from towerbench.harness import rundir
+from towerbench.harness import judge, rundir
 from towerbench.harness.config import ConfigError, _error_hash, _select, config_hash, harness_of, run_dir_of, validate
 from towerbench.harness.execute import execute
 from towerbench.harness.isolate import execute_in_child
@@ -41,6 +41,11 @@ def cached_row(run_dir: str | Path, chash: str, timeout_s: float | None = None) 
         print(f"towerbench: {e}; running it again", file=sys.stderr)
         return None
     if row.get("config_hash") != chash or row["status"] in RETRIED:
+        return None
+    wrong = judge.rejudge(run_dir)  # a checksum finds damage; only the judge finds an edit that was resealed
+    if wrong:
+        print(f"towerbench: {run_dir}: its row disagrees with the checks of its saved trajectory "
+              f"({'; '.join(wrong)}); running it again", file=sys.stderr)
         return None
     if row["status"] == "timeout" and timeout_s is not None:
         before = row.get("p_harness_timeout_s")

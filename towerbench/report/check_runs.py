@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 import pandas as pd
 
@@ -67,6 +68,19 @@ def problems(df: pd.DataFrame, expect: int | None, all_success: bool, must_succe
     return out
 
 
+def rejudge_problems(df: pd.DataFrame, root: Path) -> list[str]:
+    """Rows whose run directory (relative to ``root``) the judge contradicts, or that cannot be read."""
+    from towerbench.harness import judge, rundir
+
+    out = []
+    for _, r in df.iterrows():
+        try:
+            judge.check(root / str(r["run_dir"]))
+        except (rundir.DamagedRunError, rundir.MissingRunError) as e:
+            out.append(str(e))
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("csv")
@@ -75,9 +89,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--must-succeed", default="", help="comma-separated methods whose rows must all succeed")
     ap.add_argument("--clean", action="store_true", help="every row made by one commit from a clean tree")
     ap.add_argument("--clean-at", default=None, metavar="SHA", help="--clean, and that commit is SHA")
+    ap.add_argument("--rejudge", action="store_true",
+                    help="run the harness's checks again on each row's saved trajectory and compare the verdicts")
     a = ap.parse_args(argv)
     df = pd.read_csv(a.csv)
     found = problems(df, a.expect, a.all_success, tuple(m for m in a.must_succeed.split(",") if m))
+    if a.rejudge:
+        found += rejudge_problems(df, Path(a.csv).parent)
     if a.clean or a.clean_at:
         found += provenance_problems(df, a.clean_at)
     for p in found:

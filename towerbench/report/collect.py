@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from towerbench.harness import rundir
+from towerbench.harness import judge, rundir
 from towerbench.harness.io import atomic_write_text
 from towerbench.harness.schema import order, spec_of
 from towerbench.report.claims import compute
@@ -29,11 +29,13 @@ def _hidden(path: Path, root: Path) -> bool:
     return any(part.startswith(".") for part in path.relative_to(root).parts)
 
 
-def gather(roots: list[Path], out: Path) -> tuple[pd.DataFrame, list[str]]:
+def gather(roots: list[Path], out: Path, rejudge: bool = False) -> tuple[pd.DataFrame, list[str]]:
     """One row per verified run directory under ``roots`` (each directory once, however the roots overlap).
 
     A directory whose result.json is missing, unreadable or does not match its files
-    (checksums, column types) is skipped with a warning naming it.
+    (checksums, column types) is skipped with a warning naming it. With ``rejudge`` the harness's
+    checks run again on every saved trajectory, and a run whose row they contradict (an edit,
+    resealed) is skipped the same way, naming what it claims.
     """
     rows, warnings = [], []
     dirs: dict[Path, Path] = {}
@@ -48,7 +50,7 @@ def gather(roots: list[Path], out: Path) -> tuple[pd.DataFrame, list[str]]:
     for real in sorted(dirs):
         d = dirs[real]
         try:
-            row = rundir.read_row(d)
+            row = judge.check(d) if rejudge else rundir.read_row(d)
         except rundir.MissingRunError:
             warnings.append(f"{d}: no result.json (partial or interrupted run), skipped")
             continue
@@ -75,9 +77,11 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="gather run directories into runs.csv and summary tables")
     ap.add_argument("runs", nargs="*", default=["runs"], help="run directories to search (default: runs)")
     ap.add_argument("--out", default="results", help="where runs.csv and the tables go (default: results)")
+    ap.add_argument("--rejudge", action="store_true",
+                    help="run the harness's checks again on every saved trajectory; refuse runs their rows contradict")
     args = ap.parse_args(argv)
     out = Path(args.out)
-    df, warnings = gather([Path(r) for r in args.runs], out)
+    df, warnings = gather([Path(r) for r in args.runs], out, rejudge=args.rejudge)
     for w in warnings:
         print(f"collect: warning: {w}", file=sys.stderr)
     if df.empty:

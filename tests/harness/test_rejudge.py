@@ -1,0 +1,75 @@
+"""Nothing trusted that the judge has not seen: an edited, resealed result.json is refused by every reader that
+hands a run on (the CLI's cache, export, collect --rejudge, check_runs --rejudge), and an honest run passes."""
+
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+from towerbench.harness import judge, rundir
+
+ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
+ARGS = ["--config-dir", str(ROOT / "tests" / "conf"), "scenario=power_tower_2d4t_short", "method=hover"]
+
+
+def _app(*args):
+    return subprocess.run([sys.executable, "-m", "towerbench", *ARGS, *args], cwd=ROOT, capture_output=True,
+                          text=True, timeout=300, env=ENV)
+
+
+def _py(*args):
+    return subprocess.run([sys.executable, "-m", *args], cwd=ROOT, capture_output=True, text=True, timeout=300)
+
+
+@pytest.fixture()
+def edited(tmp_path):
+    """A hover run (held at home: not a solution), then its row edited to claim success and resealed with the
+    project's own digest, as the attack of issue 28 did."""
+    runs = tmp_path / "runs"
+    assert _app(f"runs_dir={runs}").returncode == 3
+    run = next(runs.glob("power_tower_2d4t_short/hover/seed0-*"))
+    assert judge.rejudge(run) == []  # honest: the judge agrees with the row
+    doc = json.loads((run / "result.json").read_text())
+    doc.update(success=True, stl_satisfied=True, robustness=0.5)
+    doc["row_sha256"] = rundir._row_digest(doc)
+    (run / "result.json").write_text(json.dumps(doc))
+    rundir.read_row(run)  # the checksums pass: only the judge can tell
+    return runs, run
+
+
+def test_the_judge_names_what_an_edited_row_claims(edited):
+    _, run = edited
+    wrong = judge.rejudge(run)
+    assert any(w.startswith("success: the row says True, the judge says False") for w in wrong)
+    assert any(w.startswith("robustness: the row says 0.5") for w in wrong)
+
+
+def test_the_cache_runs_an_edited_run_again_instead_of_trusting_it(edited):
+    runs, run = edited
+    proc = _app(f"runs_dir={runs}")
+    assert "cached" not in proc.stdout and "disagrees with the checks of its saved trajectory" in proc.stderr
+    assert proc.returncode == 3  # planned again: held at home, not a solution
+    assert rundir.read_row(run)["success"] is False and judge.rejudge(run) == []
+
+
+def test_export_refuses_an_edited_run_even_with_force(edited):
+    _, run = edited
+    for force in ([], ["--force"]):
+        proc = _py("towerbench.export", str(run), "--format", "csv", *force)
+        assert proc.returncode == 2 and "edited after it was written" in proc.stderr, proc.stderr
+        assert not (run / "export").exists()
+
+
+def test_collect_and_check_runs_rejudge_and_name_the_edited_run(edited, tmp_path):
+    runs, run = edited
+    out = tmp_path / "tables"
+    plain = _py("towerbench.collect", str(runs), "--out", str(out))
+    assert plain.returncode == 0  # without --rejudge the checksums are all it checks
+    check = _py("towerbench.check_runs", str(out / "runs.csv"), "--rejudge")
+    assert check.returncode == 1 and "edited after it was written" in check.stderr
+    judged = _py("towerbench.collect", str(runs), "--out", str(out), "--rejudge")
+    assert judged.returncode == 1  # no run left to collect
+    assert f"{run}: its row disagrees" in judged.stderr and "skipped" in judged.stderr
