@@ -22,7 +22,7 @@ from hydra.core.hydra_config import HydraConfig  # noqa: E402
 from hydra.types import RunMode  # noqa: E402
 from omegaconf import DictConfig, OmegaConf  # noqa: E402
 
-from towerbench.harness import slurm  # noqa: E402
+from towerbench.harness import limits, slurm  # noqa: E402
 from towerbench.harness.config import CONF_DIR, ConfigError, check_top, config_hash, harness_of, run_dir_of  # noqa: E402
 from towerbench.harness.isolate import Stopped  # noqa: E402
 from towerbench.harness.run import cached_row, error_row, run  # noqa: E402
@@ -96,6 +96,7 @@ def _terminate(signum, frame):  # SIGTERM: unwind like Ctrl-C, so children are k
 def main() -> None:
     """Entry point: Ctrl-C exits 130 and SIGTERM 143; files on disk are whole (atomic writes)."""
     signal.signal(signal.SIGTERM, _terminate)
+    limits.install(exit_code=2)  # a config file too large, or an alias bomb: one line, exit 2, within seconds
     try:
         app()
     except KeyboardInterrupt:

@@ -26,7 +26,7 @@ from typing import Any
 import pandas as pd
 from omegaconf import DictConfig
 
-from towerbench.harness import rundir
+from towerbench.harness import limits, rundir
 from towerbench.contract import PlanResult, Status
 from towerbench.harness.config import ConfigError, config_hash, run_dir_of, validate
 from towerbench.harness.execute import fly_and_check, plan_and_check, write_stage
@@ -71,6 +71,7 @@ def _compose(args: list[str]) -> DictConfig:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
+    limits.install()  # config files beyond the size and alias-expansion limits raise InputTooLarge
     if GlobalHydra.instance().is_initialized():  # inside a Hydra app, or after an earlier compose
         GlobalHydra.instance().clear()
     try:

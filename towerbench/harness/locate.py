@@ -13,10 +13,11 @@ import sys
 def main(argv: list[str] | None = None) -> int:
     from hydra import compose, initialize_config_dir
 
-    from towerbench.harness.config import CONF_DIR
-    from towerbench.harness.config import ConfigError, check_top, run_dir_of
+    from towerbench.harness import limits
+    from towerbench.harness.config import CONF_DIR, ConfigError, check_top, run_dir_of
     from towerbench.harness.rundir import DamagedRunError, MissingRunError, read_row
 
+    limits.install()
     argv = sys.argv[1:] if argv is None else argv
     if argv[:1] in (["-h"], ["--help"]):
         print(__doc__.strip())
