@@ -135,7 +135,7 @@ def main(argv: list[str] | None = None) -> int:
         fig, anim, n = build(data, flight, speed=args.speed, fps=args.fps, dpi=args.dpi, azim=args.azim)
         write(anim, n, out, args.fps, args.dpi, progress=not args.no_progress)
         plt.close(fig)
-    except (MissingRunError, DamagedRunError, AnimateError) as e:
+    except (MissingRunError, DamagedRunError, AnimateError, OSError) as e:
         print(f"animate: error: {e}", file=sys.stderr)
         return 2
     print(f"wrote {out} ({n} frames)")

@@ -29,6 +29,9 @@ def main(argv: list[str] | None = None) -> int:
     except (MissingRunError, DamagedRunError) as e:
         print(f"make_run_figs: error: {e}", file=sys.stderr)
         return 2
+    if len(argv) > 2 or (len(argv) == 2 and argv[1].startswith("-")):
+        print(f"make_run_figs: error: takes RUN_DIR [OUT_DIR] (got {' '.join(argv[1:])!r})", file=sys.stderr)
+        return 2
     out = Path(argv[1]) if len(argv) > 1 else data.path / "figures"
     figs = [("scene", lambda: fig_scene.make(data)), ("states", lambda: fig_states.make(data))]
     if flight is not None:
@@ -37,8 +40,13 @@ def main(argv: list[str] | None = None) -> int:
     for name, make in figs:
         fig = make()
         path = out / f"{name}.png"
-        atomic_save_figure(path, fig, dpi=130)
-        plt.close(fig)
+        try:
+            atomic_save_figure(path, fig, dpi=130)
+        except OSError as e:
+            print(f"make_run_figs: error: {e}", file=sys.stderr)
+            return 2
+        finally:
+            plt.close(fig)
         print(f"wrote {path}")
     return 0
 

@@ -153,7 +153,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"view: error: {e}", file=sys.stderr)
         return 2
     out = Path(args.out) if args.out else data.path / "figures" / "view.html"
-    atomic_write_text(out, make(data, flight).to_html(include_plotlyjs=True, full_html=True, auto_play=False))
+    try:
+        atomic_write_text(out, make(data, flight).to_html(include_plotlyjs=True, full_html=True, auto_play=False))
+    except OSError as e:
+        print(f"view: error: {e}", file=sys.stderr)
+        return 2
     print(f"wrote {out}")
     return 0
 

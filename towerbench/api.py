@@ -86,6 +86,11 @@ def overrides_of(scenario: str, method: str = "stl", seed: int = 0, *, flight: s
                  scenario_overrides: dict | None = None, method_options: dict | None = None,
                  flight_options: dict | None = None) -> list[str]:
     """The CLI's arguments for these choices: ``towerbench <these>`` runs the same config."""
+    for key, v in (("scenario_overrides", scenario_overrides), ("method_options", method_options),
+                   ("flight_options", flight_options)):
+        if v is not None and not isinstance(v, dict):
+            raise ConfigError(f"{key} must be a mapping of dotted keys to values, such as {{'params.T': 45}} "
+                              f"(got {v!r})")
     args = [f"scenario={scenario}", f"method={method}", f"seed={_value(seed)}"]
     if flight is not None:
         args.append(f"flight={flight}")

@@ -1,7 +1,6 @@
 """Bounded input: a config file beyond the size or alias-expansion limits is an exit 2 with one line, within
 seconds; SIGTERM is honoured at every stage of a run, before its child starts too."""
 
-import os
 import signal
 import subprocess
 import sys

@@ -118,8 +118,9 @@ def test_a_failed_rewrite_leaves_the_old_run_whole(runs, tmp_path):
     run = find_run(runs, "power_tower_2d4t_short", "stl")
     before = _snapshot(run)
     proc = _app(SHORT, "force=true", f"runs_dir={runs}", preexec=_limit_file_size)
-    assert proc.returncode != 0
+    assert proc.returncode == 1  # the run could not be written (issue 28: it was a crashed row, exit 3)
     assert "File too large" in proc.stderr and "Traceback" not in proc.stderr
+    assert "could not be written" in proc.stderr and "runs already on disk are unchanged" in proc.stderr
     assert _snapshot(run) == before
     assert [p for p in (runs / ".staging").iterdir()] == []
     rows = pd.read_csv(tmp_path / "t" / "runs.csv") if _collect(runs, out=tmp_path / "t").returncode == 0 else None

@@ -36,7 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-from towerbench.harness.io import atomic_write_json
+from towerbench.harness.io import atomic_write_json, ensure_dir
 from towerbench.harness import judge
 from towerbench.harness.rundir import DamagedRunError, MissingRunError, RunData, load_run
 
@@ -137,7 +137,7 @@ def export(run_dir: str | Path, fmt: str, dt: float, out: str | Path | None = No
         | {"run_dir": str(run.path), "row_sha256": row.get("row_sha256"), "Ts_s": float(run.t[1] - run.t[0])},
         "forced": bool(force and not row.get("success")),
     }
-    out.parent.mkdir(parents=True, exist_ok=True)
+    ensure_dir(out.parent)
     tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
     shutil.rmtree(tmp, ignore_errors=True)
     try:
@@ -174,7 +174,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     try:
         out = export(args.run_dir, args.format, args.dt, args.out, args.force)
-    except ExportError as e:
+    except (ExportError, OSError) as e:
         print(f"towerbench.export: error: {e}", file=sys.stderr)
         return 2
     meta = json.loads((out / MARKER).read_text())

@@ -82,7 +82,9 @@ def _value(v, kind: str) -> str:
 
 
 def planner_name(method: str, variant: str) -> str:
-    return method if not variant else f"{method} [{variant}]"
+    """One line of OMPL's log: a method, and its variant in brackets (line breaks and tabs become spaces)."""
+    name = method if not variant else f"{method} [{variant}]"
+    return " ".join(name.split())
 
 
 def experiment_log(scenario: str, df: pd.DataFrame, source: Path) -> str:
@@ -165,7 +167,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     try:
         paths = export(args.source, args.out)
-    except ExportError as e:
+    except (ExportError, OSError) as e:
         print(f"export_ompl: error: {e}", file=sys.stderr)
         return 2
     for p in paths:

@@ -13,7 +13,7 @@ import json
 import os
 from pathlib import Path
 
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig, ListConfig, OmegaConf
 
 from towerbench.harness import rundir
 from towerbench.options import check_fields, check_instance, option
@@ -63,6 +63,30 @@ def check_top(cfg: DictConfig) -> None:
         raise ConfigError(f"runs_dir must be a directory path (got {runs!r})")
 
 
+_ENVIRONMENT = ("${oc.env:", "${oc.decode:")
+
+
+def _no_environment(prefix: str, node) -> None:
+    """What is planned never comes from the environment: its values are recorded in every row and hashed.
+
+    A value of ``prefix`` (scenario, method, flight) that interpolates an environment variable,
+    quoted or not, is refused, naming the key; ``runs_dir`` may (a cluster's scratch folder).
+    """
+    raw = OmegaConf.to_container(node, resolve=False) if isinstance(node, (DictConfig, ListConfig)) else node
+
+    def walk(key: str, v) -> None:
+        if isinstance(v, dict):
+            for k, x in v.items():
+                walk(f"{key}.{k}", x)
+        elif isinstance(v, list):
+            for i, x in enumerate(v):
+                walk(f"{key}.{i}", x)
+        elif isinstance(v, str) and any(e in v.replace(" ", "") for e in _ENVIRONMENT):
+            raise ConfigError(f"{key} may not read the environment (got {v!r}): what is planned is recorded in "
+                              f"every row; give the value itself")
+    walk(prefix, raw)
+
+
 def _import(target: str):
     import importlib
 
@@ -73,22 +97,50 @@ def _import(target: str):
         raise ConfigError(f"_target_ {target!r} cannot be imported") from None
 
 
+def _scenario_builder(target: str):
+    """The scenario ``_target_``: a function annotated to return a Scenario (never any importable callable)."""
+    import typing
+
+    fn = _import(target)
+    try:
+        returns = typing.get_type_hints(fn).get("return") if callable(fn) else None
+    except Exception:  # annotations that do not resolve
+        returns = None
+    if returns is not Scenario:
+        raise ConfigError(f"scenario._target_ {target!r} is no scenario builder (a function annotated to return "
+                          f"towerbench.scenarios.Scenario, such as towerbench.scenarios.build_scenario)")
+    return fn
+
+
+def _method_class(target: str):
+    """The method ``_target_``: a class with ``validate`` and ``plan`` (the Method protocol), nothing else."""
+    import inspect
+
+    cls = _import(target)
+    if not (inspect.isclass(cls) and callable(getattr(cls, "plan", None)) and callable(getattr(cls, "validate", None))):
+        raise ConfigError(f"method._target_ {target!r} is no method (a class with validate and plan, see "
+                          f"towerbench.contract.Method)")
+    return cls
+
+
 def build_scenario_from_cfg(node: DictConfig) -> Scenario:
+    _no_environment("scenario", node)
     kw = OmegaConf.to_container(node, resolve=True)
     target = kw.pop("_target_", "towerbench.scenarios.build_scenario")
     try:
-        return _import(target)(**kw)
+        return _scenario_builder(target)(**kw)
     except TypeError as e:
         raise ConfigError(f"scenario: {e}") from None
 
 
 def build_method_from_cfg(node: DictConfig):
     """The method, its options checked against the class's typed fields (a string is no bool)."""
+    _no_environment("method", node)
     kw = OmegaConf.to_container(node, resolve=True)
     target = kw.pop("_target_", None)
     if target is None:
         raise ConfigError("method._target_ is missing")
-    cls = _import(target)
+    cls = _method_class(target)
     if dataclasses.is_dataclass(cls):
         kw = check_fields(cls, kw, "method", ConfigError)
     try:
@@ -150,6 +202,8 @@ def flight_of(cfg: DictConfig, scn: Scenario):
     from towerbench.sim import FlightConfig
 
     node = cfg.get("flight")
+    if node is not None:
+        _no_environment("flight", node)
     spec = OmegaConf.to_container(node, resolve=True) if node is not None else None
     fc = FlightConfig.from_config(spec, scn, int(cfg.seed))
     return fc if fc.enabled else None

@@ -21,6 +21,7 @@ from omegaconf import DictConfig, OmegaConf
 from towerbench.contract import PlanResult, Status
 from towerbench.harness import rundir
 from towerbench.harness.execute import fly_and_check, write_stage
+from towerbench.harness.worker import CANNOT_WRITE
 from towerbench.metrics.checks import evaluate_plan
 from towerbench.scenarios import Scenario
 
@@ -114,6 +115,10 @@ def _execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeou
         except (rundir.MissingRunError, rundir.DamagedRunError) as e:
             err = f"{err}\n{e}"
     code = proc.returncode
+    if code == CANNOT_WRITE:  # a full disk: like the parent's own write failing, no row and exit 1
+        rundir.discard(stage)
+        tail = " | ".join((err or "").strip().splitlines()[-2:])
+        raise OSError(f"the run process could not write its files ({tail})")
     if code < 0 and -code in STOPPED_FROM_OUTSIDE:
         rundir.discard(stage)
         raise Stopped(128 - code)

@@ -20,6 +20,7 @@ import sys
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
+CANNOT_WRITE = 74  # sysexits' EX_IOERR: the run's files could not be written
 
 
 def main(argv: list[str]) -> int:
@@ -30,7 +31,11 @@ def main(argv: list[str]) -> int:
     from towerbench.harness.execute import execute
 
     job = json.loads(Path(argv[0]).read_text())
-    execute(OmegaConf.create(job["config"]), Path(job["stage"]), job.get("overrides", ""))
+    try:
+        execute(OmegaConf.create(job["config"]), Path(job["stage"]), job.get("overrides", ""))
+    except OSError as e:  # the stage cannot be written (a full disk): no row can be, the parent says so
+        print(f"cannot write the run: {e}", file=sys.stderr)
+        return CANNOT_WRITE
     return 0
 
 

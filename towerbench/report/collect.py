@@ -88,10 +88,14 @@ def main(argv: list[str] | None = None) -> int:
         print(f"collect: error: no run found under {', '.join(args.runs)}; run `towerbench experiment=smoke` "
               f"(or another sweep) first", file=sys.stderr)
         return 1
-    atomic_write_text(out / "runs.csv", df.to_csv(index=False))
-    written = [out / "runs.csv", *write_tables(df, out)]
-    # from the file just written, so that claims.md is what `python -m towerbench.claims` computes from it
-    atomic_write_text(out / "claims.md", compute(pd.read_csv(out / "runs.csv")))
+    try:
+        atomic_write_text(out / "runs.csv", df.to_csv(index=False))
+        written = [out / "runs.csv", *write_tables(df, out)]
+        # from the file just written, so that claims.md is what `python -m towerbench.claims` computes from it
+        atomic_write_text(out / "claims.md", compute(pd.read_csv(out / "runs.csv")))
+    except OSError as e:  # each file is whole or absent (atomic writes)
+        print(f"collect: error: {e}", file=sys.stderr)
+        return 2
     written.append(out / "claims.md")
     counts = ", ".join(f"{n} {s}" for s, n in df["status"].value_counts().sort_index().items())
     print(f"collect: {len(df)} runs ({counts}) -> {', '.join(map(str, written))}")
