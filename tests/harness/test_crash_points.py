@@ -237,3 +237,25 @@ def test_cleanup_keeps_a_stage_whose_owner_lives_whatever_its_pid_says(tmp_path)
     p.join()
     removed = rundir.clean_stale(runs)  # the owner is gone: now it is stale
     assert len(removed) == 1 and sorted((runs / rundir.STAGING).iterdir()) == []
+
+
+def test_the_automatic_rerun_of_a_damaged_run_keeps_what_tools_wrote_into_it(tmp_path):
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    args = [sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
+            "scenario=power_tower_2d4t_short", "method=hover", f"runs_dir={tmp_path}"]
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
+    assert subprocess.run(args, cwd=ROOT, capture_output=True, env=env, timeout=300).returncode == 3
+    run_dir = next(tmp_path.glob("power_tower_2d4t_short/hover/seed0-*"))
+    (run_dir / "figures").mkdir()
+    (run_dir / "figures" / "view.html").write_text("<html></html>")
+    with open(run_dir / "trajectory.csv", "a") as f:
+        f.write("damage\n")
+    proc = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, env=env, timeout=300)
+    assert proc.returncode == 3 and "running it again" in proc.stderr
+    assert "figures/ carried over from the run it replaced" in proc.stderr
+    assert rundir.read_row(run_dir)["status"] == "solved"
+    assert (run_dir / "figures" / "view.html").read_text() == "<html></html>"
