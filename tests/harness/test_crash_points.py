@@ -231,7 +231,17 @@ def test_cleanup_keeps_a_stage_whose_owner_lives_whatever_its_pid_says(tmp_path)
     p = ctx.Process(target=owner)
     p.start()
     assert ready.wait(30)
-    assert rundir.clean_stale(runs) == []  # pid 999999 is dead here, but the owner holds the lock
+    # a run into the same runs_dir cleans stale stages first: pid 999999 is dead here, but the owner holds the lock
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    proc = subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
+                           "scenario=power_tower_2d4t_short", "method=hover", f"runs_dir={runs}"], cwd=ROOT,
+                          capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, PYTHONPATH=str(ROOT / "tests")))
+    assert proc.returncode == 3, proc.stderr
     assert len([d for d in (runs / rundir.STAGING).iterdir() if d.is_dir()]) == 1
     done.set()
     p.join()
