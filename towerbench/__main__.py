@@ -24,7 +24,7 @@ from omegaconf import DictConfig, OmegaConf  # noqa: E402
 
 from towerbench.harness import limits, slurm  # noqa: E402
 from towerbench.harness.config import CONF_DIR, ConfigError, check_top, config_hash, harness_of, run_dir_of  # noqa: E402
-from towerbench.harness.isolate import Stopped  # noqa: E402
+from towerbench.harness.isolate import Stopped, _stop, check_stopped  # noqa: E402
 from towerbench.harness.run import cached_row, error_row, run  # noqa: E402
 from towerbench.harness.rows import summary  # noqa: E402
 from towerbench.scenarios import ScenarioError  # noqa: E402
@@ -48,6 +48,7 @@ def app(cfg: DictConfig) -> str:
                 if not multirun and not row.get("success"):
                     sys.exit(3)
                 return f"cached:{row['status']}"
+        check_stopped()
         out = run(cfg, overrides=overrides, timeout_why=timeout_why)
     except (ScenarioError, ConfigError, ValueError, OverflowError, RecursionError) as e:
         msg = str(e) if not isinstance(e, RecursionError) else "the config nests too deeply"
@@ -89,8 +90,7 @@ def _within_slurm_job(cfg: DictConfig, hc) -> tuple[DictConfig, str]:
     return OmegaConf.merge(cfg, {"harness": {"timeout_s": timeout}}), why
 
 
-def _terminate(signum, frame):  # SIGTERM: unwind like Ctrl-C, so children are killed and temp files removed
-    raise SystemExit(128 + signum)
+_terminate = _stop  # SIGTERM: unwind like Ctrl-C, so children are killed and temp files removed
 
 
 def main() -> None:

@@ -55,8 +55,20 @@ class Stopped(SystemExit):
     """The run was stopped from outside (a signal to it or to its child); nothing of it was written."""
 
 
+_REQUESTED: list[int] = []  # the exit codes of the stop signals received
+
+
 def _stop(signum, frame):
+    """A stop signal: remembered, then raised. A raise that lands in a finaliser (``__del__``, a weakref
+    callback) is swallowed by Python, so ``check_stopped`` raises it again at the run's next step."""
+    _REQUESTED.append(128 + signum)
     raise Stopped(128 + signum)
+
+
+def check_stopped() -> None:
+    """Raise ``Stopped`` if a stop signal arrived (and its first raise was lost)."""
+    if _REQUESTED:
+        raise Stopped(_REQUESTED[0])
 
 
 def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float,
@@ -85,7 +97,13 @@ def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout
 
 def _execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float, overrides: str,
                       timeout_why: str) -> tuple[Path, dict]:
-    stage = rundir.new_stage(runs_dir)
+    with rundir.staged(runs_dir) as stage:  # a signal at any point below: the stage goes with the attempt
+        return _run_child(stage, cfg, scn, fc, runs_dir, timeout_s, overrides, timeout_why)
+
+
+def _run_child(stage: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float, overrides: str,
+               timeout_why: str) -> tuple[Path, dict]:
+    check_stopped()
     job = stage.with_name(stage.name + ".job.json")
     job.write_text(json.dumps({"config": OmegaConf.to_container(cfg, resolve=True), "stage": str(stage),
                                "overrides": overrides}))
@@ -95,6 +113,7 @@ def _execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeou
                                 stderr=subprocess.PIPE, text=True, start_new_session=True,
                                 preexec_fn=_die_with_parent)
         try:
+            check_stopped()
             _, err = proc.communicate(timeout=timeout_s)
         except subprocess.TimeoutExpired:
             _kill(proc)

@@ -21,7 +21,7 @@ from towerbench.contract import Status
 from towerbench.harness import judge, rundir
 from towerbench.harness.config import ConfigError, _error_hash, _select, config_hash, harness_of, run_dir_of, validate
 from towerbench.harness.execute import execute
-from towerbench.harness.isolate import execute_in_child
+from towerbench.harness.isolate import check_stopped, execute_in_child
 from towerbench.harness.provenance import provenance
 
 
@@ -59,7 +59,8 @@ def prepare_runs_dir(cfg: DictConfig) -> Path:
     runs = Path(cfg.runs_dir)
     try:
         runs.mkdir(parents=True, exist_ok=True)
-        probe = rundir.new_stage(runs)
+        with rundir.staged(runs) as probe:
+            pass
         rundir.discard(probe)
     except OSError as e:
         raise ConfigError(f"runs_dir = {str(runs)!r} cannot hold runs ({e.strerror or e})") from None
@@ -82,15 +83,22 @@ def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None, ti
     job's time limit); a timeout row's message gives it.
     """
     scn, _, fc = validate(cfg)
+    check_stopped()
     h = harness_of(cfg)
     isolate = h.isolate if isolate is None else isolate
     runs = prepare_runs_dir(cfg)
+    check_stopped()
     dest = run_dir_of(cfg, config_hash(cfg, scn))
     if isolate:
         stage, row = execute_in_child(cfg, scn, fc, runs, h.timeout_s, overrides, timeout_why)
     else:
         with rundir.staged(runs) as stage:
             row = execute(cfg, stage, overrides)
+    try:
+        check_stopped()  # a stop asked for during the run: the attempt is abandoned, its stage removed
+    except BaseException:
+        rundir.discard(stage)
+        raise
     return Outcome(row, dest, rundir.commit(stage, dest))
 
 
