@@ -6,6 +6,7 @@ reader finds exactly one whole run of that config, and after the next plain run 
 commits of one config all end in a whole run, and a reader never finds none.
 """
 
+import copy
 import json
 import multiprocessing as mp
 import os
@@ -23,12 +24,20 @@ from towerbench.harness.run import cached_row, run
 HOOKED = ("rename", "replace", "mkdir", "rmdir", "unlink", "remove", "open")
 
 
-def _cfg(runs):
-    import towerbench.api as tb
+_TEMPLATE = []
 
-    cfg = tb._compose(["scenario=power_tower_2d4t_short", f"runs_dir={runs}", "harness.isolate=false", "force=true"])
-    with open_dict(cfg):
-        cfg.method = OmegaConf.create({"_target_": "bad_methods.HoverMethod", "name": "hover"})
+
+def _cfg(runs):
+    """The config of the replaced run (composed once: Hydra's compose costs more than the run), in ``runs``."""
+    if not _TEMPLATE:
+        import towerbench.api as tb
+
+        cfg = tb._compose(["scenario=power_tower_2d4t_short", "harness.isolate=false", "force=true"])
+        with open_dict(cfg):
+            cfg.method = OmegaConf.create({"_target_": "bad_methods.HoverMethod", "name": "hover"})
+        _TEMPLATE.append(cfg)
+    cfg = copy.deepcopy(_TEMPLATE[0])
+    cfg.runs_dir = str(runs)
     return cfg
 
 
