@@ -473,8 +473,28 @@ def _xyz(cols: dict, names: list[str]) -> np.ndarray:
     return np.stack([cols[c] for c in names], axis=-1)
 
 
+def _steady(path: Path, load):
+    """``load(path)``, read again when a commit swapped another run in while it read (so the row and the
+    files it returns are of one run)."""
+    for _ in range(16):
+        before = _identity(path)
+        try:
+            out = load(path)
+        except (DamagedRunError, MissingRunError):
+            if before is None or _identity(path) == before:
+                raise
+            continue
+        if _identity(path) == before:
+            return out
+    return load(path)
+
+
 def load_run(path: str | Path) -> RunData:
     """A saved run with its plan, verified against its checksums (MissingRunError when there is no plan)."""
+    return _steady(Path(path), _load_run)
+
+
+def _load_run(path: Path) -> RunData:
     from towerbench.scenarios import scenario_from_json
 
     path = Path(path)
@@ -504,8 +524,12 @@ class FlightData:
 
 
 def load_flight(path: str | Path) -> FlightData:
-    path = Path(path)
-    run = load_run(path)
+    """A flown run: its plan (``load_run``), the flown states and flight.json, all of one run."""
+    return _steady(Path(path), _load_flight)
+
+
+def _load_flight(path: Path) -> FlightData:
+    run = _load_run(path)
     missing = [f for f in ("flown.csv", "flight.json") if f not in run.row["files"]]
     if missing:
         raise MissingRunError(f"{path}: not a flown run (missing {', '.join(missing)}); run `towerbench ... "
