@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from towerbench.harness.rundir import RunData  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
-from paper_figs.registry import Rows, figure  # noqa: E402
+from paper_figs.registry import one_run_figure  # noqa: E402
 
 
 def make(data: RunData, *, elev: float = 28, azim: float = -60):
@@ -31,16 +31,9 @@ def make(data: RunData, *, elev: float = 28, azim: float = -60):
     return fig
 
 
-def _scene(name: str, scenario: str, method: str) -> None:
-    @figure(name, f"no successful {scenario}/{method} run")
-    def draw(rows: Rows):
-        run = rows.run(scenario, method)
-        return None if run is None else make(run)
-
-
 # Figs. 3, 5, 4 and 8 of the paper: one saved run each
 for _name, _scenario, _method in (("fig03_scene_stl.png", "power_tower_2d4t", "stl"),
                                   ("fig05_scene_stl_energy.png", "power_tower_2d4t_ea", "stl_energy"),
                                   ("fig04_scene_stl_4d8t.png", "power_tower_4d8t", "stl"),
                                   ("fig08_scene_rrtstar.png", "power_tower_2d4t", "rrtstar")):
-    _scene(_name, _scenario, _method)
+    one_run_figure(_name, _scenario, _method, make)

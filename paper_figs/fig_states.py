@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from towerbench.harness.rundir import RunData  # noqa: E402
 from towerbench.scenarios.draw import drone_colour  # noqa: E402
-from paper_figs.registry import Rows, figure  # noqa: E402
+from paper_figs.registry import one_run_figure  # noqa: E402
 
 AXIS_COLOURS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}
 
@@ -52,15 +52,8 @@ def make(data: RunData):
     return fig
 
 
-def _states(name: str, scenario: str, method: str) -> None:
-    @figure(name, f"no successful {scenario}/{method} run")
-    def draw(rows: Rows):
-        run = rows.run(scenario, method)
-        return None if run is None else make(run)
-
-
 # Figs. 10, 11 and 8b of the paper: one saved run each
 for _name, _scenario, _method in (("fig10_states_stl.png", "power_tower_2d4t", "stl"),
                                   ("fig11_states_stl_energy.png", "power_tower_2d4t_ea", "stl_energy"),
                                   ("fig08b_states_rrtstar.png", "power_tower_2d4t", "rrtstar")):
-    _states(_name, _scenario, _method)
+    one_run_figure(_name, _scenario, _method, make)

@@ -36,12 +36,22 @@ REGISTRY: dict[str, Entry] = {}
 def figure(name: str, needs: str, kind: str = "png"):
     """Register ``draw(rows)`` as the figure ``name``; a second figure of the same name is a bug."""
     def register(draw):
-        if name in REGISTRY and REGISTRY[name].draw.__qualname__ != draw.__qualname__:
+        prev = REGISTRY[name].draw if name in REGISTRY else None
+        if prev is not None and (prev.__module__, prev.__qualname__) != (draw.__module__, draw.__qualname__):
             raise ValueError(f"figure {name!r} is registered twice ({REGISTRY[name].draw.__qualname__}, "
                              f"{draw.__qualname__})")
         REGISTRY[name] = Entry(name, needs, draw, kind)
         return draw
     return register
+
+
+def one_run_figure(name: str, scenario: str, method: str, make) -> None:
+    """Register ``make(run)`` as the figure ``name`` of the saved run ``Rows.run(scenario, method)`` picks."""
+    def draw(rows: "Rows"):
+        run = rows.run(scenario, method)
+        return None if run is None else make(run)
+    draw.__module__ = make.__module__  # the figure is its module's, as if it had written draw itself
+    figure(name, f"no successful {scenario}/{method} run")(draw)
 
 
 def discover() -> list[Entry]:

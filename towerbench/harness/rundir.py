@@ -185,12 +185,15 @@ def clean_stale(runs_dir: str | Path) -> list[Path]:
     return removed
 
 
-def _whole(path: Path) -> bool:
+def _row_or_none(path: Path) -> dict | None:
     try:
-        read_row(path)
-        return True
+        return read_row(path)
     except (MissingRunError, DamagedRunError, OSError):
-        return False
+        return None
+
+
+def _whole(path: Path) -> bool:
+    return _row_or_none(path) is not None
 
 
 def _finish(root: Path, base: str) -> list[Path]:
@@ -292,10 +295,8 @@ def commit(stage: Path, dest: Path) -> bool:
 
 
 def _completed(path: Path) -> bool:
-    try:
-        return read_row(path)["status"] not in FAILED
-    except (MissingRunError, DamagedRunError, OSError):
-        return False
+    row = _row_or_none(path)
+    return row is not None and row["status"] not in FAILED
 
 
 _RENAME_EXCHANGE = 2
@@ -379,15 +380,7 @@ def read_row(run_dir: str | Path, *, verify_files: bool = True) -> dict:
     was read then mixes two runs and fails its checksums, so it is read again from the new one. Only a
     run that fails while it stays in place is damaged.
     """
-    run_dir = Path(run_dir)
-    for _ in range(16):
-        before = _identity(run_dir)
-        try:
-            return _read_row(run_dir, verify_files)
-        except (DamagedRunError, MissingRunError):
-            if before is None or _identity(run_dir) == before:
-                raise
-    return _read_row(run_dir, verify_files)
+    return _steady(Path(run_dir), lambda p: _read_row(p, verify_files))
 
 
 def _identity(path: Path):
