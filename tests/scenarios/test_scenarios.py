@@ -166,3 +166,30 @@ def test_draw(tower):
     # one collection per obstacle, target and home
     assert len(ax.collections) >= len(tower.obstacles) + len(tower.targets) + len(tower.homes)
     plt.close(fig)
+
+
+def test_a_region_with_facets_of_different_sizes_draws_within_its_own_bounds():
+    """A hexagonal prism has 6-gon caps and 4-gon sides. matplotlib 3.11 pads a ragged list of polygons with
+    uninitialised memory and autoscales on it (CI once failed on infinite z limits); the faces handed over are
+    one array whose every vertex is one of the region's, so the data limits are the region's box."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from towerbench.scenarios.draw import _polys, face_array
+    from towerbench.scenarios.geometry import Region
+
+    prism = Region.from_prism("hex", [1.0, 2.0], 1.5, 6, [0.5, 4.0])
+    assert sorted({len(f) for f in prism.hull_faces()}) == [4, 6]
+    faces = face_array(prism)
+    assert faces.shape == (8, 6, 3)
+    on_vertex = np.min(np.linalg.norm(faces[:, :, None, :] - prism.vertices[None, None], axis=-1), axis=-1)
+    assert on_vertex.max() < 1e-12
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    _polys(ax, prism, "tab:red", 0.2)
+    lo, hi = prism.vertices.min(axis=0), prism.vertices.max(axis=0)
+    assert np.allclose(ax.xy_dataLim.get_points(), [lo[:2], hi[:2]])
+    assert np.allclose(ax.zz_dataLim.intervalx, [lo[2], hi[2]])
+    plt.close(fig)

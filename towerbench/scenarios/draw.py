@@ -11,10 +11,22 @@ def drone_colour(drone: int) -> str:
     return CLUSTER_COLOURS[(drone - 1) % len(CLUSTER_COLOURS)]
 
 
+def face_array(region) -> np.ndarray:
+    """The region's facets as one (faces, most vertices, 3) array, a shorter facet padded with its last vertex.
+
+    matplotlib 3.11 pads a ragged list of polygons with uninitialised memory and autoscales on it, which
+    at random gives infinite axis limits ("Axis limits cannot be NaN or Inf"); a padded vertex repeats
+    the last one, so the polygon drawn is the same.
+    """
+    faces = region.hull_faces()
+    most = max(len(f) for f in faces)
+    return np.stack([np.vstack([f, np.repeat(f[-1:], most - len(f), axis=0)]) for f in faces])
+
+
 def _polys(ax, region, colour, alpha, edge="k", lw=0.3):
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    pc = Poly3DCollection(region.hull_faces(), facecolor=colour, edgecolor=edge, linewidths=lw, alpha=alpha)
+    pc = Poly3DCollection(face_array(region), facecolor=colour, edgecolor=edge, linewidths=lw, alpha=alpha)
     ax.add_collection3d(pc)
     return pc
 
