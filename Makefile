@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 RUN := scenario=power_tower_2d4t method=stl seed=0
 
-.PHONY: run test smoke paper figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
+.PHONY: run test smoke wheel-check paper figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -28,6 +28,11 @@ smoke: $(STAMP)
 	$(BIN)/towerbench scenario=power_tower_2d4t_short method=stl flight=nominal runs_dir=runs/smoke
 	$(BIN)/python -m towerbench.collect runs/smoke --out runs/smoke/tables
 	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 7 --must-succeed stl,stl_energy
+
+# the wheel is the product: built, installed into a fresh venv outside the checkout, and used from
+# an empty folder (plan, locate, view, animate, export, collect, report, the API)
+wheel-check:
+	PY=$(PY) scripts/wheel_check.sh
 
 # A single-node Slurm cluster on this machine (scripts/slurm_cluster.sh): its Debian packages
 # (as root), up and down, and CI's Slurm stage: the smoke sweep through hydra/launcher=slurm,

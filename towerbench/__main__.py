@@ -94,11 +94,31 @@ _terminate = _stop  # SIGTERM: unwind like Ctrl-C, so children are killed and te
 
 
 def main() -> None:
-    """Entry point: Ctrl-C exits 130 and SIGTERM 143; files on disk are whole (atomic writes)."""
+    """Entry point: Ctrl-C exits 130 and SIGTERM 143; files on disk are whole (atomic writes).
+
+    ``--help`` and ``--version`` are towerbench's own (towerbench.harness.cli); Hydra's composition
+    errors (a misspelt option or key) are one line with the nearest names, exit 2.
+    """
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    from towerbench.harness import cli
+
+    args = sys.argv[1:]
+    if any(a in ("-h", "--help") for a in args):
+        print(cli.help_text())
+        return
+    if "--version" in args or "-V" in args:
+        print(cli.version_text())
+        return
     signal.signal(signal.SIGTERM, _terminate)
     limits.install(exit_code=2)  # a config file too large, or an alias bomb: one line, exit 2, within seconds
+    os.environ.setdefault("HYDRA_FULL_ERROR", "1")  # Hydra's errors reach us, to be told in one line
     try:
         app()
+    except (HydraException, OmegaConfBaseException) as e:
+        print(f"towerbench: error: {cli.explain(e, args)}", file=sys.stderr)
+        sys.exit(2)
     except KeyboardInterrupt:
         print("towerbench: interrupted; finished runs are kept, re-run to resume", file=sys.stderr)
         sys.exit(130)

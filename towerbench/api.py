@@ -28,12 +28,11 @@ from omegaconf import DictConfig
 
 from towerbench.harness import limits, rundir
 from towerbench.contract import PlanResult, Status
-from towerbench.harness.config import ConfigError, config_hash, run_dir_of, validate
+from towerbench.harness.config import CONF_DIR, ConfigError, config_hash, run_dir_of, validate
 from towerbench.harness.execute import fly_and_check, plan_and_check, write_stage
 from towerbench.harness.run import prepare_runs_dir
 from towerbench.scenarios import Scenario
 
-CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
 # the keys Hydra leaves out of a run's `overrides` column (conf/config.yaml, override_dirname)
 _NOT_A_VARIANT = ("scenario=", "method=", "seed=", "runs_dir=", "force=", "harness.")
 

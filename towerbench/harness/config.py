@@ -19,9 +19,17 @@ from towerbench.harness import rundir
 from towerbench.options import check_fields, check_instance, option
 from towerbench.scenarios import Scenario
 
-# the configs: conf/ beside the package in a checkout
-CONF_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "conf")
 
+
+def _conf_dir() -> str:
+    """The configs: ``towerbench/conf`` in an installed wheel, else the checkout's top-level ``conf/``."""
+    package = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    installed = os.path.join(package, "conf")
+    return installed if os.path.isfile(os.path.join(installed, "config.yaml")) else \
+        os.path.join(os.path.dirname(package), "conf")
+
+
+CONF_DIR = _conf_dir()
 
 SEED_MAX = 2**32 - 1  # OMPL's and numpy's seeds are 32-bit
 

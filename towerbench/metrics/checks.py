@@ -158,6 +158,24 @@ def evaluate_plan(scn: Scenario, result: PlanResult) -> tuple[Status, dict]:
     if not traj.is_finite():
         return Status.INVALID_OUTPUT, nan_metrics(scn)
     m = evaluate_trajectory(scn, traj)
-    m["success"] = bool(status.has_plan and m["stl_satisfied"] and m["collision_free"] and m["in_workspace"]
-                        and m["separated"] and m["within_bounds"] and m["consistent"])
+    m["success"] = bool(status.has_plan and all(m[c] for c in CHECKS))
     return status, m
+
+
+# every check a plan must pass to be a solution, beside the solver claiming one (Status.has_plan)
+CHECKS = ("stl_satisfied", "collision_free", "in_workspace", "separated", "within_bounds", "consistent")
+
+
+def failed_checks(row: dict) -> list[str]:
+    """Why a row is not a solution: the checks its plan failed (by column name), ``no plan`` when there
+    was none to check, or ``status <status>`` when every check passed but the method claimed no plan.
+    A solution gives []."""
+    def passed(v) -> bool:
+        return v is True or str(v) in ("True", "true", "1", "1.0")
+
+    if row.get("success") is True or passed(row.get("success")):
+        return []
+    if all(row.get(c) is None or (isinstance(row.get(c), float) and math.isnan(row[c])) for c in CHECKS[1:]):
+        return ["no plan"]
+    failed = [c for c in CHECKS if not passed(row.get(c))]
+    return failed or [f"status {row.get('status')}"]

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# CI's wheel stage (make wheel-check): the wheel is the product. Builds the wheel from this checkout,
+# installs it into a fresh venv outside the checkout, and from an empty folder plans, locates, views,
+# animates, exports, collects, reports and calls the API, as a new user would. Nothing here may read
+# the checkout: the folder is empty and the venv holds only the wheel and its dependencies.
+set -euo pipefail
+ROOT="$(cd "$(dirname "$0")/.." && pwd)"
+PY="${PY:-python3}"
+WORK="$(mktemp -d /tmp/towerbench-wheel.XXXXXX)"
+trap 'rm -rf "$WORK"' EXIT
+step() { echo "wheel-check: $*"; }
+
+step "build the wheel from $ROOT"
+"$PY" -m pip wheel -q --no-deps -w "$WORK/dist" "$ROOT" >/dev/null
+WHEEL="$(ls "$WORK"/dist/towerbench-*.whl)"
+for member in towerbench/conf/config.yaml towerbench/conf/scenario/power_tower_2d4t.yaml \
+              paper_figs/view.py paper_figs/animate.py paper_figs/make_all.py towerbench/report/collect.py \
+              towerbench/export/mrs.py; do
+  "$PY" -c "import sys, zipfile; sys.exit(0 if sys.argv[2] in zipfile.ZipFile(sys.argv[1]).namelist() else 1)" \
+    "$WHEEL" "$member" || { echo "wheel-check: $member is not in $(basename "$WHEEL")" >&2; exit 1; }
+done
+
+step "install $(basename "$WHEEL") into a fresh venv"
+"$PY" -m venv "$WORK/venv"
+"$WORK/venv/bin/python" -m pip install -q "$WHEEL" 2>&1 | grep -v "^WARNING: Location" || true
+"$WORK/venv/bin/python" -c "import towerbench" || { echo "wheel-check: the wheel did not install" >&2; exit 1; }
+BIN="$WORK/venv/bin"
+mkdir "$WORK/empty"
+cd "$WORK/empty"
+export PATH="$BIN:$PATH"
+export PYTHONPATH=  # nothing of the checkout on the path
+
+step "the package is the installed one, not the checkout"
+python - "$ROOT" <<'EOF'
+import sys, towerbench, paper_figs
+from towerbench.harness.config import CONF_DIR
+for where in (towerbench.__file__, paper_figs.__file__, CONF_DIR):
+    assert not where.startswith(sys.argv[1]), f"{where} is in the checkout"
+print("  towerbench", towerbench.__version__, "from", towerbench.__file__)
+EOF
+
+RUN=(scenario=power_tower_2d4t_short method=stl seed=3)
+step "towerbench ${RUN[*]}"
+towerbench "${RUN[@]}"
+step "python -m towerbench.locate"
+RUN_DIR="$(python -m towerbench.locate "${RUN[@]}")"
+step "python -m paper_figs.view|make_run_figs|animate $RUN_DIR"
+python -m paper_figs.view "$RUN_DIR" --out view.html
+python -m paper_figs.make_run_figs "$RUN_DIR" figs
+python -m paper_figs.animate "$RUN_DIR" --out fleet.gif --fps 4 --dpi 40 --no-progress
+step "python -m towerbench.export|export_ompl|collect|claims"
+python -m towerbench.export "$RUN_DIR" --format mrs --out mrs
+rc=0; towerbench scenario=power_tower_2d4t_short method=rrtstar seed=3 >/dev/null || rc=$?
+[ "$rc" = 0 ] || [ "$rc" = 3 ] || { echo "wheel-check: towerbench method=rrtstar exited $rc" >&2; exit 1; }
+python -m towerbench.collect runs --out tables
+python -m towerbench.export_ompl tables/runs.csv --out tb.log
+python -m towerbench.claims tables >/dev/null
+step "python -m paper_figs.make_all tables"
+python -m paper_figs.make_all tables
+step "the API"
+python - <<'EOF'
+import towerbench.api as tb
+res = tb.plan("power_tower_2d4t_short", method="stl", seed=5)
+assert res.success, res
+assert res.trajectory is not None and len(res.trajectory) > 0
+print("  ", res)
+EOF
+for f in view.html figs fleet.gif mrs tables/runs.csv tb.power_tower_2d4t_short.log; do
+  [ -e "$f" ] || { echo "wheel-check: $f was not written" >&2; exit 1; }
+done
+step "ok: planned, located, viewed, animated, exported, collected, reported and called from the wheel alone"

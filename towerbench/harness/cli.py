@@ -1,0 +1,171 @@
+"""What the ``towerbench`` command says of itself: its help, its version, and one-line errors with "did you mean".
+
+The help is built from the configs themselves (each option of a config group is a YAML file in
+``CONF_DIR/<group>``; its description is the file's first comment sentence), so a new method or
+scenario file appears in ``towerbench --help`` without editing this module.
+"""
+
+from __future__ import annotations
+
+import difflib
+import os
+import re
+from pathlib import Path
+
+from towerbench.harness.config import CONF_DIR
+
+# the config groups a user picks from, in the order the help lists them
+GROUPS = ("scenario", "method", "flight", "experiment", "suite")
+
+COMMON = (
+    ("seed=N", "the run's seed, 0..2^32-1 (seeds the initial guess, RRT*'s sampler, gusts and pushes)"),
+    ("runs_dir=DIR", "where run directories go (default runs)"),
+    ("force=true", "repeat a run that runs_dir already holds with the same config"),
+    ("scenario.params.T=45", "any scenario, method or flight key, dotted (method.max_iter=500)"),
+    ("harness.timeout_s=600", "kill a run that takes longer: a timeout row (default 3600)"),
+    ("-m a=x,y b=z", "a sweep over every combination; hydra/launcher=joblib (parallel) or slurm"),
+)
+
+EXIT_CODES = (
+    (0, "the plan passed every check (a sweep: it finished)"),
+    (1, "the run could not be written (a full disk); what was on disk is unchanged"),
+    (2, "bad input: one line naming the key and the value; nothing written"),
+    (3, "the run finished and wrote its row, but the plan is not a checked solution"),
+    (4, "a Slurm sweep: Slurm ended some jobs without their result"),
+    (130, "interrupted (Ctrl-C); 143 stopped by SIGTERM. Finished runs are kept"),
+)
+
+
+def options(group: str, conf_dir: str | os.PathLike = CONF_DIR) -> dict[str, str]:
+    """{option: one-line description} of a config group (``scenario``: one entry per conf/scenario/*.yaml)."""
+    folder = Path(conf_dir) / group
+    if not folder.is_dir():
+        return {}
+    return {f.stem: describe(f) for f in sorted(folder.glob("*.yaml"))}
+
+
+# a full stop after these is an abbreviation, not the end of the sentence
+_ABBREVIATIONS = ("al", "Fig", "Figs", "eq", "Eq", "Sec", "e.g", "i.e", "vs", "cf", "Tab", "No")
+_END = re.compile(r"(?<=[.:])(\s|$)")
+
+
+def describe(path: Path) -> str:
+    """A config file's first comment sentence (after ``# @package``), on one line."""
+    words = []
+    for line in path.read_text().splitlines():
+        s = line.strip()
+        if not s.startswith("#"):
+            if words:
+                break
+            continue
+        s = s.lstrip("#").strip()
+        if s.startswith("@package"):
+            continue
+        if not s and words:
+            break
+        words.append(s)
+    text = " ".join(words)
+    for m in _END.finditer(text):
+        head = text[:m.start()]
+        last = re.split(r"[\s(]", head[:-1])[-1] if head else ""
+        if head.endswith(":") or (last not in _ABBREVIATIONS and not re.fullmatch(r"[A-Z]", last)):
+            text = head
+            break
+    text = text.rstrip(":.")
+    if text.count("(") > text.count(")"):  # the sentence went on past the line: drop the open aside
+        text = text[:text.rfind("(")].rstrip()
+    return text if len(text) <= 110 else text[:107].rstrip() + "..."
+
+
+def help_text(conf_dir: str | os.PathLike = CONF_DIR) -> str:
+    from towerbench import __version__
+
+    out = [f"towerbench {__version__}: plan drone-fleet missions from STL and benchmark the planners",
+           "",
+           "usage: towerbench [group=option ...] [key=value ...]      one run",
+           "       towerbench -m group=a,b [key=x,y ...]              a sweep over every combination",
+           "       towerbench --help | --version",
+           "",
+           "example: towerbench scenario=power_tower_2d4t method=stl seed=0"]
+    for group in GROUPS:
+        opts = options(group, conf_dir)
+        if not opts:
+            continue
+        default = _default(group, conf_dir)
+        out += ["", f"{group}=" + ("  (default " + default + ")" if default else "")]
+        width = max(len(k) for k in opts)
+        out += [f"  {k:<{width}}  {v}" for k, v in opts.items()]
+    width = max(len(k) for k, _ in COMMON)
+    out += ["", "common overrides:"] + [f"  {k:<{width}}  {v}" for k, v in COMMON]
+    out += ["", "exit codes:"] + [f"  {c:>3}  {v}" for c, v in EXIT_CODES]
+    out += ["", "A run is runs_dir/<scenario>/<method>/seed<seed>-<config hash>; the same config is not run twice.",
+            "python -m towerbench.locate ARGS prints where; python -m towerbench.collect gathers runs into tables.",
+            "Docs: the README and docs/ (mkdocs serve)."]
+    return "\n".join(out)
+
+
+def _default(group: str, conf_dir) -> str:
+    text = (Path(conf_dir) / "config.yaml").read_text()
+    m = re.search(rf"^\s*-\s*{group}:\s*([\w.-]+)", text, re.M)
+    return m.group(1) if m and m.group(1) != "null" else ""
+
+
+def version_text() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    from towerbench import __version__
+
+    parts = [f"towerbench {__version__}"]
+    for dist in ("casadi", "ompl", "highspy"):
+        try:
+            parts.append(f"{dist} {version(dist)}")
+        except PackageNotFoundError:
+            parts.append(f"{dist} (not installed)")
+    return ", ".join(parts)
+
+
+def did_you_mean(word: str, choices) -> str:
+    """`` (did you mean a or b?)`` for the nearest of ``choices``, or ``""`` when none is near."""
+    near = difflib.get_close_matches(word, list(choices), n=3, cutoff=0.6)
+    if not near:
+        return ""
+    return " (did you mean " + " or ".join(near) + "?)"
+
+
+def explain(exc: BaseException, argv: list[str]) -> str:
+    """One line for a Hydra composition error: what was not found, the key or the value, and the nearest names."""
+    from hydra.errors import MissingConfigException
+
+    first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+    if isinstance(exc, MissingConfigException) and exc.missing_cfg_file and "/" in exc.missing_cfg_file:
+        group, name = exc.missing_cfg_file.rsplit("/", 1)
+        available = list(exc.options or []) or list(options(group))
+        return (f"{group}={name}: no such {group}{did_you_mean(name, available)}; "
+                f"options: {', '.join(sorted(available)) or 'none'}")
+    m = re.search(r"Could not override '([^']+)'", first) or re.search(r"Key '([^']+)' is not in struct", first)
+    if m:
+        key = m.group(1)
+        parent, _, leaf = key.rpartition(".")
+        known = _keys_at(parent, [a for a in argv if not a.split("=", 1)[0].lstrip("+~") == key])
+        hint = did_you_mean(leaf, known) if known else ""
+        where = f"under {parent}" if parent else "at the top"
+        return f"{key}: no such key {where}{hint}" + ("" if hint else f"; keys {where}: {', '.join(sorted(known))}"
+                                                      if known else "")
+    return first
+
+
+def _keys_at(parent: str, argv: list[str]) -> list[str]:
+    """The keys of the config node ``parent`` (dotted; "" the top) composed from ``argv``, or [] if it does not compose."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+    from omegaconf import DictConfig, OmegaConf
+
+    args = [a for a in argv if "=" in a and "," not in a.split("=", 1)[1] and not a.startswith(("-", "hydra.", "hydra/"))]
+    try:
+        GlobalHydra.instance().clear()
+        with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
+            cfg = compose(config_name="config", overrides=args)
+        node = OmegaConf.select(cfg, parent) if parent else cfg
+        return [str(k) for k in node.keys()] if isinstance(node, DictConfig) else []
+    except Exception:  # a second error in the same arguments: the first one is what the user gets told
+        return []
