@@ -32,7 +32,7 @@ mv "$scratch/runs" results/runs
 rm -rf results/runs.old
 # the tables, figures and claims by the same commit's code, into this tree's results/
 in_tree() { (cd "$tree" && PYTHONPATH="$tree" "$PY" "$@"); }
-in_tree -m towerbench.collect "$ROOT/results/runs" --out "$ROOT/results"
+in_tree -m towerbench.collect "$ROOT/results/runs" --out "$ROOT/results" --force
 in_tree -m paper_figs.make_all "$ROOT/results"
 in_tree -m towerbench.claims "$ROOT/results" --readme "$ROOT/README.md"
 echo "make paper: results/ regenerated at $sha; commit results/ and README.md"

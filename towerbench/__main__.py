@@ -30,8 +30,16 @@ from towerbench.harness.rows import summary  # noqa: E402
 from towerbench.scenarios import ScenarioError  # noqa: E402
 
 
+def _outcome(status: str, row: dict | None) -> dict:
+    """A job's return value, which the sweep's closing line counts: its status, success and failed checks."""
+    from towerbench.metrics.checks import failed_checks
+
+    row = row or {}
+    return {"status": status, "success": bool(row.get("success")), "failed": failed_checks(row)}
+
+
 @hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="config")
-def app(cfg: DictConfig) -> str:
+def app(cfg: DictConfig) -> dict:
     hc = HydraConfig.get()
     multirun = hc.mode == RunMode.MULTIRUN
     overrides = str(hc.job.override_dirname or "")
@@ -47,7 +55,7 @@ def app(cfg: DictConfig) -> str:
                       f"{'' if row.get('success') else ' (not a checked solution)'} -> {run_dir}")
                 if not multirun and not row.get("success"):
                     sys.exit(3)
-                return f"cached:{row['status']}"
+                return _outcome(f"cached:{row['status']}", row)
         check_stopped()
         out = run(cfg, overrides=overrides, timeout_why=timeout_why)
     except (ScenarioError, ConfigError, ValueError, OverflowError, RecursionError) as e:
@@ -55,14 +63,14 @@ def app(cfg: DictConfig) -> str:
         if multirun:
             _, where = error_row(cfg, msg, overrides)
             print(f"towerbench: error (row written to {where}): {msg}", file=sys.stderr)
-            return "error"
+            return _outcome("error", None)
         print(f"towerbench: error: {msg}", file=sys.stderr)
         sys.exit(2)
     except OSError as e:  # a full disk, a vanished directory: what was on disk is whole, this run is not written
         print(f"towerbench: error: the run could not be written ({e}); runs already on disk are unchanged",
               file=sys.stderr)
         if multirun:
-            return "error"
+            return _outcome("error", None)
         sys.exit(1)
     row = out.row
     print(summary(row, out.run_dir), flush=True)
@@ -71,7 +79,7 @@ def app(cfg: DictConfig) -> str:
               file=sys.stderr)
     if not multirun and not row.get("success"):
         sys.exit(3)
-    return str(row["status"])
+    return _outcome(str(row["status"]), row)
 
 
 def _within_slurm_job(cfg: DictConfig, hc) -> tuple[DictConfig, str]:

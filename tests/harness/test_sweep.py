@@ -74,7 +74,7 @@ def test_bad_value_in_a_sweep_is_an_error_row(tmp_path):
     runs = tmp_path / "runs"
     proc = _app("-m", "scenario=power_tower_2d4t_short", "seed=0", "method.knot_dt=0.7,1.0", f"runs_dir={runs}")
     assert proc.returncode == 0, proc.stderr
-    assert "sweep finished: 2 runs: 1 error, 1 solved" in proc.stdout
+    assert "sweep finished: 2 runs: 1 success, 1 not a solution (no plan 1); statuses: 1 error, 1 solved" in proc.stdout
     assert "method.knot_dt must divide the horizon T = 36.0 (got 0.7)" in proc.stderr
     # the two jobs differ only in a method option: each has its own directory and row
     rows = _rows(runs)
@@ -172,3 +172,15 @@ def test_seeds_that_plan_the_same_trajectory_are_one_replicate(tmp_path):
     assert line.split("|")[4:6] == [" 3 ", " 1 "]  # runs 3, replicates 1
     line = next(r for r in summary.splitlines() if "| stl |" in r)
     assert line.split("|")[4:6] == [" 2 ", " 2 "]
+
+
+def test_the_closing_line_counts_successes_and_names_the_failed_checks():
+    from towerbench.harness.sweep import closing_line
+
+    done = [{"status": "solved", "success": True, "failed": []},
+            {"status": "solved", "success": False, "failed": ["separated", "stl_satisfied"]},
+            {"status": "cached:solved", "success": False, "failed": ["stl_satisfied"]},
+            {"status": "timeout", "success": False, "failed": ["no plan"]}]
+    assert closing_line(done) == ("sweep finished: 4 runs: 1 success, 3 not solutions (stl_satisfied 2, no plan 1, "
+                                  "separated 1); statuses: 1 cached:solved, 2 solved, 1 timeout")
+    assert closing_line(done[:1]) == "sweep finished: 1 runs: 1 success; statuses: 1 solved"

@@ -103,8 +103,10 @@ class SweepProgress(Callback):
             try:
                 value = job_return.return_value
             except Exception as e:  # the job raised: Hydra keeps the exception
-                value = f"crashed:{type(e).__name__}"
-            line = json.dumps({"status": str(value), "t": time.time()}) + "\n"
+                value = {"status": f"crashed:{type(e).__name__}", "success": False, "failed": ["no plan"]}
+            if not isinstance(value, dict):
+                value = {"status": str(value), "success": False, "failed": ["no plan"]}
+            line = json.dumps({**value, "t": time.time()}) + "\n"
             fd = os.open(progress, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
             try:
                 os.write(fd, line.encode())
@@ -128,6 +130,18 @@ class SweepProgress(Callback):
             done = [json.loads(x) for x in progress.read_text().splitlines() if x.strip()]
         except OSError:
             done = []
-        counts = Counter(d["status"] for d in done)
-        parts = ", ".join(f"{n} {k}" for k, n in sorted(counts.items()))
-        print(f"sweep finished: {len(done)} runs: {parts or 'none'}", flush=True)
+        print(closing_line(done), flush=True)
+
+
+def closing_line(done: list[dict]) -> str:
+    """``sweep finished: 6 runs: 4 successes, 2 not solutions (separated 1, no plan 1); statuses: 6 solved``."""
+    if not done:
+        return "sweep finished: 0 runs"
+    ok = sum(bool(d.get("success")) for d in done)
+    why = Counter(c for d in done if not d.get("success") for c in d.get("failed") or ["no plan"])
+    statuses = ", ".join(f"{n} {k}" for k, n in sorted(Counter(d["status"] for d in done).items()))
+    failed = f", {len(done) - ok} not {'a solution' if len(done) - ok == 1 else 'solutions'}" if ok < len(done) else ""
+    if why:
+        failed += " (" + ", ".join(f"{k} {n}" for k, n in sorted(why.items(), key=lambda kv: (-kv[1], kv[0]))) + ")"
+    return (f"sweep finished: {len(done)} runs: {ok} {'success' if ok == 1 else 'successes'}{failed}; "
+            f"statuses: {statuses}")

@@ -76,7 +76,9 @@ def gather(roots: list[Path], out: Path, rejudge: bool = False) -> tuple[pd.Data
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="gather run directories into runs.csv and summary tables")
     ap.add_argument("runs", nargs="*", default=["runs"], help="run directories to search (default: runs)")
-    ap.add_argument("--out", default="results", help="where runs.csv and the tables go (default: results)")
+    ap.add_argument("--out", required=True, help="where runs.csv and the tables go (results/ for the committed ones)")
+    ap.add_argument("--force", action="store_true",
+                    help="replace a runs.csv already in --out whose rows differ (the committed results, say)")
     ap.add_argument("--rejudge", action="store_true",
                     help="run the harness's checks again on every saved trajectory; refuse runs their rows contradict")
     args = ap.parse_args(argv)
@@ -88,8 +90,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"collect: error: no run found under {', '.join(args.runs)}; run `towerbench experiment=smoke` "
               f"(or another sweep) first", file=sys.stderr)
         return 1
+    csv = df.to_csv(index=False)
+    if (out / "runs.csv").is_file() and not args.force and (out / "runs.csv").read_text() != csv:
+        print(f"collect: error: {out / 'runs.csv'} already holds other rows; --force replaces them "
+              f"(or choose another --out)", file=sys.stderr)
+        return 2
     try:
-        atomic_write_text(out / "runs.csv", df.to_csv(index=False))
+        atomic_write_text(out / "runs.csv", csv)
         written = [out / "runs.csv", *write_tables(df, out)]
         # from the file just written, so that claims.md is what `python -m towerbench.claims` computes from it
         atomic_write_text(out / "claims.md", compute(pd.read_csv(out / "runs.csv")))
