@@ -15,9 +15,9 @@ TEST_CONF = ROOT / "tests" / "conf"
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
 
 
-def _app(*args, timeout=600):
+def _app(*args, timeout=600, env=None):
     return subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF), *args], cwd=ROOT,
-                          capture_output=True, text=True, timeout=timeout, env=ENV)
+                          capture_output=True, text=True, timeout=timeout, env={**ENV, **(env or {})})
 
 
 def _row(runs, scenario, method):
@@ -37,9 +37,13 @@ def test_nan_output_is_invalid_output_with_nan_metrics(tmp_path):
 
 def test_harness_timeout_kills_a_hanging_plan(tmp_path):
     t0 = time.time()
-    proc = _app("scenario=power_tower_2d4t_short", "method=sleep", "harness.timeout_s=5", f"runs_dir={tmp_path}")
+    proc = _app("scenario=power_tower_2d4t_short", "method=sleep", "harness.timeout_s=5", f"runs_dir={tmp_path}",
+                env={"TOWERBENCH_HEARTBEAT_S": "1"})
     assert time.time() - t0 < 60
     assert proc.returncode == 3
+    # a sign of life while it ran (stderr is no terminal here: a line per heartbeat)
+    beats = [x for x in proc.stderr.splitlines() if "power_tower_2d4t_short / sleep / seed 0 still running after" in x]
+    assert 3 <= len(beats) <= 5, proc.stderr
     row = _row(tmp_path, "power_tower_2d4t_short", "sleep")
     assert row["status"] == "timeout" and "harness timeout after 5 s" in row["message"]
 

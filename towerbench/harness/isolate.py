@@ -114,7 +114,7 @@ def _run_child(stage: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, 
                                 preexec_fn=_die_with_parent)
         try:
             check_stopped()
-            _, err = proc.communicate(timeout=timeout_s)
+            err = _wait_with_heartbeat(proc, timeout_s, f"{cfg.scenario.get('name', '?')} / {cfg.method.get('name', '?')} / seed {cfg.seed}")
         except subprocess.TimeoutExpired:
             _kill(proc)
             elapsed = time.perf_counter() - t0
@@ -145,6 +145,42 @@ def _run_child(stage: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, 
     tail = " | ".join((err or "").strip().splitlines()[-3:])
     return _failed_stage(stage, cfg, scn, fc, runs_dir, Status.CRASHED,
                          f"run process {why}" + (f": {tail}" if tail else ""), elapsed, overrides)
+
+
+def heartbeat_s() -> float:
+    """Seconds between "still running" lines (TOWERBENCH_HEARTBEAT_S, default 10; a terminal's line updates each second)."""
+    try:
+        return max(0.05, float(os.environ.get("TOWERBENCH_HEARTBEAT_S", "10")))
+    except ValueError:
+        return 10.0
+
+
+def _wait_with_heartbeat(proc: subprocess.Popen, timeout_s: float, label: str) -> str:
+    """The child's stderr once it ends; meanwhile a sign of life on stderr: on a terminal one line that counts the
+    seconds, otherwise a line every ``heartbeat_s()``. Raises TimeoutExpired past ``timeout_s``."""
+    tty = sys.stderr.isatty()
+    step = 1.0 if tty else heartbeat_s()
+    t0 = time.perf_counter()
+    shown = False
+    while True:
+        left = timeout_s - (time.perf_counter() - t0)
+        try:
+            _, err = proc.communicate(timeout=max(0.0, min(step, left)))
+            break
+        except subprocess.TimeoutExpired:
+            if time.perf_counter() - t0 >= timeout_s:
+                raise
+            elapsed = time.perf_counter() - t0
+            if tty:
+                print(f"\r  {label}: running {elapsed:.0f} s (timeout {timeout_s:g} s)", end="", file=sys.stderr,
+                      flush=True)
+                shown = True
+            else:
+                print(f"towerbench: {label} still running after {elapsed:.0f} s (timeout {timeout_s:g} s)",
+                      file=sys.stderr, flush=True)
+    if shown:
+        print("\r\033[K", end="", file=sys.stderr, flush=True)
+    return err
 
 
 def _kill(proc: subprocess.Popen) -> None:
