@@ -106,6 +106,9 @@ def scenario(name: str, **overrides) -> Scenario:
     return scn
 
 
+_named_scenario = scenario  # for functions whose argument is called scenario
+
+
 @dataclasses.dataclass
 class Result:
     """One checked plan (and its flight, once flown): what a run directory holds, in memory."""
@@ -115,15 +118,25 @@ class Result:
     scenario: Scenario
     plan: PlanResult
     status: Status
-    metrics: dict  # the harness's checks and metrics, the row's columns
+    checks: dict  # the harness's checks and metrics of the plan (the row's metric columns)
     runtime_s: float
     flight: Any = None  # towerbench.sim FlightResult, after fly()
     flight_metrics: dict | None = None  # the row's flight columns, after fly()
 
     @property
+    def metrics(self) -> dict:
+        """Every column of the row the CLI would write for this run: keys, parameters, status, runtime_s,
+        the checks and metrics, the flight's columns once flown, and the provenance."""
+        from towerbench.harness.rows import result_row
+
+        row = result_row(self.cfg, self.scenario, self.plan, self.status, self.checks, self.runtime_s, self.variant)
+        row.update(self.flight_metrics or {})
+        return row
+
+    @property
     def success(self) -> bool:
         """The plan passed every harness check (and the solver claimed a plan)."""
-        return bool(self.metrics.get("success"))
+        return bool(self.checks.get("success"))
 
     @property
     def variant(self) -> str:
@@ -158,7 +171,7 @@ class Result:
         cfg = self.cfg.copy()
         with open_dict(cfg):
             cfg.runs_dir = str(runs_dir)
-        metrics = {**self.metrics, **(self.flight_metrics or {})}
+        metrics = {**self.checks, **(self.flight_metrics or {})}
         with rundir.staged(prepare_runs_dir(cfg)) as stage:
             write_stage(cfg, stage, self.scenario, self.plan, self.status, metrics, self.runtime_s, self.flight,
                         self.variant)
@@ -167,22 +180,183 @@ class Result:
         return dest
 
     def __repr__(self) -> str:
-        r = self.metrics.get("robustness")
+        r = self.checks.get("robustness")
         rob = f", robustness={r:+.3f}" if isinstance(r, float) else ""
         return (f"Result({self.scenario.name} / {self.cfg.method.name} / seed {self.cfg.seed}: {self.status.value}, "
                 f"success={self.success}{rob}" + (", flown" if self.flight is not None else "") + ")")
 
 
 def plan(scenario: str, method: str = "stl", seed: int = 0, *, scenario_overrides: dict | None = None,
-         **method_options) -> Result:
+         mission: dict | str | None = None, **method_options) -> Result:
     """Plan ``conf/scenario/<scenario>.yaml`` with ``conf/method/<method>.yaml`` and judge it with the harness.
 
-    ``scenario_overrides``: dotted keys under ``scenario`` (``{"params.T": 45}``); keyword
+    ``scenario_overrides``: dotted keys under ``scenario`` (``{"params.T": 45}``); ``mission``: the
+    mission to plan for instead of the scenario's, as ``{name: formula}`` in the mission language
+    (or one formula; ``tb.scenario(name).mission_text`` shows the stated one); keyword
     arguments are method options (``max_iter=500``). Raises ``ConfigError`` / ``ScenarioError``
     (ValueErrors naming the key and the value) before anything runs.
     """
     args = overrides_of(scenario, method, seed, scenario_overrides=scenario_overrides, method_options=method_options)
+    args += _mission_override(mission)
     cfg = _compose(args)
     scn, m, _ = validate(cfg)
-    result, status, metrics, runtime = plan_and_check(scn, m, int(cfg.seed))
-    return Result(args, cfg, scn, result, status, metrics, runtime)
+    result, status, checks, runtime = plan_and_check(scn, m, int(cfg.seed))
+    return Result(args, cfg, scn, result, status, checks, runtime)
+
+
+def _mission_override(mission: dict | str | None) -> list[str]:
+    """``++scenario.mission={name:'formula',...}``: the CLI's way to state a mission (``[]`` for the scenario's)."""
+    if mission is None:
+        return []
+    if isinstance(mission, str):
+        mission = {"mission": mission}
+    if not isinstance(mission, dict) or not mission or not all(
+            isinstance(k, str) and isinstance(v, str) for k, v in mission.items()):
+        raise ConfigError(f"mission must be a formula or a mapping of names to formulas, such as "
+                          f"{{'reach': 'F[0,10](in(tr1, d1))'}} (got {mission!r})")
+    return ["++scenario.mission=" + _value(dict(mission))]
+
+
+def scenarios() -> dict[str, str]:
+    """{name: description} of every scenario ``plan`` and the CLI take (``conf/scenario``)."""
+    from towerbench.harness.cli import options
+
+    return options("scenario")
+
+
+def methods() -> dict[str, str]:
+    """{name: description} of every method (``conf/method``)."""
+    from towerbench.harness.cli import options
+
+    return options("method")
+
+
+def flights() -> dict[str, str]:
+    """{name: description} of every flight ``Result.fly`` takes (``conf/flight``)."""
+    from towerbench.harness.cli import options
+
+    return options("flight")
+
+
+def load(path: str | os.PathLike, *, rejudge: bool = False) -> pd.DataFrame:
+    """The rows of a sweep as a DataFrame, checked as ``collect`` checks them.
+
+    ``path`` is a runs.csv, a folder holding one (``results``), or a folder of run directories
+    (``runs``): then every verified run directory is a row, and one that is partial, damaged or
+    edited is left out with a warning naming it (``rejudge``: the harness's checks run again on
+    every saved trajectory, as ``collect --rejudge``). Raises ValueError naming the path when
+    there is no row, and the columns when a CSV has columns the schema does not know.
+    """
+    import warnings
+
+    from towerbench.harness.schema import order, spec_of
+    from towerbench.report.collect import gather
+
+    path = Path(path)
+    csv = path if path.is_file() else path / "runs.csv"
+    if csv.is_file():
+        try:
+            df = pd.read_csv(csv)
+        except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as e:
+            raise ValueError(f"{csv}: not a runs.csv ({type(e).__name__}: {e})") from None
+        unknown = sorted(c for c in df.columns if spec_of(c) is None)
+        missing = [c for c in ("scenario", "method", "seed", "status", "success") if c not in df.columns]
+        if unknown or missing:
+            raise ValueError(f"{csv}: not a towerbench runs.csv (" + "; ".join(
+                x for x in (f"columns not in the schema: {', '.join(unknown)}" if unknown else "",
+                            f"missing columns: {', '.join(missing)}" if missing else "") if x) + ")")
+    elif path.is_dir():
+        df, problems = gather([path], path, rejudge=rejudge)
+        for w in problems:
+            warnings.warn(w, stacklevel=2)
+        if len(df):
+            df = df[order(df.columns)]
+    else:
+        raise ValueError(f"{path}: no such file or folder")
+    if df.empty:
+        raise ValueError(f"{path}: no run found (run a sweep first, e.g. towerbench experiment=smoke)")
+    return df.reset_index(drop=True)
+
+
+@dataclasses.dataclass(frozen=True)
+class Score:
+    """The exact robustness of one signal against a mission, and of each of its named parts."""
+
+    robustness: float
+    parts: dict  # {part name: exact robustness}, the mission's named conjuncts and sub-formulas
+
+    @property
+    def satisfied(self) -> bool:
+        return self.robustness > 0
+
+    def __repr__(self) -> str:
+        worst = min(self.parts.items(), key=lambda kv: kv[1]) if self.parts else None
+        return (f"Score(robustness={self.robustness:+.4f}, satisfied={self.satisfied}"
+                + (f", worst part {worst[0]} {worst[1]:+.4f}" if worst else "") + ")")
+
+
+def robustness(scenario: "str | Scenario", trajectory, *, mission: dict | str | None = None) -> Score:
+    """The exact robustness (Def. 1, as the harness scores plans) of any positions against a scenario's mission.
+
+    ``scenario``: a name (``conf/scenario``) or a Scenario. ``trajectory``: a DataFrame or CSV path
+    with columns t, drone, x, y, z (the layout of trajectory.csv and flown.csv, drones 1-based;
+    other columns are ignored), a ``Result``, or an array (drones, samples, 3) on the scenario's
+    Ts grid. A log sampled otherwise (a flight log at 100 Hz) is interpolated onto the Ts grid of
+    [0, T]; it must cover [0, T]. ``mission``: score against this mission instead (``{name:
+    formula}`` or one formula). This is the monitor for a flight log of your own.
+    """
+    import numpy as np
+
+    from towerbench.stl.formula import Signal
+
+    scn = scenario if isinstance(scenario, Scenario) else _named_scenario(scenario)
+    if mission is not None:
+        if isinstance(mission, str):
+            mission = {"mission": mission}
+        scn = dataclasses.replace(scn, mission_text=dict(mission))
+    p = _positions(scn, trajectory)
+    named = scn.mission.named_robustness(Signal(p, scn.params.Ts))
+    total = float(named.pop("mission"))
+    return Score(total, {k: float(v) for k, v in named.items()})
+
+
+def _positions(scn: Scenario, trajectory) -> "np.ndarray":
+    """(drones, samples, 3) positions on the scenario's Ts grid, from any of ``robustness``'s inputs."""
+    import numpy as np
+
+    prm = scn.params
+    if isinstance(trajectory, Result):  # the plan itself, not its CSV's 9 digits
+        if trajectory.trajectory is None:
+            raise ValueError("the result has no plan to score")
+        trajectory = np.asarray(trajectory.plan.trajectory.p, float)
+    if isinstance(trajectory, (str, os.PathLike)):
+        trajectory = pd.read_csv(trajectory)
+    if isinstance(trajectory, np.ndarray):
+        p = np.asarray(trajectory, float)
+        if p.shape != (scn.n_drones, prm.n_steps, 3):
+            raise ValueError(f"positions must be (drones, samples, 3) = ({scn.n_drones}, {prm.n_steps}, 3) for "
+                             f"{scn.name} (got {p.shape})")
+        return p
+    if not isinstance(trajectory, pd.DataFrame):
+        raise ValueError(f"trajectory must be a DataFrame, a CSV path, a Result or an array (got "
+                         f"{type(trajectory).__name__})")
+    missing = [c for c in ("t", "drone", "x", "y", "z") if c not in trajectory.columns]
+    if missing:
+        raise ValueError(f"trajectory lacks the columns {', '.join(missing)} (the layout of trajectory.csv: "
+                         f"t, drone, x, y, z, ...)")
+    drones = sorted(int(d) for d in trajectory["drone"].unique())
+    if drones != list(range(1, scn.n_drones + 1)):
+        raise ValueError(f"trajectory has drones {drones}; {scn.name} has drones 1..{scn.n_drones}")
+    grid = np.arange(prm.n_steps) * prm.Ts
+    out = np.empty((scn.n_drones, grid.size, 3))
+    for d in drones:
+        g = trajectory[trajectory["drone"] == d].sort_values("t")
+        t = g["t"].to_numpy(float)
+        xyz = g[["x", "y", "z"]].to_numpy(float)
+        if not (np.isfinite(t).all() and np.isfinite(xyz).all()):
+            raise ValueError(f"trajectory of drone {d} has values that are not finite")
+        if t[0] > 1e-6 or t[-1] < grid[-1] - 1e-6:
+            raise ValueError(f"trajectory of drone {d} covers t in [{t[0]:g}, {t[-1]:g}] s; the mission needs "
+                             f"[0, {grid[-1]:g}] s")
+        out[d - 1] = np.column_stack([np.interp(grid, t, xyz[:, k]) for k in range(3)])
+    return out

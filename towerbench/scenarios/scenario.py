@@ -79,6 +79,15 @@ class Scenario:
     mission_text: dict | None = None  # {name: text} conjuncts; None states the mission of Sec. V-A
     mission: Formula = field(init=False, repr=False, compare=False)
 
+    def __repr__(self) -> str:
+        """One screen: the name, the fleet, the geometry's counts, the horizon and the mission's parts."""
+        prm = self.params
+        parts = list(self.mission_text or {})
+        shown = ", ".join(parts[:6]) + (f", ... ({len(parts)} in all)" if len(parts) > 6 else "")
+        return (f"Scenario({self.name!r}: {self.n_drones} drones, {len(self.targets)} targets, "
+                f"{len(self.obstacles)} obstacles, T={prm.T:g} s, Ts={prm.Ts:g} s, v_max={prm.v_max:g} m/s, "
+                f"a_max={prm.a_max:g} m/s^2, delta_min={prm.delta_min:g} m; mission: {shown})")
+
     def __post_init__(self):
         self._validate()
         if self.mission_text is None:
