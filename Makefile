@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 RUN := scenario=power_tower_2d4t method=stl seed=0
 
-.PHONY: run test smoke wheel-check paper figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
+.PHONY: run test smoke wheel wheel-check docs paper figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -28,6 +28,19 @@ smoke: $(STAMP)
 	$(BIN)/towerbench scenario=power_tower_2d4t_short method=stl flight=nominal runs_dir=runs/smoke
 	$(BIN)/python -m towerbench.collect runs/smoke --out runs/smoke/tables
 	$(BIN)/python -m towerbench.check_runs runs/smoke/tables/runs.csv --expect 7 --must-succeed stl,stl_energy
+
+DOCS_STAMP := $(VENV)/.docs-stamp
+$(DOCS_STAMP): $(STAMP)
+	$(BIN)/python -m pip install -q -e '.[test,docs]'
+	touch $(DOCS_STAMP)
+
+# the docs site (mkdocs.yml) into site/; --strict: a broken link or include fails the build
+docs: $(DOCS_STAMP)
+	$(BIN)/mkdocs build --strict
+
+# the wheel, into dist/ (configs and figure, viewer, export tools included)
+wheel: $(STAMP)
+	$(BIN)/python -m pip wheel -q --no-deps -w dist .
 
 # the wheel is the product: built, installed into a fresh venv outside the checkout, and used from
 # an empty folder (plan, locate, view, animate, export, collect, report, the API)
