@@ -62,8 +62,11 @@ def main(argv: list[str] | None = None) -> int:
     Exits 0 when every figure was made or skipped for want of rows, 1 when some could not be
     (each named), 2 without data.
     """
-    argv = sys.argv[1:] if argv is None else argv
-    root = Path(argv[0]) if argv else Path("results")
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python -m paper_figs.make_all", description=__doc__.split("\n\n")[0])
+    ap.add_argument("results", nargs="?", default="results", help="a folder with runs.csv (default results)")
+    root = Path(ap.parse_args(sys.argv[1:] if argv is None else argv).results)
     df, why = read_rows(root)
     if df is None:
         print(f"make_all: error: {why}; run first: {FIRST}", file=sys.stderr)

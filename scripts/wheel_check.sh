@@ -15,7 +15,7 @@ step "build the wheel from $ROOT"
 WHEEL="$(ls "$WORK"/dist/towerbench-*.whl)"
 for member in towerbench/conf/config.yaml towerbench/conf/scenario/power_tower_2d4t.yaml \
               paper_figs/view.py paper_figs/animate.py paper_figs/make_all.py towerbench/report/collect.py \
-              towerbench/export/mrs.py; do
+              towerbench/export/mrs.py towerbench/report/page.py towerbench/report/__main__.py; do
   "$PY" -c "import sys, zipfile; sys.exit(0 if sys.argv[2] in zipfile.ZipFile(sys.argv[1]).namelist() else 1)" \
     "$WHEEL" "$member" || { echo "wheel-check: $member is not in $(basename "$WHEEL")" >&2; exit 1; }
 done
@@ -55,6 +55,8 @@ rc=0; towerbench scenario=power_tower_2d4t_short method=rrtstar seed=3 >/dev/nul
 python -m towerbench.collect runs --out tables
 python -m towerbench.export_ompl tables/runs.csv --out tb.log
 python -m towerbench.claims tables >/dev/null
+step "python -m towerbench.report runs"
+python -m towerbench.report runs --out report.html
 step "python -m paper_figs.make_all tables"
 python -m paper_figs.make_all tables
 step "the API"
@@ -65,7 +67,7 @@ assert res.success, res
 assert res.trajectory is not None and len(res.trajectory) > 0
 print("  ", res)
 EOF
-for f in view.html figs fleet.gif mrs tables/runs.csv tb.power_tower_2d4t_short.log; do
+for f in view.html figs fleet.gif mrs/trajectory_loader.yaml tables/runs.csv tb.power_tower_2d4t_short.log report.html; do
   [ -e "$f" ] || { echo "wheel-check: $f was not written" >&2; exit 1; }
 done
 step "ok: planned, located, viewed, animated, exported, collected, reported and called from the wheel alone"

@@ -239,43 +239,11 @@ def flights() -> dict[str, str]:
 
 
 def load(path: str | os.PathLike, *, rejudge: bool = False) -> pd.DataFrame:
-    """The rows of a sweep as a DataFrame, checked as ``collect`` checks them.
+    """The rows of a sweep (a runs.csv, a results folder or run directories) as a DataFrame, checked as
+    ``collect`` checks them: see ``towerbench.report.collect.load_rows``."""
+    from towerbench.report.collect import load_rows
 
-    ``path`` is a runs.csv, a folder holding one (``results``), or a folder of run directories
-    (``runs``): then every verified run directory is a row, and one that is partial, damaged or
-    edited is left out with a warning naming it (``rejudge``: the harness's checks run again on
-    every saved trajectory, as ``collect --rejudge``). Raises ValueError naming the path when
-    there is no row, and the columns when a CSV has columns the schema does not know.
-    """
-    import warnings
-
-    from towerbench.harness.schema import order, spec_of
-    from towerbench.report.collect import gather
-
-    path = Path(path)
-    csv = path if path.is_file() else path / "runs.csv"
-    if csv.is_file():
-        try:
-            df = pd.read_csv(csv)
-        except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as e:
-            raise ValueError(f"{csv}: not a runs.csv ({type(e).__name__}: {e})") from None
-        unknown = sorted(c for c in df.columns if spec_of(c) is None)
-        missing = [c for c in ("scenario", "method", "seed", "status", "success") if c not in df.columns]
-        if unknown or missing:
-            raise ValueError(f"{csv}: not a towerbench runs.csv (" + "; ".join(
-                x for x in (f"columns not in the schema: {', '.join(unknown)}" if unknown else "",
-                            f"missing columns: {', '.join(missing)}" if missing else "") if x) + ")")
-    elif path.is_dir():
-        df, problems = gather([path], path, rejudge=rejudge)
-        for w in problems:
-            warnings.warn(w, stacklevel=2)
-        if len(df):
-            df = df[order(df.columns)]
-    else:
-        raise ValueError(f"{path}: no such file or folder")
-    if df.empty:
-        raise ValueError(f"{path}: no run found (run a sweep first, e.g. towerbench experiment=smoke)")
-    return df.reset_index(drop=True)
+    return load_rows(path, rejudge=rejudge)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -14,11 +14,12 @@ PAPER_FIGURES = {"fig03_scene_stl.png", "fig04_scene_stl_4d8t.png", "fig05_scene
                  "fig06_disturbances.png", "fig06b_disturbances_hold.png", "fig07_power.png", "fig08_scene_rrtstar.png",
                  "fig08b_states_rrtstar.png", "fig10_states_stl.png", "fig11_states_stl_energy.png",
                  "fig12_tracking.png", "fig_distributions.png", "fig_energy_tradeoff.png", "fleet_2d4t.gif"}
+SWEEP_FIGURES = {"sweep_success.png", "sweep_distributions.png"}  # any sweep's
 
 
 def test_every_paper_figure_is_registered_once_by_its_own_module():
     entries = discover()
-    assert {e.name for e in entries} == PAPER_FIGURES
+    assert {e.name for e in entries} == PAPER_FIGURES | SWEEP_FIGURES
     assert all(e.needs for e in entries)
     assert {e.draw.__module__ for e in entries} >= {"paper_figs.fig_scene", "paper_figs.fig_states", "paper_figs.animate"}
 
@@ -52,7 +53,7 @@ def test_a_figure_whose_rows_are_missing_is_skipped_with_its_reason(tmp_path):
                           text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     made = {p.name for p in (copy / "figures").iterdir()}
-    assert made == {"fig03_scene_stl.png", "fig10_states_stl.png", "fig_distributions.png"}
+    assert made == {"fig03_scene_stl.png", "fig10_states_stl.png", "fig_distributions.png"} | SWEEP_FIGURES
     assert "skipped fig07_power.png (needs successful power_tower_2d4t_ea runs of stl, stl_energy)" in proc.stderr
     assert "skipped fleet_2d4t.gif (needs `towerbench experiment=flight`)" in proc.stderr
     skipped = {line.split("skipped ")[1].split(" ")[0] for line in proc.stderr.splitlines() if "skipped" in line}

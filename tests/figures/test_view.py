@@ -7,42 +7,22 @@ installs Debian's package where it runs as root).
 
 import json
 import re
-import shutil
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 
+from browser import RECORDER, chromium
 from conftest import ROOT
 
 RUN = ROOT / "results" / "runs" / "power_tower_2d4t" / "stl"
-CHROMIUM = next((p for p in map(shutil.which, ("chromium", "chromium-browser", "google-chrome")) if p), None)
-# records every error and console.error of the page into <html data-errors>, read back with --dump-dom
-RECORDER = ("<script>window.__e=[];function __r(m){window.__e.push(String(m));"
-            "document.documentElement.setAttribute('data-errors',window.__e.join(' | '));}"
-            "window.addEventListener('error',function(e){__r(e.message)});"
-            "window.addEventListener('unhandledrejection',function(e){__r(e.reason)});"
-            "var __ce=console.error;console.error=function(){__r([].join.call(arguments,' '));__ce.apply(console,arguments)};"
-            "</script>")
-
-
 def _flown_run():
     for p in sorted(RUN.glob("seed0-*/result.json")):
         row = json.loads(p.read_text())
         if row["overrides"] == "flight=nominal":
             return p.parent
     pytest.skip("no committed flown run of power_tower_2d4t / stl")
-
-
-def _chromium(tmp_path, url, *args):
-    if CHROMIUM is None:
-        pytest.skip("no Chromium (apt-get install chromium; .ci/run does where it is root)")
-    cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
-           "--use-angle=swiftshader", "--disable-background-networking", "--disable-component-update",
-           "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'profile'}", "--window-size=1200,800",
-           "--virtual-time-budget=20000", *args, url]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=180)
 
 
 def _view(tmp_path):
@@ -64,7 +44,7 @@ def test_the_view_is_one_file_that_needs_no_network(tmp_path):
 def test_the_view_loads_in_chromium_without_errors_and_draws_the_scene(tmp_path):
     page = tmp_path / "page.html"
     page.write_text(_view(tmp_path).read_text().replace("<head>", "<head>" + RECORDER, 1))
-    dom = _chromium(tmp_path, page.as_uri(), "--dump-dom")
+    dom = chromium(tmp_path, page.as_uri(), "--dump-dom")
     assert dom.returncode == 0, dom.stderr[-2000:]
     html_tag = re.search(r"<html[^>]*>", dom.stdout).group(0)
     assert "data-errors" not in html_tag, html_tag  # no error, no console.error
@@ -77,7 +57,7 @@ def test_the_view_loads_in_chromium_without_errors_and_draws_the_scene(tmp_path)
     blank.write_text("<html><body style='background:white'></body></html>")
     for name, url in (("view", page.as_uri()), ("blank", blank.as_uri())):
         shot = tmp_path / f"{name}.png"
-        proc = _chromium(tmp_path, url, f"--screenshot={shot}")
+        proc = chromium(tmp_path, url, f"--screenshot={shot}")
         assert shot.is_file(), proc.stderr[-2000:]
         import matplotlib.image
 
