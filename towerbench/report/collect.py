@@ -110,12 +110,32 @@ def load_rows(path: str | os.PathLike, *, rejudge: bool = False) -> pd.DataFrame
     return df.reset_index(drop=True)
 
 
+def _rows_lost(csv: Path, df: pd.DataFrame) -> str:
+    """What replacing ``csv`` by ``df`` would lose ("3 of its 142 rows"), or "" when it loses nothing.
+
+    A row is kept when ``df`` has a row of the same run (its run_dir, or else its config hash); a sweep
+    that grew loses nothing, the committed results replaced by another sweep's rows lose them.
+    """
+    if not csv.is_file():
+        return ""
+    try:
+        old = pd.read_csv(csv)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
+        return "rows that are not a runs table"
+    for key in ("run_dir", "config_hash"):
+        if key in old.columns and key in df.columns:
+            gone = int((~old[key].astype(str).isin(set(df[key].astype(str)))).sum())
+            return f"{gone} of its {len(old)} rows" if gone else ""
+    return f"{len(old)} rows of unknown runs" if len(old) else ""
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="gather run directories into runs.csv and summary tables")
     ap.add_argument("runs", nargs="*", default=["runs"], help="run directories to search (default: runs)")
     ap.add_argument("--out", required=True, help="where runs.csv and the tables go (results/ for the committed ones)")
     ap.add_argument("--force", action="store_true",
-                    help="replace a runs.csv already in --out whose rows differ (the committed results, say)")
+                    help="replace a runs.csv in --out although it holds rows of runs these do not (the committed "
+                         "results, say)")
     ap.add_argument("--rejudge", action="store_true",
                     help="run the harness's checks again on every saved trajectory; refuse runs their rows contradict")
     args = ap.parse_args(argv)
@@ -128,8 +148,9 @@ def main(argv: list[str] | None = None) -> int:
               f"(or another sweep) first", file=sys.stderr)
         return 1
     csv = df.to_csv(index=False)
-    if (out / "runs.csv").is_file() and not args.force and (out / "runs.csv").read_text() != csv:
-        print(f"collect: error: {out / 'runs.csv'} already holds other rows; --force replaces them "
+    lost = _rows_lost(out / "runs.csv", df)
+    if lost and not args.force:
+        print(f"collect: error: {out / 'runs.csv'} holds {lost} that these runs do not; --force replaces it "
               f"(or choose another --out)", file=sys.stderr)
         return 2
     try:
