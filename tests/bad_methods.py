@@ -40,6 +40,9 @@ class SleepMethod(FakeMethod):
         super().__init__(name)
 
     def plan(self, scenario, *, seed: int):
+        from towerbench.contract import report_progress
+
+        report_progress("asleep, as asked")  # what the harness's heartbeat shows beside the time
         time.sleep(3600)
 
 

@@ -94,3 +94,27 @@ class Method(Protocol):
     def validate(self, scenario) -> None: ...
 
     def plan(self, scenario, *, seed: int) -> PlanResult: ...
+
+
+# the file the harness reads a running plan's last progress line from (set in the run's child process)
+PROGRESS_ENV = "TOWERBENCH_PROGRESS"
+
+
+def report_progress(message: str) -> None:
+    """A method's sign of life while it plans, in one line (``"exact stage, round 3: 2512 rows"``).
+
+    The harness shows the latest line beside its heartbeat while the run is running; outside
+    the harness (no TOWERBENCH_PROGRESS) it does nothing. It never raises: progress is a courtesy.
+    """
+    import os
+
+    path = os.environ.get(PROGRESS_ENV)
+    if not path:
+        return
+    try:
+        tmp = f"{path}.tmp"
+        with open(tmp, "w") as f:
+            f.write(" ".join(str(message).split())[:200])
+        os.replace(tmp, path)
+    except OSError:
+        pass

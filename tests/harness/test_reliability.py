@@ -44,6 +44,8 @@ def test_harness_timeout_kills_a_hanging_plan(tmp_path):
     # a sign of life while it ran (stderr is no terminal here: a line per heartbeat)
     beats = [x for x in proc.stderr.splitlines() if "power_tower_2d4t_short / sleep / seed 0 still running after" in x]
     assert 3 <= len(beats) <= 5, proc.stderr
+    assert beats[-1].endswith("(timeout 5 s): asleep, as asked")  # the method's own report_progress line
+    assert not list((tmp_path / ".staging").glob("*progress*"))  # the progress file goes with the run
     row = _row(tmp_path, "power_tower_2d4t_short", "sleep")
     assert row["status"] == "timeout" and "harness timeout after 5 s" in row["message"]
 

@@ -12,13 +12,14 @@ import os
 import signal
 import subprocess
 import sys
+import shutil
 import threading
 import time
 from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
-from towerbench.contract import PlanResult, Status
+from towerbench.contract import PROGRESS_ENV, PlanResult, Status
 from towerbench.harness import rundir
 from towerbench.harness.execute import fly_and_check, write_stage
 from towerbench.harness.worker import CANNOT_WRITE
@@ -108,13 +109,15 @@ def _run_child(stage: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, 
     job.write_text(json.dumps({"config": OmegaConf.to_container(cfg, resolve=True), "stage": str(stage),
                                "overrides": overrides}))
     t0 = time.perf_counter()
+    progress = job.with_name(job.name + ".progress")  # the method's last report_progress line
     try:
         proc = subprocess.Popen([sys.executable, "-m", "towerbench.harness.worker", str(job)], stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True, start_new_session=True,
-                                preexec_fn=_die_with_parent)
+                                preexec_fn=_die_with_parent, env={**os.environ, PROGRESS_ENV: str(progress)})
         try:
             check_stopped()
-            err = _wait_with_heartbeat(proc, timeout_s, f"{cfg.scenario.get('name', '?')} / {cfg.method.get('name', '?')} / seed {cfg.seed}")
+            err = _wait_with_heartbeat(proc, timeout_s, f"{cfg.scenario.get('name', '?')} / "
+                                       f"{cfg.method.get('name', '?')} / seed {cfg.seed}", progress)
         except subprocess.TimeoutExpired:
             _kill(proc)
             elapsed = time.perf_counter() - t0
@@ -127,6 +130,8 @@ def _run_child(stage: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, 
             raise
     finally:
         job.unlink(missing_ok=True)
+        progress.unlink(missing_ok=True)
+        progress.with_name(progress.name + ".tmp").unlink(missing_ok=True)
     elapsed = time.perf_counter() - t0
     if proc.returncode == 0:
         try:
@@ -155,9 +160,10 @@ def heartbeat_s() -> float:
         return 10.0
 
 
-def _wait_with_heartbeat(proc: subprocess.Popen, timeout_s: float, label: str) -> str:
+def _wait_with_heartbeat(proc: subprocess.Popen, timeout_s: float, label: str, progress: Path) -> str:
     """The child's stderr once it ends; meanwhile a sign of life on stderr: on a terminal one line that counts the
-    seconds, otherwise a line every ``heartbeat_s()``. Raises TimeoutExpired past ``timeout_s``."""
+    seconds, otherwise a line every ``heartbeat_s()``, each with the method's last ``report_progress`` line.
+    Raises TimeoutExpired past ``timeout_s``."""
     tty = sys.stderr.isatty()
     step = 1.0 if tty else heartbeat_s()
     t0 = time.perf_counter()
@@ -171,12 +177,16 @@ def _wait_with_heartbeat(proc: subprocess.Popen, timeout_s: float, label: str) -
             if time.perf_counter() - t0 >= timeout_s:
                 raise
             elapsed = time.perf_counter() - t0
+            try:
+                said = ": " + progress.read_text()[:200]
+            except OSError:
+                said = ""
             if tty:
-                print(f"\r  {label}: running {elapsed:.0f} s (timeout {timeout_s:g} s)", end="", file=sys.stderr,
-                      flush=True)
+                line = f"  {label}: running {elapsed:.0f} s (timeout {timeout_s:g} s){said}"
+                print(f"\r\033[K{line[:shutil.get_terminal_size().columns - 1]}", end="", file=sys.stderr, flush=True)
                 shown = True
             else:
-                print(f"towerbench: {label} still running after {elapsed:.0f} s (timeout {timeout_s:g} s)",
+                print(f"towerbench: {label} still running after {elapsed:.0f} s (timeout {timeout_s:g} s){said}",
                       file=sys.stderr, flush=True)
     if shown:
         print("\r\033[K", end="", file=sys.stderr, flush=True)

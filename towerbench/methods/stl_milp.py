@@ -43,7 +43,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse
 
-from towerbench.contract import PlanResult, Status, Trajectory
+from towerbench.contract import PlanResult, Status, Trajectory, report_progress
 from towerbench.dynamics.knots import (bernstein_weights, hull_weights, per_segment, sample_chain, sample_map,
                                       segment_columns)
 from towerbench.optim.lazy import solve_lazily
@@ -160,6 +160,8 @@ class _Rounds:
         h.setOptionValue("output_flag", False)
         h.setOptionValue("mip_heuristic_effort", float(cfg.heuristic_effort))
         self.build_s += time.perf_counter() - t1
+        report_progress(f"HiGHS, lazy round {rnd + 1}: {h.getNumRow()} rows, {h.getNumCol()} columns, "
+                        f"{max(1.0, left):.0f} s left")
         t2 = time.perf_counter()
         h.run()
         self.solve_s += time.perf_counter() - t2

@@ -27,7 +27,7 @@ import numpy as np
 import scipy.sparse
 
 from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_chain, sample_map, to_dm
-from towerbench.contract import PlanResult, Status, Trajectory
+from towerbench.contract import PlanResult, Status, Trajectory, report_progress
 from towerbench.methods.initial_guess import knot_guess
 from towerbench.optim import ipopt
 from towerbench.options import check_instance, option
@@ -162,6 +162,7 @@ class _Solves:
 
     def build(self, make):
         t1 = time.perf_counter()
+        report_progress(f"building a problem ({len(self.rounds)} IPOPT solves so far)")
         out = make()
         self.build_s += time.perf_counter() - t1
         return out
@@ -213,6 +214,9 @@ class _Solves:
         self.hits += int(hit)
         bnd = nlp.bounds()
         self.build_s += time.perf_counter() - t1
+        report_progress(f"{prob.stage} stage, round {sum(r['stage'] == prob.stage for r in self.rounds) + 1}: "
+                        f"IPOPT on {bnd['lbg'].size} rows, {w0.size} variables "
+                        f"({self.iters} iterations so far)")
         t2 = time.perf_counter()
         cand = solver(x0=w0, lbx=bnd["lbx"], ubx=bnd["ubx"], lbg=bnd["lbg"], ubg=bnd["ubg"], **args)
         self.solve_s += time.perf_counter() - t2
