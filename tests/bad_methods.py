@@ -82,3 +82,31 @@ class ClaimingHoverMethod(HoverMethod):
 
         return dataclasses.replace(super().plan(scenario, seed=seed), claimed_robustness=0.75, gap=0.125,
                                    progress=((0.5, 0.25), (1.0, 0.75)))
+
+
+class OffGridMethod(HoverMethod):
+    """Hovers, but on a grid one sample short of the scenario's: the conformance check must say so."""
+
+    def __init__(self, name: str = "off_grid"):
+        super().__init__(name)
+
+    def plan(self, scenario, *, seed: int):
+        import dataclasses
+
+        r = super().plan(scenario, seed=seed)
+        tr = r.trajectory
+        return dataclasses.replace(r, trajectory=Trajectory(tr.t[:-1], tr.p[:, :-1], tr.v[:, :-1], tr.a[:, :-1]))
+
+
+class UnseededMethod(HoverMethod):
+    """Hovers at a random offset drawn without its seed: two plans of one seed differ."""
+
+    def __init__(self, name: str = "unseeded"):
+        super().__init__(name)
+
+    def plan(self, scenario, *, seed: int):
+        import dataclasses
+
+        r = super().plan(scenario, seed=seed)
+        p = r.trajectory.p + np.random.default_rng().uniform(-0.01, 0.01, (scenario.n_drones, 1, 3))
+        return dataclasses.replace(r, trajectory=dataclasses.replace(r.trajectory, p=p))

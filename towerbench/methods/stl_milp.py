@@ -84,6 +84,9 @@ class _Rows:
 class STLMILPPlanner:
     """Big-M MILP of the mission over the knot chain, solved by HiGHS (highspy)."""
 
+    # a time limit stops HiGHS at a moment that depends on the machine's speed, so one seed may give two
+    # incumbents (towerbench.check_method then skips its same-seed check)
+    deterministic = False
     name: str = "stl_milp"
     knot_dt: float = option(2.0, gt=0)  # knots every 2 s: the MILP's continuous variables (a coarser chain than stl's 1 s)
     f_grid_s: float = option(1.0, gt=0)  # the start times an F may pick

@@ -1,0 +1,1 @@
+"""``python -m towerbench.check_method method=NAME [overrides]``: the conformance check (towerbench.harness.conformance)."""
