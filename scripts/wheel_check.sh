@@ -39,6 +39,12 @@ for where in (towerbench.__file__, paper_figs.__file__, CONF_DIR):
 print("  towerbench", towerbench.__version__, "from", towerbench.__file__)
 EOF
 
+step "towerbench --help and --version"
+towerbench --help | grep -q "power_tower_2d4t_short" || { echo "wheel-check: --help lists no scenario" >&2; exit 1; }
+towerbench --version
+rc=0; towerbench method=stll 2>err.txt || rc=$?
+[ "$rc" = 2 ] && grep -q "did you mean stl" err.txt || { echo "wheel-check: a misspelt method gave exit $rc" >&2; exit 1; }
+
 RUN=(scenario=power_tower_2d4t_short method=stl seed=3)
 step "towerbench ${RUN[*]}"
 towerbench "${RUN[@]}"
