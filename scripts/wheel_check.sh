@@ -73,7 +73,7 @@ assert res.success, res
 assert res.trajectory is not None and len(res.trajectory) > 0
 print("  ", res)
 EOF
-for f in view.html figs fleet.gif mrs/trajectory_loader.yaml tables/runs.csv tb.power_tower_2d4t_short.log report.html; do
+for f in view.html figs fleet.gif mrs/trajectory_loader.yaml tables/runs.csv tb.log report.html tables/figures/sweep_success.png; do
   [ -e "$f" ] || { echo "wheel-check: $f was not written" >&2; exit 1; }
 done
 step "ok: planned, located, viewed, animated, exported, collected, reported and called from the wheel alone"

@@ -113,11 +113,12 @@ def main() -> None:
     from towerbench.harness import cli
 
     args = sys.argv[1:]
-    if any(a in ("-h", "--help") for a in args):
-        print(cli.help_text())
-        return
-    if "--version" in args or "-V" in args:
-        print(cli.version_text())
+    if any(a in ("-h", "--help") for a in args) or "--version" in args or "-V" in args:
+        text = cli.help_text() if any(a in ("-h", "--help") for a in args) else cli.version_text()
+        try:
+            print(text, flush=True)
+        except BrokenPipeError:  # towerbench --help | head: the reader had enough
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return
     signal.signal(signal.SIGTERM, _terminate)
     limits.install(exit_code=2)  # a config file too large, or an alias bomb: one line, exit 2, within seconds
