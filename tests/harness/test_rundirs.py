@@ -183,8 +183,10 @@ def test_one_bad_run_does_not_stop_make_all(runs, tmp_path):
     (run / "result.json").write_text("{corrupt")
     proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(runs.parent)], cwd=ROOT,
                           capture_output=True, text=True, timeout=300)
-    assert proc.returncode in (1, 2) and "Traceback" not in proc.stderr
-    assert (runs.parent / "summary.md").is_file()
+    # the sweep's own figures are drawn from the rows and need no run directory: exit 0 (documented: 1 only
+    # when a figure that needs a run could not read it), and the tables are written
+    assert proc.returncode == 0 and "Traceback" not in proc.stderr, proc.stderr
+    assert (runs.parent / "summary.md").is_file() and (runs.parent / "figures" / "sweep_success.png").is_file()
 
 
 def test_long_overrides_are_no_file_name(tmp_path):
