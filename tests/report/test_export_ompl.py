@@ -62,3 +62,32 @@ def test_bad_input_is_an_error_with_nothing_written(tmp_path):
     proc = _export(tmp_path / "nothing", "--out", tmp_path / "x.log")
     assert proc.returncode == 2 and "no such" in proc.stderr
     assert not list(tmp_path.glob("x*.log"))
+
+
+def test_anytime_data_fills_the_progress_table(tmp_path):
+    """A method's PlanResult.progress (saved as progress.csv) is OMPL's progress block, read into the database."""
+    import os
+
+    if not TOOL.exists():
+        pytest.skip(f"{TOOL} is not installed")
+    runs = tmp_path / "runs"
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
+    for method in ("claiming_hover", "hover"):
+        proc = subprocess.run([sys.executable, "-m", "towerbench", "-m", "--config-dir", str(ROOT / "tests" / "conf"),
+                               "scenario=power_tower_2d4t_short", f"method={method}", "seed=0,1",
+                               f"runs_dir={runs}"], cwd=ROOT, capture_output=True, text=True, timeout=300, env=env)
+        assert proc.returncode == 0, proc.stderr
+    proc = _export(runs, "--out", tmp_path / "tb.log")
+    assert proc.returncode == 0, proc.stderr
+    log = (tmp_path / "tb.log").read_text()
+    assert log.count("2 progress properties for each run") == 1  # claiming_hover's block only
+    db = tmp_path / "tb.db"
+    tool = subprocess.run([sys.executable, str(TOOL), str(tmp_path / "tb.log"), "-d", str(db)], capture_output=True,
+                          text=True, timeout=300)
+    assert tool.returncode == 0, tool.stderr
+    got = pd.read_sql_query("SELECT p.name AS planner, g.time, g.claimed_robustness FROM progress g "
+                            "JOIN runs r ON r.id = g.runid JOIN plannerConfigs p ON p.id = r.plannerid "
+                            "ORDER BY g.time", sqlite3.connect(db))
+    # the hover seeds are one replicate (the same trajectory) and so are claiming_hover's: one run each
+    assert got.to_dict("records") == [{"planner": "claiming_hover", "time": 0.5, "claimed_robustness": 0.25},
+                                      {"planner": "claiming_hover", "time": 1.0, "claimed_robustness": 0.75}]

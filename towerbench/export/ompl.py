@@ -11,7 +11,10 @@ scenarios the files are FILE.<scenario>.log); every method, and every variant of
 - ``correct solution``: the harness's ``success``: every check passed, judged on the plan;
 - ``cost``: the fleet's path length (m), the length OMPL's planners minimise by default;
 - ``status`` (an enum of towerbench's statuses), ``seed``, and the metrics: exact robustness,
-  min separation and clearance, energy proxy and rotor energy, mission time, and the largest per-axis speed and acceleration the positions imply.
+  min separation and clearance, energy proxy and rotor energy, mission time, and the largest per-axis speed and acceleration the positions imply;
+- the progress block (Planner Arena's anytime plots), for a planner whose runs saved anytime data
+  (``progress.csv``, from ``PlanResult.progress``): ``time`` since plan() began and the method's
+  ``claimed robustness`` at that time (its own words, as ``stl_milp``'s incumbents are).
 
 Seeds that planned the same trajectory count once (``trajectory_sha256``), as in the summary.
 Then ``ompl_benchmark_statistics FILE.log -d FILE.db`` (shipped in the ompl wheel) writes the
@@ -91,6 +94,8 @@ def experiment_log(scenario: str, df: pd.DataFrame, source: Path) -> str:
     """One OMPL benchmark log (one experiment) for the rows of ``scenario``."""
     import platform
 
+    root = source if source.is_dir() else source.parent  # where the rows' run_dir are relative to
+
     from towerbench import __version__
 
     groups = [(planner_name(m, v), replicates(g.sort_values("seed")))
@@ -144,8 +149,25 @@ def experiment_log(scenario: str, df: pd.DataFrame, source: Path) -> str:
         for i in range(len(g)):
             vals = [_value(cols[n].iloc[i], "INTEGER" if k == "ENUM" else k) for n, k in props]
             lines.append("; ".join(vals) + "; ")
+        curves = [_progress(root, r) for r in g.to_dict("records")]
+        if any(curves):  # OMPL's progress block: the anytime data of each run, in the runs' order
+            lines += ["2 progress properties for each run", "time REAL", "claimed robustness REAL", f"{len(g)} runs"]
+            lines += ["".join(f"{_value(t, 'REAL')},{_value(v, 'REAL')},;" for t, v in c) for c in curves]
         lines.append(".")
     return "\n".join(lines) + "\n"
+
+
+def _progress(root: Path, row: dict) -> list[tuple[float, float]]:
+    """A run's saved anytime data (progress.csv: time since plan() began, the method's claimed robustness)."""
+    run_dir = row.get("run_dir")
+    f = root / str(run_dir) / "progress.csv" if isinstance(run_dir, str) else None
+    if f is None or not f.is_file():
+        return []
+    try:
+        t = pd.read_csv(f)
+        return list(zip(numeric(t, "time_s"), numeric(t, "claimed_robustness")))
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
+        return []
 
 
 def export(source: str | Path, out: str | Path) -> list[Path]:
