@@ -99,8 +99,10 @@ def help_text(conf_dir: str | os.PathLike = CONF_DIR) -> str:
     out += ["", "common overrides:"] + [f"  {k:<{width}}  {v}" for k, v in COMMON]
     out += ["", "exit codes:"] + [f"  {c:>3}  {v}" for c, v in EXIT_CODES]
     out += ["", "A run is runs_dir/<scenario>/<method>/seed<seed>-<config hash>; the same config is not run twice.",
-            "python -m towerbench.locate ARGS prints where; python -m towerbench.collect gathers runs into tables.",
-            "Docs: the README and docs/ (mkdocs serve)."]
+            "python -m towerbench.locate ARGS prints where; python -m towerbench.collect gathers runs into tables;",
+            "python -m towerbench.report ROWS writes a page of any sweep; python -m towerbench.check_method",
+            "method=NAME checks that a planner of your own keeps the contract.",
+            "Docs: the README, and the site make docs builds from docs/ (mkdocs.yml)."]
     return "\n".join(out)
 
 
