@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 RUN := scenario=power_tower_2d4t method=stl seed=0
 
-.PHONY: run test smoke wheel wheel-check docs paper figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
+.PHONY: run test smoke wheel wheel-check docs paper ladder figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -71,9 +71,15 @@ slurm-check: $(STAMP)
 	scripts/slurm_check.sh
 
 # every committed experiment, from scratch, at one clean commit (scripts/make_paper.sh), then
-# runs.csv, the tables and the figures
+# runs.csv, the tables and the figures; then the committed suite (make ladder)
 paper: $(STAMP)
 	scripts/make_paper.sh
+	scripts/make_ladder.sh
+
+# the committed problem suite conf/suite/ladder.yaml with stl, stl_energy and rrtstar, at one clean
+# commit, into results/ladder (scripts/make_ladder.sh; about 40 min on 2 cores)
+ladder: $(STAMP)
+	scripts/make_ladder.sh
 
 figures: $(STAMP)
 	$(BIN)/python -m paper_figs.make_all results

@@ -123,6 +123,13 @@ def main() -> None:
     signal.signal(signal.SIGTERM, _terminate)
     limits.install(exit_code=2)  # a config file too large, or an alias bomb: one line, exit 2, within seconds
     os.environ.setdefault("HYDRA_FULL_ERROR", "1")  # Hydra's errors reach us, to be told in one line
+    from towerbench.suite import SuiteError
+
+    try:
+        sys.argv[1:] = cli.expand_suite(args)  # suite=DIR_OR_NAME: its instances, its folder searched
+    except SuiteError as e:
+        print(f"towerbench: error: {e}", file=sys.stderr)
+        sys.exit(2)
     try:
         app()
     except (HydraException, OmegaConfBaseException) as e:

@@ -15,11 +15,12 @@ PAPER_FIGURES = {"fig03_scene_stl.png", "fig04_scene_stl_4d8t.png", "fig05_scene
                  "fig08b_states_rrtstar.png", "fig10_states_stl.png", "fig11_states_stl_energy.png",
                  "fig12_tracking.png", "fig_distributions.png", "fig_energy_tradeoff.png", "fleet_2d4t.gif"}
 SWEEP_FIGURES = {"sweep_success.png", "sweep_distributions.png"}  # any sweep's
+SUITE_FIGURES = {"suite_difficulty.png"}  # any suite's (tests/harness/test_suite.py draws it)
 
 
 def test_every_paper_figure_is_registered_once_by_its_own_module():
     entries = discover()
-    assert {e.name for e in entries} == PAPER_FIGURES | SWEEP_FIGURES
+    assert {e.name for e in entries} == PAPER_FIGURES | SWEEP_FIGURES | SUITE_FIGURES
     assert all(e.needs for e in entries)
     assert {e.draw.__module__ for e in entries} >= {"paper_figs.fig_scene", "paper_figs.fig_states", "paper_figs.animate"}
 

@@ -171,3 +171,46 @@ def _keys_at(parent: str, argv: list[str]) -> list[str]:
         return [str(k) for k in node.keys()] if isinstance(node, DictConfig) else []
     except Exception:  # a second error in the same arguments: the first one is what the user gets told
         return []
+
+
+def expand_suite(argv: list[str], conf_dir: str | os.PathLike = CONF_DIR) -> list[str]:
+    """``suite=DIR_OR_NAME [scenario=a,b]``: the suite's instances as ``scenario=...`` with the folder on Hydra's search path.
+
+    The suite folder is checked against its manifest first (``towerbench.suite``); a name is a
+    spec in conf/suite, made under ``runs_dir/suites/NAME``. Raises SuiteError naming the value.
+    """
+    from towerbench.suite import SuiteError, resolve
+
+    picks = [a for a in argv if a.split("=", 1)[0].lstrip("+") == "suite" and "=" in a]
+    if not picks:
+        return argv
+    if len(picks) > 1 or "," in picks[0].split("=", 1)[1]:
+        raise SuiteError(f"suite: one suite at a time (got {' '.join(picks)})")
+    value = picks[0].split("=", 1)[1].strip()
+    if not value:
+        raise SuiteError("suite= needs a folder made by python -m towerbench.suite make, or a name in conf/suite")
+    runs = next((a.split("=", 1)[1] for a in argv if a.startswith("runs_dir=")), "runs")
+    suite = resolve(value, runs, conf_dir)
+    chosen = next((a.split("=", 1)[1] for a in argv if a.split("=", 1)[0] == "scenario"), None)
+    names = suite.names
+    if chosen is not None:
+        wanted = [s.strip() for s in chosen.split(",") if s.strip()]
+        for w in wanted:
+            if w not in names:
+                raise SuiteError(f"scenario={w}: no such instance in suite {suite.name}{did_you_mean(w, names)}; "
+                                 f"{len(names)} instances, listed in {suite.root / 'manifest.json'}")
+        names = wanted
+    if len(names) > 1 and not any(a in ("-m", "--multirun") for a in argv):
+        raise SuiteError(f"suite={value} has {len(names)} instances: a suite runs as a sweep (add -m), "
+                         f"or pick one with scenario=NAME")
+    paths = [f"file://{Path(suite.root).resolve()}"]
+    rest = []
+    for a in argv:
+        key = a.split("=", 1)[0]
+        if a in picks or key == "scenario":
+            continue
+        if key == "hydra.searchpath":
+            paths = [p.strip() for p in a.split("=", 1)[1].strip().strip("[]").split(",") if p.strip()] + paths
+            continue
+        rest.append(a)
+    return rest + [f"scenario={','.join(names)}", f"hydra.searchpath=[{','.join(paths)}]"]

@@ -135,6 +135,7 @@ def build_scenario_from_cfg(node: DictConfig) -> Scenario:
     _no_environment("scenario", node)
     kw = OmegaConf.to_container(node, resolve=True)
     target = kw.pop("_target_", "towerbench.scenarios.build_scenario")
+    kw.pop("suite", None)  # a suite instance's name and variation: columns of its rows (rows.suite_columns)
     try:
         return _scenario_builder(target)(**kw)
     except TypeError as e:
@@ -217,6 +218,17 @@ def flight_of(cfg: DictConfig, scn: Scenario):
     return fc if fc.enabled else None
 
 
+def _same_as_suite(cfg: DictConfig, scn: Scenario) -> None:
+    """A suite instance must build the scenario its manifest recorded (else the code that builds it changed)."""
+    from towerbench.suite import scenario_sha256
+
+    want = OmegaConf.select(cfg, "scenario.suite.scenario_json_sha256", default=None)
+    if want is not None and scenario_sha256(scn) != want:
+        raise ConfigError(f"scenario.suite.scenario_json_sha256: instance {scn.name!r} builds a scenario.json other "
+                          f"than its suite recorded ({str(want)[:12]}...): the code that builds scenarios changed "
+                          f"since the suite was made; make the suite again")
+
+
 def validate(cfg: DictConfig):
     """Check every value of the config and build scenario, method and flight (None: not flown).
 
@@ -227,6 +239,7 @@ def validate(cfg: DictConfig):
     check_top(cfg)
     harness_of(cfg)
     scn = build_scenario_from_cfg(cfg.scenario)
+    _same_as_suite(cfg, scn)
     method = build_method_from_cfg(cfg.method)
     method.validate(scn)  # the Method protocol (towerbench.contract)
     return scn, method, flight_of(cfg, scn)

@@ -45,9 +45,26 @@ def result_row(cfg: DictConfig, scn: Scenario, result: PlanResult, status: Statu
         "mip_gap": _number_or_nan(result.gap),
         "solver_robustness": _number_or_nan(result.claimed_robustness),
     }
+    row.update(suite_columns(cfg))
     row.update(metrics)
     row.update(provenance())
     return row
+
+
+def suite_columns(cfg: DictConfig) -> dict[str, Any]:
+    """A suite instance's ``suite``, ``instance`` and ``instance_seed``, and each variation as ``var_<key>``."""
+    try:
+        node = OmegaConf.select(cfg, "scenario.suite", default=None, throw_on_resolution_failure=False)
+        info = OmegaConf.to_container(node, resolve=True) if node is not None else None
+    except Exception:
+        return {}
+    if not isinstance(info, dict):
+        return {}
+    out: dict[str, Any] = {"suite": str(info.get("name")), "instance": str(info.get("instance")),
+                           "instance_seed": info.get("seed")}
+    for k, v in (info.get("variation") or {}).items():
+        out[f"var_{k}"] = v if v is None or isinstance(v, (int, float, str, bool)) else str(v)
+    return out
 
 
 def _number_or_nan(v) -> float:

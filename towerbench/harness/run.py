@@ -23,6 +23,7 @@ from towerbench.harness.config import ConfigError, _error_hash, _select, config_
 from towerbench.harness.execute import execute
 from towerbench.harness.isolate import check_stopped, execute_in_child
 from towerbench.harness.provenance import provenance
+from towerbench.harness.rows import suite_columns
 
 
 RETRIED = ("crashed", "error")  # rows that did not complete a run are run again
@@ -113,7 +114,7 @@ def error_row(cfg: DictConfig, message: str, overrides: str = "") -> tuple[dict,
            "seed": seed if isinstance(seed, int) and not isinstance(seed, bool) else nan,
            "config_hash": chash, "overrides": overrides,
            "status": Status.ERROR.value, "solver_status": "", "message": message, "success": False,
-           "stl_satisfied": False, "robustness": nan, "runtime_s": nan, **provenance()}
+           "stl_satisfied": False, "robustness": nan, "runtime_s": nan, **suite_columns(cfg), **provenance()}
     try:
         runs = Path(str(cfg.get("runs_dir") or "runs"))
         runs.mkdir(parents=True, exist_ok=True)

@@ -21,6 +21,12 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("run_dir", "str", "run directory, relative to the folder holding runs.csv (added by collect)"),
     ("trajectory_sha256", "str", "SHA-256 of the run's trajectory.csv (added by collect): rows with equal values "
                                  "planned the same trajectory and are one sample, not replicates"),
+    # suites (towerbench.suite; only in rows of a suite's instances)
+    ("suite", "str", "the suite the instance belongs to (its manifest.json's suite)"),
+    ("instance", "str", "the instance's name in its suite (also its scenario name)"),
+    ("instance_seed", "int", "the seed the instance's geometry was drawn with (not the run's seed)"),
+    ("var_<key>", "any", "the instance's variation <key> (n_drones, targets_per_drone, towers, obstacles, tightness "
+                         "= T / T_est, homes, T, spacing_m)"),
     # parameters
     ("p_scenario_<key>", "float", "scenario parameter <key>: Ts, T (s), v_max (m/s), a_max (m/s^2), delta_min (m), "
                                   "c, dwell_s (s), n_drones, n_targets, n_obstacles"),

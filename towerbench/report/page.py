@@ -39,9 +39,12 @@ _NOT_VARIATIONS = ("p_harness_timeout_s",)
 
 
 def groups(df: pd.DataFrame) -> pd.Series:
-    """Each row's group label: ``scenario / method`` and its variant, if any."""
+    """Each row's group label: ``scenario / method`` (a suite's instance: ``suite NAME / method``) and its variant."""
     v = variants(df)
-    base = df["scenario"].astype(str) + " / " + df["method"].astype(str)
+    where = df["scenario"].astype(str)
+    if "suite" in df:
+        where = where.where(df["suite"].isna(), "suite " + df["suite"].astype(str))
+    base = where + " / " + df["method"].astype(str)
     return base.where(v == "", base + " [" + v + "]")
 
 

@@ -8,7 +8,10 @@ placement cannot hold that many (about 25), a staggered lattice on the ring (hei
 least 3.6 m apart. Homes sit on
 the ground, spread evenly along a rectangle 2 m inside the walls (more than 8 drones: on its
 corners and evenly between them, 1 m inside, so that no two start within delta_min). Allocation is ``balanced``
-by default. Every instance goes through the same validation as the paper scenarios.
+by default. More than 32 targets (17 drones and up) do not fit around one tower: the family then
+grows a line of towers 20 m apart with cables between them, 16 targets on each
+(``towerbench.scenarios.line``). Every instance goes through the same validation as the paper
+scenarios.
 """
 
 from __future__ import annotations
@@ -27,7 +30,12 @@ def _homes(n: int) -> list[list[float]]:
     lo, hi = np.array([2.0, 2.0]), np.array([W - 2.0, L - 2.0])
     if n > 8:  # evenly along the perimeter would leave neighbours across a corner closer than 3 m
         return _homes_from_corners(n)
-    perim = 2 * ((hi - lo).sum())
+    return _perimeter(n, lo, hi)
+
+
+def _perimeter(n: int, lo, hi) -> list[list[float]]:
+    """n points evenly along the rectangle [lo, hi] (x, y), starting half a step from its lo corner, at z = 1 m."""
+    perim = 2 * float((hi - lo).sum())
     pts = []
     for k in range(n):
         s = (k + 0.5) * perim / n
@@ -55,16 +63,22 @@ def _homes_from_corners(n: int) -> list[list[float]]:
     return [[round(float(x), 3), round(float(y), 3), 1.0] for x, y in ring[:n]]
 
 
-def _targets(m: int, rng: np.random.Generator, min_gap: float = 4.0) -> list[list[float]]:
+def _targets(m: int, rng: np.random.Generator, min_gap: float = 4.0, center: tuple[float, float] = (CX, CY),
+             clear=None, lattice: bool = True) -> list[list[float]]:
+    """m target centres on the ring around the tower at ``center``; ``clear(c)`` may refuse a centre (a cable)."""
+    cx, cy = center
     pts: list[np.ndarray] = []
     for _ in range(20000):
         if len(pts) == m:
             break
         ang = rng.uniform(0, 2 * np.pi)
-        c = np.array([CX + 5.0 * np.cos(ang), CY + 5.0 * np.sin(ang), rng.uniform(8.0, 20.0)])
-        if all(np.linalg.norm(c - p) >= min_gap for p in pts):
+        c = np.array([cx + 5.0 * np.cos(ang), cy + 5.0 * np.sin(ang), rng.uniform(8.0, 20.0)])
+        if all(np.linalg.norm(c - p) >= min_gap for p in pts) and (clear is None or clear(c)):
             pts.append(c)
     if len(pts) < m:
+        if not lattice:
+            raise ScenarioError(f"cannot place {m} targets {min_gap} m apart around the tower at "
+                                f"({cx:g}, {cy:g}) clear of the cables")
         pts = _lattice(m, rng, min_gap)
     return [list(map(float, np.round(p, 3))) for p in pts]
 
@@ -98,6 +112,8 @@ def tower_family(n_drones: int, n_targets: int | None = None, seed: int = 0, T: 
         check_value(f"scenario.{key}", int, v, Range(lo=1), ScenarioError)
     if n_targets < n_drones:
         raise ScenarioError(f"scenario.n_targets = {n_targets} is fewer than n_drones = {n_drones}")
+    if n_targets > 32:  # more than the lattice holds around one tower: a line of towers
+        return _on_a_line(n_drones, n_targets, seed, T, name, allocation, params)
     rng = np.random.default_rng(seed)
     prm = {"Ts": 0.05, "T": T, "v_max": 3.0, "a_max": 3.0, "delta_min": 3.0, "c": 5.0, "dwell_s": 1.0}
     prm.update(params or {})
@@ -114,3 +130,19 @@ def tower_family(n_drones: int, n_targets: int | None = None, seed: int = 0, T: 
         obstacles=[{"name": "tower", "prism": {"center": [CX, CY], "apothem": 3.0, "sides": 8, "z": [0.0, 20.0]}},
                    {"name": "camera", "box": {"lo": [CX - 1, CY - 1, 20.0], "hi": [CX + 1, CY + 1, 21.5]}}],
         targets=targets, homes=homes, allocation=allocation)
+
+
+def _on_a_line(n_drones: int, n_targets: int, seed: int, T: float, name: str | None, allocation: str,
+               params: dict | None) -> Scenario:
+    """tower_family past one tower: a line of towers 20 m apart with cables (towerbench.scenarios.line),
+    16 targets on each."""
+    from towerbench.scenarios.line import TARGETS_PER_TOWER, LineSpec, line_config
+
+    towers = -(-n_targets // TARGETS_PER_TOWER)
+    cfg = line_config(LineSpec(n_drones=n_drones, n_targets=n_targets, towers=towers, seed=seed, T=T),
+                      name or f"tower_{n_drones}d{n_targets}t_s{seed}")
+    cfg["params"].update(params or {})
+    cfg["allocation"] = allocation
+    cfg["description"] = (f"generated: {n_drones} drones, {n_targets} targets on a line of {towers} towers, "
+                          f"seed {seed}")
+    return build_scenario(**cfg)

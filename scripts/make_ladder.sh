@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The committed problem suite, from scratch at one commit: `make ladder` (COMMIT=<rev> for another).
+#
+# conf/suite/ladder.yaml is made into its instances and run with stl, stl_energy and rrtstar
+# (two runs at a time, one core each; harness.timeout_s=240 makes a run that takes longer a
+# timeout row: where a method breaks is what the ladder shows), in a detached worktree of the
+# commit, so every row names that commit and a clean tree. check_runs then requires exactly that,
+# and only then is results/ladder replaced whole: runs/, runs.csv, the tables and the figures.
+# stl_milp is not run: at 2 drones it already needs its 300 s limit (README, "The exact optimum").
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$(pwd)
+PY=${PY:-$ROOT/.venv/bin/python}
+COMMIT=${COMMIT:-HEAD}
+JOBS=${JOBS:-2}
+SUITE=${SUITE:-ladder}   # a name in conf/suite, or a suite folder
+OUT=${OUT:-results/ladder}
+if [ -d "$SUITE" ]; then SUITE=$(cd "$SUITE" && pwd); fi
+sha=$(git rev-parse "$COMMIT^{commit}")
+scratch=${SCRATCH:-$(mktemp -d "${TMPDIR:-/tmp}/towerbench-ladder-XXXXXX")}
+tree="$scratch/tree"
+cleanup() { git -C "$ROOT" worktree remove --force "$tree" 2>/dev/null || true; }
+trap cleanup EXIT
+git worktree add --quiet --detach "$tree" "$sha"
+in_tree() { (cd "$tree" && PYTHONPATH="$tree" "$PY" "$@"); }
+echo "make ladder: commit $sha -> $scratch/runs"
+in_tree -m towerbench -m "suite=$SUITE" method=stl,stl_energy,rrtstar harness.timeout_s=240 \
+  hydra/launcher=joblib "hydra.launcher.n_jobs=$JOBS" "runs_dir=$scratch/runs"
+in_tree -m towerbench.collect "$scratch/runs" --out "$scratch"
+if [ -d "$SUITE" ]; then manifest=$SUITE/manifest.json; else manifest=$scratch/runs/suites/$SUITE/manifest.json; fi
+n=$(in_tree -c "import json,sys; print(3 * len(json.load(open(sys.argv[1]))['instances']))" "$manifest")
+in_tree -m towerbench.check_runs "$scratch/runs.csv" --clean-at "$sha" --expect "$n"
+case "$OUT" in /*) ;; *) OUT="$ROOT/$OUT" ;; esac
+rm -rf "$OUT.old"
+if [ -e "$OUT" ]; then mv "$OUT" "$OUT.old"; fi
+mkdir -p "$OUT"
+mv "$scratch/runs" "$OUT/runs"
+rm -rf "$OUT.old"
+in_tree -m towerbench.collect "$OUT/runs" --out "$OUT" --force
+in_tree -m paper_figs.make_all "$OUT"
+echo "make ladder: $OUT regenerated at $sha; commit it"
