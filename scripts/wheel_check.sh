@@ -15,7 +15,8 @@ step "build the wheel from $ROOT"
 WHEEL="$(ls "$WORK"/dist/towerbench-*.whl)"
 for member in towerbench/conf/config.yaml towerbench/conf/scenario/power_tower_2d4t.yaml \
               paper_figs/view.py paper_figs/animate.py paper_figs/make_all.py towerbench/report/collect.py \
-              towerbench/export/mrs.py towerbench/report/page.py towerbench/report/__main__.py; do
+              towerbench/export/mrs.py towerbench/report/page.py towerbench/report/__main__.py \
+              towerbench/conf/suite/ladder.yaml towerbench/suite/__main__.py paper_figs/fig_suite.py; do
   "$PY" -c "import sys, zipfile; sys.exit(0 if sys.argv[2] in zipfile.ZipFile(sys.argv[1]).namelist() else 1)" \
     "$WHEEL" "$member" || { echo "wheel-check: $member is not in $(basename "$WHEEL")" >&2; exit 1; }
 done
@@ -65,6 +66,12 @@ step "python -m towerbench.report runs"
 python -m towerbench.report runs --out report.html
 step "python -m paper_figs.make_all tables"
 python -m paper_figs.make_all tables
+step "python -m towerbench.suite make (a spec of one's own) and towerbench -m suite=DIR"
+printf 'name: mine\nseeds: 41\ncases:\n  - {n_drones: 1, towers: [1, 2], tightness: 2.0}\n' > spec.yaml
+python -m towerbench.suite make spec.yaml --out mine
+towerbench -m suite=mine method=stl runs_dir=suite_runs
+python -m towerbench.collect suite_runs --out suite_tables
+python -c "import pandas as pd; d = pd.read_csv('suite_tables/runs.csv'); assert len(d) == 2 and set(d['suite']) == {'mine'}, d"
 step "the API"
 python - <<'EOF'
 import towerbench.api as tb
@@ -73,7 +80,8 @@ assert res.success, res
 assert res.trajectory is not None and len(res.trajectory) > 0
 print("  ", res)
 EOF
-for f in view.html figs fleet.gif mrs/trajectory_loader.yaml tables/runs.csv tb.log report.html tables/figures/sweep_success.png; do
+for f in view.html figs fleet.gif mrs/trajectory_loader.yaml tables/runs.csv tb.log report.html tables/figures/sweep_success.png \
+         mine/manifest.json suite_tables/runs.csv; do
   [ -e "$f" ] || { echo "wheel-check: $f was not written" >&2; exit 1; }
 done
-step "ok: planned, located, viewed, animated, exported, collected, reported and called from the wheel alone"
+step "ok: planned, located, viewed, animated, exported, collected, reported, made and ran a suite, and called from the wheel alone"

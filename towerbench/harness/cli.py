@@ -24,6 +24,7 @@ COMMON = (
     ("scenario.params.T=45", "any scenario, method or flight key, dotted (method.max_iter=500)"),
     ("harness.timeout_s=600", "kill a run that takes longer: a timeout row (default 3600)"),
     ("-m a=x,y b=z", "a sweep over every combination; hydra/launcher=joblib (parallel) or slurm"),
+    ("-m suite=DIR", "every instance of a suite folder (python -m towerbench.suite make SPEC --out DIR)"),
 )
 
 EXIT_CODES = (
