@@ -150,6 +150,14 @@ def test_picking_from_a_suite_is_checked(made, args, message):
     assert proc.returncode == 2 and message in proc.stderr, proc.stderr
 
 
+def test_a_spec_file_runs_as_a_suite_made_under_the_runs_folder(tmp_path):
+    (tmp_path / "tiny.yaml").write_text("name: tiny\nseeds: 5\ncases:\n  - {n_drones: 1, tightness: 3.0}\n")
+    proc = _py("towerbench", "suite=tiny.yaml", "method=stl", "runs_dir=r", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert (tmp_path / "r" / "suites" / "tiny" / "manifest.json").is_file()
+    assert (tmp_path / "r" / "tiny_d1_w3_s5" / "stl").is_dir()
+
+
 def test_an_unknown_suite_name_says_which_there_are(tmp_path):
     proc = _py("towerbench", "-m", "suite=ladr", "method=stl", f"runs_dir={tmp_path}", cwd=tmp_path)
     assert proc.returncode == 2

@@ -18,7 +18,7 @@ a call of the generator) and ``DIR/manifest.json``: the spec, the generator's ve
 instance its name, seed, variation, the SHA-256 of its YAML file and of the ``scenario.json``
 the harness writes for it. An instance that fails validation is listed under ``rejected`` with
 its reason. ``towerbench -m suite=DIR method=stl,rrtstar`` (or ``suite=NAME`` for
-``conf/suite/NAME.yaml``) runs a suite as a sweep; a folder whose files do not match its
+``conf/suite/NAME.yaml``, or ``suite=SPEC.yaml``) runs a suite as a sweep; a folder whose files do not match its
 manifest is refused.
 """
 
@@ -237,7 +237,10 @@ def make(spec: dict, out: str | os.PathLike, seeds: list[int] | None = None, pro
     if not manifest["instances"]:
         raise SuiteError(f"suite {spec['name']!r}: every instance failed validation; first: "
                          f"{manifest['rejected'][0]['reason'] if manifest['rejected'] else 'none made'}")
-    _write_folder(out, files, manifest)
+    try:
+        _write_folder(out, files, manifest)
+    except OSError as e:
+        raise SuiteError(f"--out {str(out)!r} cannot be written ({e}); nothing written") from None
     return manifest
 
 
@@ -271,6 +274,9 @@ def _write_folder(out: Path, files: dict[str, bytes], manifest: dict) -> None:
 def load(root: str | os.PathLike) -> Suite:
     """A suite folder, checked against its manifest: every listed file present with its SHA-256, no others."""
     root = Path(root)
+    if root.is_file():
+        raise SuiteError(f"suite={root} is a file, not a suite folder (a spec? python -m towerbench.suite make "
+                         f"{root} --out DIR)")
     mf = root / "manifest.json"
     try:
         manifest = json.loads(mf.read_text())
@@ -300,11 +306,12 @@ def spec_path(name: str, conf_dir: str | os.PathLike) -> Path | None:
 
 
 def resolve(arg: str, runs_dir: str, conf_dir: str | os.PathLike) -> Suite:
-    """``suite=`` of the command line: a folder made by ``make``, or a name in conf/suite (made under runs_dir)."""
+    """``suite=`` of the command line: a folder made by ``make``; or a spec, by its name in conf/suite or as a
+    YAML file, made under ``runs_dir/suites/<its name>`` (again only when the spec changed)."""
     p = Path(arg).expanduser()
     if (p / "manifest.json").is_file() or (p.is_dir() and not spec_path(arg, conf_dir)):
         return load(p)
-    spec_file = spec_path(arg, conf_dir)
+    spec_file = p if p.is_file() and p.suffix in (".yaml", ".yml") else spec_path(arg, conf_dir)
     if spec_file is None:
         from difflib import get_close_matches
 
@@ -312,9 +319,9 @@ def resolve(arg: str, runs_dir: str, conf_dir: str | os.PathLike) -> Suite:
         near = get_close_matches(arg, names, n=2, cutoff=0.6)
         hint = f" (did you mean {' or '.join(near)}?)" if near else ""
         raise SuiteError(f"suite={arg}: no such suite{hint}; give a folder made by python -m towerbench.suite make, "
-                         f"or one of: {', '.join(names) or 'none'}")
+                         f"a spec file, or one of: {', '.join(names) or 'none'}")
     spec = read_spec(spec_file)
-    target = Path(runs_dir) / "suites" / arg
+    target = Path(runs_dir) / "suites" / spec["name"]
     if (target / "manifest.json").is_file():
         suite = load(target)
         m = suite.manifest
