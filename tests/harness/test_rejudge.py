@@ -73,3 +73,19 @@ def test_collect_and_check_runs_rejudge_and_name_the_edited_run(edited, tmp_path
     judged = _py("towerbench.collect", str(runs), "--out", str(out), "--rejudge")
     assert judged.returncode == 1  # no run left to collect
     assert f"{run}: its row disagrees" in judged.stderr and "skipped" in judged.stderr
+
+
+@pytest.mark.parametrize("key, delta, caught", [("min_clearance_m", 3e-6, False), ("min_clearance_m", 2e-4, True),
+                                                ("min_separation_m", 1e-4, True)])
+def test_the_judge_allows_fcls_own_precision_on_clearance_and_no_more(tmp_path, key, delta, caught):
+    """FCL's distance is accurate to a few 1e-6 m (a 16-drone ladder run differs by 2.2e-6 from its CSV): within
+    1e-5 m (relative beyond 1 m) a clearance is the same number; a larger edit is caught, as on every other number."""
+    runs = tmp_path / "runs"
+    assert _app(f"runs_dir={runs}").returncode == 3
+    run = next(runs.glob("power_tower_2d4t_short/hover/seed0-*"))
+    doc = json.loads((run / "result.json").read_text())
+    doc[key] = doc[key] + delta
+    doc["row_sha256"] = rundir._row_digest(doc)
+    (run / "result.json").write_text(json.dumps(doc))
+    wrong = judge.rejudge(run)
+    assert any(w.startswith(f"{key}: ") for w in wrong) == caught, wrong

@@ -23,6 +23,9 @@ CHECKS = ("success", "stl_satisfied", "collision_free", "in_workspace", "separat
 NUMBERS = ("robustness", "min_separation_m", "min_clearance_m", "min_workspace_margin_m", "max_abs_vx_mps",
            "max_abs_vy_mps", "max_abs_vz_mps", "max_abs_ax_mps2", "max_abs_ay_mps2", "max_abs_az_mps2")
 TOL = 1e-6
+# FCL's signed distance (GJK/EPA) is itself accurate to a few 1e-6 m: on a 16-drone plan the row's clearance and
+# the judge's, from positions that differ by the CSV's rounding (1e-7 m), differ by 2.2e-6 m
+TOL_OF = {"min_clearance_m": 1e-5}
 
 
 class EditedRunError(rundir.DamagedRunError):
@@ -49,7 +52,7 @@ def rejudge(run_dir: str | Path) -> list[str]:
         a, b = row.get(k), m.get(k)
         a = math.nan if a is None else float(a)
         b = math.nan if b is None else float(b)
-        if not (math.isnan(a) and math.isnan(b)) and not abs(a - b) <= TOL * max(1.0, abs(b)):
+        if not (math.isnan(a) and math.isnan(b)) and not abs(a - b) <= TOL_OF.get(k, TOL) * max(1.0, abs(b)):
             out.append(f"{k}: the row says {a!r}, the judge says {b!r}")
     return out
 
