@@ -1,0 +1,44 @@
+# ladder instance ladder_d1_k1_w1.6_s0: made by python -m towerbench.suite make (towerbench.scenarios.line.tower_line version 1); the manifest holds its SHA-256
+_target_: towerbench.scenarios.build_scenario
+name: ladder_d1_k1_w1.6_s0
+description: 'generated power line: 1 tower(s), 1 drones, 2 targets, 0 extra obstacles, homes perimeter, seed 0, T = 1.6 x
+  T_est (17.0 s)'
+params: {Ts: 0.05, T: 28.0, v_max: 3.0, a_max: 3.0, delta_min: 3.0, c: 5.0, dwell_s: 1.0}
+workspace:
+  box:
+    lo: [0.0, 0.0, 0.0]
+    hi: [14.0, 18.0, 23.0]
+obstacles:
+- name: tower
+  prism:
+    center: [7.0, 9.0]
+    apothem: 3.0
+    sides: 8
+    z: [0.0, 20.0]
+- name: camera
+  box:
+    lo: [6.0, 8.0, 20.0]
+    hi: [8.0, 10.0, 21.5]
+targets:
+- name: tr1
+  box:
+    lo: [2.74, 4.209, 10.237]
+    hi: [4.74, 6.209, 12.237]
+- name: tr2
+  box:
+    lo: [10.835, 9.273, 7.198]
+    hi: [12.835, 11.273, 9.198]
+homes:
+- name: home1
+  start: [12.0, 16.0, 1.0]
+  box:
+    lo: [11.25, 15.25, 0.0]
+    hi: [12.75, 16.75, 2.0]
+allocation: balanced
+window_grid_s: 0.5
+suite:
+  name: ladder
+  instance: ladder_d1_k1_w1.6_s0
+  seed: 0
+  variation: {n_drones: 1, targets_per_drone: 2, towers: 1, obstacles: 0, tightness: 1.6, homes: perimeter, T: 60.0, spacing_m: 20.0}
+  scenario_json_sha256: 73b125228346f6cb0ed96ae7bc9cc9fa077145150d947b5151403782f5cfcd9c

@@ -1,0 +1,57 @@
+# ladder instance ladder_d2_k1_w2.5_s2: made by python -m towerbench.suite make (towerbench.scenarios.line.tower_line version 1); the manifest holds its SHA-256
+_target_: towerbench.scenarios.build_scenario
+name: ladder_d2_k1_w2.5_s2
+description: 'generated power line: 1 tower(s), 2 drones, 4 targets, 0 extra obstacles, homes perimeter, seed 2, T = 2.5 x
+  T_est (17.5 s)'
+params: {Ts: 0.05, T: 44.0, v_max: 3.0, a_max: 3.0, delta_min: 3.0, c: 5.0, dwell_s: 1.0}
+workspace:
+  box:
+    lo: [0.0, 0.0, 0.0]
+    hi: [14.0, 18.0, 23.0]
+obstacles:
+- name: tower
+  prism:
+    center: [7.0, 9.0]
+    apothem: 3.0
+    sides: 8
+    z: [0.0, 20.0]
+- name: camera
+  box:
+    lo: [6.0, 8.0, 20.0]
+    hi: [8.0, 10.0, 21.5]
+targets:
+- name: tr1
+  box:
+    lo: [5.636, 12.987, 10.582]
+    hi: [7.636, 14.987, 12.582]
+- name: tr2
+  box:
+    lo: [7.963, 3.402, 8.103]
+    hi: [9.963, 5.402, 10.103]
+- name: tr3
+  box:
+    lo: [1.957, 5.059, 15.743]
+    hi: [3.957, 7.059, 17.743]
+- name: tr4
+  box:
+    lo: [5.219, 12.939, 14.889]
+    hi: [7.219, 14.939, 16.889]
+homes:
+- name: home1
+  start: [12.0, 4.0, 1.0]
+  box:
+    lo: [11.25, 3.25, 0.0]
+    hi: [12.75, 4.75, 2.0]
+- name: home2
+  start: [2.0, 14.0, 1.0]
+  box:
+    lo: [1.25, 13.25, 0.0]
+    hi: [2.75, 14.75, 2.0]
+allocation: balanced
+window_grid_s: 0.5
+suite:
+  name: ladder
+  instance: ladder_d2_k1_w2.5_s2
+  seed: 2
+  variation: {n_drones: 2, targets_per_drone: 2, towers: 1, obstacles: 0, tightness: 2.5, homes: perimeter, T: 60.0, spacing_m: 20.0}
+  scenario_json_sha256: 85504e9b2345b64891404c1700edc79ae686ed63e8146aae62c19a657ba65757
