@@ -44,7 +44,7 @@ def test_a_second_figure_of_one_name_is_refused():
 def test_a_figure_whose_rows_are_missing_is_skipped_with_its_reason(tmp_path):
     """Only the 2d4t / stl rows: its scene and states figures are drawn, every other figure is named as skipped."""
     copy = tmp_path / "results"
-    shutil.copytree(ROOT / "results", copy, ignore=shutil.ignore_patterns("figures"))
+    shutil.copytree(ROOT / "results", copy, ignore=shutil.ignore_patterns("figures", "ladder"))
     df = pd.read_csv(copy / "runs.csv")
     keep = df[(df["scenario"] == "power_tower_2d4t") & (df["method"] == "stl") & df["flight"].isna()]
     keep.to_csv(copy / "runs.csv", index=False)
@@ -58,4 +58,5 @@ def test_a_figure_whose_rows_are_missing_is_skipped_with_its_reason(tmp_path):
     assert "skipped fig07_power.png (needs successful power_tower_2d4t_ea runs of stl, stl_energy)" in proc.stderr
     assert "skipped fleet_2d4t.gif (needs `towerbench experiment=flight`)" in proc.stderr
     skipped = {line.split("skipped ")[1].split(" ")[0] for line in proc.stderr.splitlines() if "skipped" in line}
-    assert skipped == PAPER_FIGURES - made
+    assert skipped == (PAPER_FIGURES | SUITE_FIGURES) - made
+    assert "skipped suite_difficulty.png (rows of a problem suite (towerbench.suite))" in proc.stderr
