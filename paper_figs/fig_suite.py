@@ -13,36 +13,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
 
-from towerbench.report.frame import numeric, succeeded  # noqa: E402
+from towerbench.report.frame import configurations, numeric, succeeded  # noqa: E402
 from paper_figs.registry import Rows, figure  # noqa: E402
-
-_ORDER = ("n_drones", "towers", "obstacles", "homes", "targets_per_drone", "spacing_m", "T", "tightness")
-_SHORT = {"n_drones": "d", "targets_per_drone": "p", "towers": "k", "obstacles": "o", "tightness": "w",
-          "homes": "", "T": "T", "spacing_m": "sp"}
-
-
-def _configurations(df: pd.DataFrame) -> tuple[pd.Series, list[str]]:
-    """Each row's configuration label and the labels in difficulty order."""
-    varying = [k for k in _ORDER if f"var_{k}" in df and df[f"var_{k}"].astype(str).nunique() > 1]
-
-    def key(r):
-        return tuple(-float(r[f"var_{k}"]) if k == "tightness" and pd.notna(r[f"var_{k}"]) else str(r[f"var_{k}"]).zfill(6)
-                     for k in varying)
-
-    def label(r):
-        parts = []
-        for k in varying:
-            v = r[f"var_{k}"]
-            v = f"{float(v):g}" if isinstance(v, (int, float, np.number)) and pd.notna(v) else str(v)
-            parts.append(f"{_SHORT[k]}{v}")
-        return " ".join(parts)
-
-    labels = df.apply(label, axis=1)
-    order = sorted(set(labels), key=lambda lab: key(df[labels == lab].iloc[0]))
-    return labels, order
-
 
 @figure("suite_difficulty.png", "rows of a problem suite (towerbench.suite)")
 def difficulty(rows: Rows):
@@ -54,7 +27,7 @@ def difficulty(rows: Rows):
     for i, name in enumerate(suites):
         d = df[df["suite"].astype(str) == name].copy()
         d["_ok"] = succeeded(d)
-        d["_cfg"], order = _configurations(d)
+        d["_cfg"], order = configurations(d)
         methods = sorted(d["method"].astype(str).unique())
         x = {c: j for j, c in enumerate(order)}
         width = 0.8 / len(methods)

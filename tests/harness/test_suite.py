@@ -199,3 +199,7 @@ def test_a_suite_runs_as_a_sweep_beside_the_example_planner_and_its_rows_carry_t
     assert page.returncode == 0, page.stderr
     html = (tmp_path / "r.html").read_text()
     assert "suite mini / stl" in html and "suite mini / waypoints" in html and "var_n_drones" in html
+    # the suite's table: one row per configuration and method, seeds pooled
+    summary = (tmp_path / "t" / "summary.md").read_text()
+    table = summary.split("## Problem suites")[1]
+    assert "| mini | d1 k1 w2 | stl | 2 | " in table and "| mini | d2 k2 w1.6 | waypoints | 2 | " in table

@@ -8,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 
 from towerbench.harness.io import atomic_write_text
-from towerbench.report.frame import numeric, replicates, succeeded, variants
+from towerbench.report.frame import configurations, numeric, replicates, succeeded, variants
 
 
 def _iqr(x: pd.Series) -> float:
@@ -70,6 +70,32 @@ def summarize_flights(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
+def summarize_suites(df: pd.DataFrame) -> pd.DataFrame:
+    """Per suite, configuration (its variations, seeds pooled) and method: what ``suite_difficulty.png`` draws.
+
+    ``solutions`` counts checked solutions among the runs; the plan times are over every run (a
+    timeout counts with the time it was stopped at); the least robustness is over the solutions.
+    """
+    if "suite" not in df or df["suite"].isna().all():
+        return pd.DataFrame()
+    out = []
+    for suite, d in df[df["suite"].notna()].groupby("suite", sort=True):
+        d = d.copy().assign(_ok=succeeded(d))
+        d["_cfg"], order = configurations(d)
+        for cfg in order:
+            for meth, g in d[d["_cfg"] == cfg].groupby("method", sort=True):
+                rt = numeric(g, "runtime_s")
+                out.append({
+                    "suite": suite, "configuration": cfg, "method": meth, "instances": g["instance"].nunique(),
+                    "horizons_s": "/".join(f"{t:g}" for t in sorted(numeric(g, "p_scenario_T").dropna().unique())),
+                    "runs": len(g), "solutions": int(g["_ok"].sum()),
+                    "runtime_median_s": rt.median(), "runtime_max_s": rt.max(),
+                    "robustness_min_of_solutions": numeric(g[g["_ok"]], "robustness").min(),
+                    "statuses": ", ".join(f"{k} {v}" for k, v in g["status"].value_counts().sort_index().items()),
+                })
+    return pd.DataFrame(out)
+
+
 def _cell(v, latex=False) -> str:
     if isinstance(v, float):
         return "--" if math.isnan(v) else f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
@@ -106,6 +132,13 @@ def write_tables(df: pd.DataFrame, out: Path) -> list[Path]:
                "flown path, the event-triggered replanner's triggers and largest latency (towerbench/sim).\n\n"
                + to_markdown(f))
         tex += "\n" + to_latex(f)
+    s = summarize_suites(df)
+    if len(s):
+        md += ("\n## Problem suites\n\nPer suite, configuration (its variations, every seed pooled: d drones, k "
+               "towers, o extra obstacles, w = T / T_est) and method: checked solutions among the runs, plan time over "
+               "every run (a timeout counts with the time it was stopped at), least exact robustness of the "
+               "solutions.\n\n" + to_markdown(s))
+        tex += "\n" + to_latex(s)
     atomic_write_text(out / "summary.md", md)
     atomic_write_text(out / "summary.tex", tex)
     return [out / "summary.md", out / "summary.tex"]
