@@ -53,6 +53,16 @@ def test_make_writes_every_instance_with_its_digests_and_lists_the_rejected_with
     assert "4 instances, 2 rejected" in proc.stdout and "rejected mini_d10_hblock_s0:" in proc.stdout
 
 
+def test_the_committed_ladder_is_what_its_spec_makes_today(tmp_path):
+    """results/ladder holds the suite its rows were planned on; a change of the generator that alters it fails
+    here, and the ladder must be made again (make ladder)."""
+    from towerbench.suite import make, read_spec
+
+    make(read_spec(ROOT / "conf" / "suite" / "ladder.yaml"), tmp_path / "ladder")
+    committed = ROOT / "results" / "ladder" / "runs" / "suites" / "ladder" / "manifest.json"
+    assert (tmp_path / "ladder" / "manifest.json").read_bytes() == committed.read_bytes()
+
+
 def test_the_same_spec_makes_the_same_suite_and_other_seeds_make_new_instances(made, tmp_path):
     tmp, _ = made
     again = _make(tmp_path)

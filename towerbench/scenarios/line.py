@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 from towerbench.options import check_fields, check_instance, option
-from towerbench.scenarios.generate import CX, CY, H, L, W, _homes, _perimeter, _targets
+from towerbench.scenarios.tower import CX, CY, H, L, W, _homes, _perimeter, _targets
 from towerbench.scenarios.scenario import Scenario, ScenarioError, build_scenario
 
 GENERATOR_VERSION = "1"
