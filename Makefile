@@ -83,6 +83,7 @@ ladder: $(STAMP)
 
 figures: $(STAMP)
 	$(BIN)/python -m paper_figs.make_all results
+	$(BIN)/python -m paper_figs.make_all results/ladder
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_planner.py
