@@ -9,7 +9,7 @@ RUN := scenario=power_tower_2d4t method=stl seed=0
 
 .PHONY: run test smoke wheel wheel-check docs paper ladder figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml setup.py
 	$(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e '.[test]'

@@ -7,7 +7,7 @@ hydra_plugins holds the Slurm launcher (Hydra loads launchers from that namespac
 
 import os
 
-from setuptools import find_packages, setup
+from setuptools import find_namespace_packages, find_packages, setup
 
 
 def conf_packages() -> list[str]:
@@ -21,7 +21,9 @@ def conf_packages() -> list[str]:
 
 
 CONF = conf_packages()
-setup(packages=find_packages(include=["towerbench", "towerbench.*", "hydra_plugins", "hydra_plugins.*",
-                                      "paper_figs", "paper_figs.*"]) + CONF,
+# hydra_plugins is a namespace package (no __init__.py: Hydra scans it across installs), which find_packages
+# does not see: without it an installed or editable towerbench has no Slurm launcher
+setup(packages=find_packages(include=["towerbench", "towerbench.*", "paper_figs", "paper_figs.*"])
+      + find_namespace_packages(include=["hydra_plugins", "hydra_plugins.*"]) + CONF,
       package_dir={"towerbench.conf": "conf"},
       package_data={p: ["*.yaml"] for p in CONF})

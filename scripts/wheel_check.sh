@@ -16,7 +16,8 @@ WHEEL="$(ls "$WORK"/dist/towerbench-*.whl)"
 for member in towerbench/conf/config.yaml towerbench/conf/scenario/power_tower_2d4t.yaml \
               paper_figs/view.py paper_figs/animate.py paper_figs/make_all.py towerbench/report/collect.py \
               towerbench/export/mrs.py towerbench/report/page.py towerbench/report/__main__.py \
-              towerbench/conf/suite/ladder.yaml towerbench/suite/__main__.py paper_figs/fig_suite.py; do
+              towerbench/conf/suite/ladder.yaml towerbench/suite/__main__.py paper_figs/fig_suite.py \
+              hydra_plugins/towerbench_launcher/slurm.py; do
   "$PY" -c "import sys, zipfile; sys.exit(0 if sys.argv[2] in zipfile.ZipFile(sys.argv[1]).namelist() else 1)" \
     "$WHEEL" "$member" || { echo "wheel-check: $member is not in $(basename "$WHEEL")" >&2; exit 1; }
 done

@@ -58,3 +58,18 @@ def test_every_experiment_sweeps_existing_options(experiment):
         if group in params:
             for opt in str(params[group]).split(","):
                 assert opt.strip() in _options(group), f"{experiment}: {group}={opt} does not exist"
+
+
+def test_the_slurm_launcher_is_found_from_outside_the_checkout(tmp_path):
+    """hydra/launcher=slurm needs Hydra to find hydra_plugins.towerbench_launcher in the installed package (a
+    namespace package, which setup.py must list itself): from an empty folder, with nothing on PYTHONPATH."""
+    import os
+    import subprocess
+    import sys
+
+    code = ("from hydra.core.plugins import Plugins; from hydra.plugins.launcher import Launcher; "
+            "print(*(f'{p.__module__}.{p.__name__}' for p in Plugins.instance().discover(Launcher)))")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120,
+                          env={k: v for k, v in os.environ.items() if k != "PYTHONPATH"})
+    assert proc.returncode == 0, proc.stderr
+    assert "hydra_plugins.towerbench_launcher.slurm.SlurmLauncher" in proc.stdout.split(), proc.stdout
