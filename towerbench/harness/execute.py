@@ -61,7 +61,7 @@ def write_stage(cfg: DictConfig, stage: Path, scn: Scenario, result: PlanResult,
     """Write every file of the run into ``stage``, result.json (with the checksums) last."""
     row = result_row(cfg, scn, result, status, metrics, runtime, overrides)
     rundir.write_file(stage, "config.yaml", OmegaConf.to_yaml(cfg, resolve=True))
-    rundir.write_file(stage, "scenario.json", json.dumps(scn.to_json(), indent=2) + "\n")
+    rundir.write_file(stage, "scenario.json", scn.json_text())
     if result.trajectory is not None and status is not Status.INVALID_OUTPUT:
         rundir.write_file(stage, "trajectory.csv", rundir.trajectory_csv(result.trajectory))
     if result.progress:

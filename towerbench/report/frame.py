@@ -36,14 +36,14 @@ def replicates(g: pd.DataFrame) -> pd.DataFrame:
 
 # a suite's variations in the order a configuration is named and sorted (the fleet first, the windows last)
 VARIATION_ORDER = ("n_drones", "towers", "obstacles", "homes", "targets_per_drone", "spacing_m", "T", "tightness")
-_SHORT = {"n_drones": "d", "targets_per_drone": "p", "towers": "k", "obstacles": "o", "tightness": "w",
-          "homes": "", "T": "T", "spacing_m": "sp"}
 
 
 def configurations(df: pd.DataFrame) -> tuple[pd.Series, list[str]]:
     """Each suite row's configuration (its variations that differ within ``df``, every seed pooled), e.g.
     ``d8 k1 w1.6``, and the labels in difficulty order: smallest fleet first, then fewer towers and
     obstacles, and within those from the loosest windows (largest tightness) to the tightest."""
+    from towerbench.scenarios.line import SHORT_NAMES
+
     varying = [k for k in VARIATION_ORDER if f"var_{k}" in df and df[f"var_{k}"].astype(str).nunique() > 1]
 
     def value(v) -> str:
@@ -57,7 +57,7 @@ def configurations(df: pd.DataFrame) -> tuple[pd.Series, list[str]]:
             out.append((0, -num if k == "tightness" else num, "") if pd.notna(num) else (1, 0.0, str(v)))
         return tuple(out)
 
-    labels = df.apply(lambda r: " ".join(f"{_SHORT[k]}{value(r[f'var_{k}'])}" for k in varying), axis=1) \
+    labels = df.apply(lambda r: " ".join(f"{'' if k == 'homes' else SHORT_NAMES[k]}{value(r[f'var_{k}'])}" for k in varying), axis=1) \
         if len(df) else pd.Series(dtype=str)
     order = sorted(set(labels), key=lambda lab: key(df[labels == lab].iloc[0]))
     return labels, order

@@ -26,7 +26,7 @@ import numpy as np
 
 from towerbench.options import check_fields, check_instance, option
 from towerbench.scenarios.tower import CX, CY, H, L, W, _homes, _perimeter, _targets
-from towerbench.scenarios.scenario import Scenario, ScenarioError, build_scenario
+from towerbench.scenarios.scenario import Scenario, ScenarioError, build_scenario, home_by
 
 GENERATOR_VERSION = "1"
 HOME_LAYOUTS = ("perimeter", "block")
@@ -34,6 +34,12 @@ SAG_M = 1.5
 CABLE_Z = 21.2  # the cable leaves each camera top (21.5 m) just below its top
 TARGETS_PER_TOWER = 16
 WINDOW_GRID_S = 0.5  # windows on the STL planners' evaluation grid  # what tower_family puts on one tower of a line it grows
+
+
+# each variation's letter in instance names (towerbench.suite) and configuration labels (report.frame, which
+# writes a home layout by its name alone)
+SHORT_NAMES = {"n_drones": "d", "targets_per_drone": "p", "towers": "k", "obstacles": "o", "tightness": "w",
+               "homes": "h", "T": "T", "spacing_m": "sp"}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -191,7 +197,6 @@ def least_horizon(cfg: dict, lo: float = 1.0, hi: float = 3600.0) -> float:
     separation are ignored, so a real plan needs more. Raises ScenarioError when even ``hi`` fails.
     """
     from towerbench.scenarios.allocation import allocate, windows
-    from towerbench.scenarios.scenario import HOME_GRID_S
 
     prm = cfg["params"]
     v, a, dwell = prm["v_max"], prm["a_max"], prm["dwell_s"]
@@ -212,8 +217,7 @@ def least_horizon(cfg: dict, lo: float = 1.0, hi: float = 3600.0) -> float:
                 if start > wb - dwell + 1e-9:
                     return False
                 t, p = start + dwell, q
-            home_by = max(home_a, math.floor((home_a + 3 * T) / 4 / HOME_GRID_S + 1e-9) * HOME_GRID_S)
-            if t + _rest_to_rest_s(_to_box(p, hl[d], hh[d])[0], v, a) > home_by + 1e-9:
+            if t + _rest_to_rest_s(_to_box(p, hl[d], hh[d])[0], v, a) > home_by(home_a, T) + 1e-9:
                 return False
         return True
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass, field
 from typing import Any
@@ -211,8 +212,7 @@ class Scenario:
 
     def home_by(self, drone: int) -> float:
         """The time from which the drone must stay inside its home region (``home_text``)."""
-        a, T = self.home_of(drone).window_s[0], self.params.T
-        return max(a, math.floor((a + 3 * T) / 4 / HOME_GRID_S + 1e-9) * HOME_GRID_S)
+        return home_by(self.home_of(drone).window_s[0], self.params.T)
 
     def stated_mission_text(self) -> dict[str, str]:
         """The stated mission of Sec. V-A, in the mission language (not eq. 5, which is unsatisfiable).
@@ -241,6 +241,10 @@ class Scenario:
         return out
 
     # ---------------------------------------------------------------------------------------
+    def json_text(self) -> str:
+        """scenario.json as the harness writes it, byte for byte (suites record its SHA-256)."""
+        return json.dumps(self.to_json(), indent=2) + "\n"
+
     def to_json(self) -> dict[str, Any]:
         """The plain export documented in the README (scenario.json)."""
         return {
@@ -302,6 +306,11 @@ def build_scenario(name: str, params: dict, workspace: dict, obstacles: list, ta
         raise ScenarioError(f"scenario.mission must be a non-empty mapping of names to formulas, or left out for "
                             f"the stated mission (got {mission!r})")
     return Scenario(name, prm, ws, obs, tgs, tuple(hms), description, dict(mission) if mission is not None else None)
+
+
+def home_by(home_start: float, T: float) -> float:
+    """Three quarters into the home window [home_start, T], on HOME_GRID_S: from then on a drone stays home."""
+    return max(home_start, math.floor((home_start + 3 * T) / 4 / HOME_GRID_S + 1e-9) * HOME_GRID_S)
 
 
 def _shape(name, params, workspace, obstacles, targets, homes) -> None:

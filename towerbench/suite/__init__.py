@@ -37,14 +37,12 @@ from pathlib import Path
 import yaml
 
 from towerbench.options import check_fields
-from towerbench.scenarios.line import GENERATOR_VERSION, LineSpec, line_config
+from towerbench.scenarios.line import GENERATOR_VERSION, SHORT_NAMES, LineSpec, line_config
 from towerbench.scenarios.scenario import ScenarioError, build_scenario
 
 GENERATOR = "towerbench.scenarios.line.tower_line"
 VARIATIONS = tuple(f.name for f in dataclasses.fields(LineSpec) if f.name not in ("seed", "n_targets"))
 SPEC_KEYS = ("name", "description", "seeds", "cases")
-_SHORT = {"n_drones": "d", "targets_per_drone": "p", "towers": "k", "obstacles": "o", "tightness": "w",
-          "homes": "h", "T": "T", "spacing_m": "sp"}
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,63}")
 
 
@@ -158,7 +156,7 @@ def instances(spec: dict, seeds: list[int] | None = None) -> list[Instance]:
 
 
 def instance_name(suite: str, variation: dict, seed: int) -> str:
-    parts = [f"{_SHORT[k]}{variation[k]:g}" if isinstance(variation[k], float) else f"{_SHORT[k]}{variation[k]}"
+    parts = [f"{SHORT_NAMES[k]}{variation[k]:g}" if isinstance(variation[k], float) else f"{SHORT_NAMES[k]}{variation[k]}"
              for k in VARIATIONS if k in variation]
     return "_".join([suite, *parts, f"s{seed}"])
 
@@ -178,7 +176,7 @@ def scenario_sha256(scn) -> str:
 
 
 def scenario_json_bytes(scn) -> bytes:
-    return (json.dumps(scn.to_json(), indent=2) + "\n").encode()
+    return scn.json_text().encode()
 
 
 def instance_config(suite: str, inst: Instance) -> dict:
