@@ -80,6 +80,11 @@ class ClaimingHoverMethod(HoverMethod):
     def plan(self, scenario, *, seed: int):
         import dataclasses
 
+        from towerbench.contract import report_anytime
+
+        report_anytime(robustness=0.5, bound=1.0, phase="start, then  hover")  # a comma and a double space
+        report_anytime(robustness=float("nan"), cost="many")  # says nothing usable: no point
+        report_anytime(cost=2.0, infeasibility=0.0, phase="done")
         return dataclasses.replace(super().plan(scenario, seed=seed), claimed_robustness=0.75, gap=0.125,
                                    progress=((0.5, 0.25), (1.0, 0.75)))
 

@@ -13,6 +13,7 @@ reg_weight: 1.0e-4
 rest_at_end: true
 cruise_mps: 1.5       # initial-guess cruise speed
 guess_margin_m: 1.0   # initial-guess clearance from obstacles
+guess_jitter_m: 0.5   # seeds other than 0 aim the initial route up to this far from each target's centre (what makes seeds differ)
 max_iter: 1000
 max_wall_time_s: 300.0   # wall-time budget of the whole plan (every stage and solve); then status timeout
 tol: 1.0e-4           # IPOPT tol of the smooth stage (the exact stage refines: exact_tol)
@@ -34,3 +35,4 @@ mu_strategy: adaptive  # IPOPT's barrier update (adaptive or monotone)
 warm_duals: true      # a re-solve after rows were added starts from the last multipliers
 warm_mu_init: 1.0e-4
 exact_tol: 1.0e-6       # IPOPT tol of the exact stage
+anytime: true         # anytime data: each IPOPT iteration's robustness variable and row violation (progress.csv)

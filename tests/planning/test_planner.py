@@ -43,6 +43,27 @@ def test_plan_meets_the_mission_and_every_check(short, planned):
         assert m[f"robustness_{name}"] > 0
 
 
+def test_anytime_data_is_every_ipopt_iterate_and_leaves_the_plan_as_it_is(short, planned):
+    from towerbench.harness.execute import _timed_plan
+
+    recorded, _ = _timed_plan(short, STLPlanner(), 0)  # as the harness plans: report_anytime recorded
+    assert np.array_equal(recorded.trajectory.p, planned.trajectory.p)  # the callback only watches
+    pts = recorded.anytime
+    rounds = recorded.info["rounds"]
+    # IPOPT calls back at its start point and after every iteration, in each solve
+    assert len(pts) == recorded.iterations + len(rounds)
+    assert [p.time_s for p in pts] == sorted(p.time_s for p in pts)
+    assert {p.phase for p in pts} == {f"{r['stage']} round {k}" for r in rounds
+                                      for k in [1 + sum(q["stage"] == r["stage"] for q in rounds[:rounds.index(r)])]}
+    assert all(p.infeasibility is not None and p.infeasibility >= 0 for p in pts)
+    # the last iterate's robustness variable is the exact stage's lower bound at the plan: the exact robustness
+    _, m = evaluate_plan(short, recorded)
+    assert pts[-1].claimed_robustness == pytest.approx(m["robustness"], abs=1e-3)
+    assert pts[-1].infeasibility < 1e-6
+    off, _ = _timed_plan(short, STLPlanner(anytime=False), 0)
+    assert off.anytime == () and np.array_equal(off.trajectory.p, planned.trajectory.p)
+
+
 def test_bounds_hold_between_samples(short, planned):
     """The Bernstein hull bounds |v| and |a| on the whole chain: check 20x denser than Ts."""
     tr = planned.trajectory
@@ -97,13 +118,13 @@ def test_app_writes_a_consistent_run_directory(tmp_path):
     assert proc.returncode == 0, proc.stderr
     run = find_run(tmp_path, "power_tower_2d4t_short", "stl")
     assert "SUCCESS" in proc.stdout and str(run) in proc.stdout
-    for f in ("config.yaml", "result.json", "trajectory.csv", "scenario.json"):
+    for f in ("config.yaml", "result.json", "trajectory.csv", "scenario.json", "progress.csv"):
         assert (run / f).is_file(), f
     row = json.loads((run / "result.json").read_text())
     assert run.name == f"seed0-{row['config_hash']}" and row["overrides"] == ""
-    # result.json vouches for every file by its SHA-256
+    # result.json vouches for every file by its SHA-256 (progress.csv: the IPOPT iterates, anytime data)
     assert row["files"] == {f: hashlib.sha256((run / f).read_bytes()).hexdigest()
-                            for f in ("config.yaml", "trajectory.csv", "scenario.json")}
+                            for f in ("config.yaml", "trajectory.csv", "progress.csv", "scenario.json")}
     for key in ("scenario", "method", "seed", "status", "solver_status", "robustness", "git_sha", "v_casadi",
                 "host", "cpu", "p_scenario_T", "p_method_knot_dt", "runtime_s"):
         assert key in row, key

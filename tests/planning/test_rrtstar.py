@@ -73,6 +73,16 @@ def test_deterministic_per_seed_and_checked_by_the_harness(tmp_path):
     assert row["min_separation_m"] >= 3.0  # the space-time corridors
     if row["status"] == "approximate":
         assert row["success"] is False  # an approximate solution is not a solution
+    # anytime data: each leg's best cost as RRT* improved it, never worse within a leg
+    import pandas as pd
+
+    prog = pd.read_csv(run_a / "progress.csv", keep_default_na=False, na_values=[""])
+    assert "progress.csv" in row["files"] and len(prog) >= 2 and prog["time_s"].is_monotonic_increasing
+    assert prog["claimed_robustness"].isna().all() and prog["best_cost"].gt(0).all()
+    assert prog["phase"].str.fullmatch(r"d\d+ leg \d+( re-planned \d+)?").all()
+    for _, leg in prog.groupby("phase"):
+        assert leg["best_cost"].is_monotonic_decreasing
+    assert prog["phase"].str.startswith("d1 leg 1").any() and prog["phase"].str.startswith("d2 ").any()
 
 
 def _straight_leg(p0, p1, rho=1.0):

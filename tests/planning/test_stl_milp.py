@@ -81,9 +81,15 @@ def test_a_milp_plan_is_optimal_sound_and_passes_the_harness():
     assert info["solver_robustness"] > 0.9  # the targets are 2 m boxes: 1 m is the most there is
     # the claims travel in the contract's fields (the harness reads only these)
     assert res.plan.claimed_robustness == info["solver_robustness"] and res.plan.gap == info["mip_gap"]
-    times = [t for t, _ in res.plan.progress]
-    assert len(res.plan.progress) == len(info["rounds"]) and times == sorted(times) and times[0] > 0
-    assert res.plan.progress[-1][1] == info["solver_robustness"]
+    # anytime data: each better incumbent and each round's end, with HiGHS's dual bound (report_anytime)
+    pts = res.plan.anytime
+    times = [p.time_s for p in pts]
+    assert times == sorted(times) and times[0] > 0
+    ends = [p for p in pts if ": " in p.phase]
+    assert [p.phase.split(":")[0] for p in ends] == [f"lazy round {r['round']}" for r in info["rounds"]]
+    assert any("incumbent" in p.phase for p in pts)
+    assert ends[-1].claimed_robustness == info["solver_robustness"]
+    assert all(p.bound is not None and p.bound >= p.claimed_robustness - 1e-9 for p in pts)
     assert res.metrics["within_bounds"] and res.metrics["min_separation_m"] >= 3.0
 
 

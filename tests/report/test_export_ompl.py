@@ -80,14 +80,21 @@ def test_anytime_data_fills_the_progress_table(tmp_path):
     proc = _export(runs, "--out", tmp_path / "tb.log")
     assert proc.returncode == 0, proc.stderr
     log = (tmp_path / "tb.log").read_text()
-    assert log.count("2 progress properties for each run") == 1  # claiming_hover's block only
+    # claiming_hover's block only, with each property one of its runs gave
+    assert log.count("progress properties for each run") == 1
+    assert "5 progress properties for each run\ntime REAL\nclaimed robustness REAL\nbest cost REAL\nbound REAL\n" \
+        "infeasibility REAL\n" in log
     db = tmp_path / "tb.db"
     tool = subprocess.run([sys.executable, str(TOOL), str(tmp_path / "tb.log"), "-d", str(db)], capture_output=True,
                           text=True, timeout=300)
     assert tool.returncode == 0, tool.stderr
-    got = pd.read_sql_query("SELECT p.name AS planner, g.time, g.claimed_robustness FROM progress g "
-                            "JOIN runs r ON r.id = g.runid JOIN plannerConfigs p ON p.id = r.plannerid "
+    got = pd.read_sql_query("SELECT p.name AS planner, g.time, g.claimed_robustness, g.best_cost, g.bound "
+                            "FROM progress g JOIN runs r ON r.id = g.runid JOIN plannerConfigs p ON p.id = r.plannerid "
                             "ORDER BY g.time", sqlite3.connect(db))
-    # the hover seeds are one replicate (the same trajectory) and so are claiming_hover's: one run each
-    assert got.to_dict("records") == [{"planner": "claiming_hover", "time": 0.5, "claimed_robustness": 0.25},
-                                      {"planner": "claiming_hover", "time": 1.0, "claimed_robustness": 0.75}]
+    # the hover seeds are one replicate (the same trajectory) and so are claiming_hover's: one run each;
+    # a property a point did not give is NULL, never 0
+    assert got["planner"].eq("claiming_hover").all() and len(got) == 4
+    rec = got.drop(columns=["planner", "time"]).astype(object).where(got.notna().drop(columns=["planner", "time"]),
+                                                                     None).values.tolist()
+    assert rec == [[0.5, None, 1.0], [None, 2.0, None], [0.25, None, None], [0.75, None, None]]
+    assert got["time"].tolist()[2:] == [0.5, 1.0]

@@ -60,7 +60,10 @@ def test_a_sweep_of_your_own_gets_anytime_curves_and_linked_views(tmp_path):
     proc = _run("-m", "towerbench.report", str(runs), "--out", str(out))
     assert proc.returncode == 0, proc.stderr
     page = out.read_text()
-    assert "<h2>Anytime: what each method claimed over time" in page
+    # one plot per quantity claiming_hover reported (report_anytime and PlanResult.progress)
+    for what in ("claimed robustness", "best cost so far", "proven bound of the robustness",
+                 "largest constraint violation of the iterate"):
+        assert f"<h2>Anytime: {what} over time" in page, what
     rows = {r["method"]: r for r in _rows(page)}
     assert rows["claiming_hover"]["view"] == "../runs/power_tower_2d4t_short/claiming_hover/" + run_dir.name + \
         "/figures/view.html"

@@ -13,8 +13,10 @@ scenarios the files are FILE.<scenario>.log); every method, and every variant of
 - ``status`` (an enum of towerbench's statuses), ``seed``, and the metrics: exact robustness,
   min separation and clearance, energy proxy and rotor energy, mission time, and the largest per-axis speed and acceleration the positions imply;
 - the progress block (Planner Arena's anytime plots), for a planner whose runs saved anytime data
-  (``progress.csv``, from ``PlanResult.progress``): ``time`` since plan() began and the method's
-  ``claimed robustness`` at that time (its own words, as ``stl_milp``'s incumbents are).
+  (``progress.csv``: ``report_anytime`` and ``PlanResult.progress``): ``time`` since plan() began,
+  then each of ``claimed robustness``, ``best cost``, ``bound`` and ``infeasibility`` that any run
+  of the planner gave (the method's own words: stl's iterates, stl_milp's incumbents and dual
+  bound, rrtstar's best cost); ``nan`` (NULL in the database) where a point did not give it.
 
 Seeds that planned the same trajectory count once (``trajectory_sha256``), as in the summary.
 Then ``ompl_benchmark_statistics FILE.log -d FILE.db`` (shipped in the ompl wheel) writes the
@@ -32,8 +34,8 @@ from pathlib import Path
 import pandas as pd
 
 from towerbench.report.collect import gather
-from towerbench.report.frame import numeric, replicates, succeeded, variants
-from towerbench.contract import Status
+from towerbench.report.frame import numeric, read_progress, replicates, succeeded, variants
+from towerbench.contract import ANYTIME_FIELDS, Status
 from towerbench.harness.io import atomic_write_text
 
 STATUSES = [s.value for s in Status]
@@ -149,25 +151,17 @@ def experiment_log(scenario: str, df: pd.DataFrame, source: Path) -> str:
         for i in range(len(g)):
             vals = [_value(cols[n].iloc[i], "INTEGER" if k == "ENUM" else k) for n, k in props]
             lines.append("; ".join(vals) + "; ")
-        curves = [_progress(root, r) for r in g.to_dict("records")]
-        if any(curves):  # OMPL's progress block: the anytime data of each run, in the runs' order
-            lines += ["2 progress properties for each run", "time REAL", "claimed robustness REAL", f"{len(g)} runs"]
-            lines += ["".join(f"{_value(t, 'REAL')},{_value(v, 'REAL')},;" for t, v in c) for c in curves]
+        curves = [read_progress(root, r) for r in g.to_dict("records")]
+        have = [k for k in ANYTIME_FIELDS if any(c is not None and c[k].notna().any() for c in curves)]
+        if have:  # OMPL's progress block: the anytime data of each run, in the runs' order
+            cols = ["time_s", *have]
+            lines += [f"{len(cols)} progress properties for each run", "time REAL",
+                      *(f"{k.replace('_', ' ')} REAL" for k in have), f"{len(g)} runs"]
+            lines += ["" if c is None else
+                      "".join("".join(f"{_value(v, 'REAL')}," for v in pt) + ";" for pt in c[cols].itertuples(index=False))
+                      for c in curves]
         lines.append(".")
     return "\n".join(lines) + "\n"
-
-
-def _progress(root: Path, row: dict) -> list[tuple[float, float]]:
-    """A run's saved anytime data (progress.csv: time since plan() began, the method's claimed robustness)."""
-    run_dir = row.get("run_dir")
-    f = root / str(run_dir) / "progress.csv" if isinstance(run_dir, str) else None
-    if f is None or not f.is_file():
-        return []
-    try:
-        t = pd.read_csv(f)
-        return list(zip(numeric(t, "time_s"), numeric(t, "claimed_robustness")))
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
-        return []
 
 
 def export(source: str | Path, out: str | Path) -> list[Path]:

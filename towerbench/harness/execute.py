@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import time
 import traceback
@@ -10,7 +11,7 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from towerbench.contract import PlanResult, Status
+from towerbench.contract import AnytimePoint, PlanResult, Status, recording_anytime
 from towerbench.harness import rundir
 from towerbench.harness.config import validate
 from towerbench.harness.rows import _flat, result_row
@@ -47,13 +48,30 @@ def plan_and_check(scn: Scenario, method, seed: int) -> tuple[PlanResult, Status
 
 
 def _timed_plan(scn: Scenario, method, seed: int) -> tuple[PlanResult, float]:
-    t0 = time.perf_counter()
-    try:
-        result = method.plan(scn, seed=seed)
-    except Exception as e:  # a method bug is an ``error`` row, not a lost run
-        result = PlanResult(Status.ERROR, None, "", message=f"{type(e).__name__}: {e}",
-                            info={"traceback": traceback.format_exc()[-2000:]})
-    return result, time.perf_counter() - t0
+    """``method.plan`` timed, its report_anytime points recorded on the same clock (``PlanResult.anytime``)."""
+    with recording_anytime() as rec:
+        t0 = time.perf_counter()
+        try:
+            result = method.plan(scn, seed=seed)
+        except Exception as e:  # a method bug is an ``error`` row, not a lost run
+            result = PlanResult(Status.ERROR, None, "", message=f"{type(e).__name__}: {e}",
+                                info={"traceback": traceback.format_exc()[-2000:]})
+        runtime = time.perf_counter() - t0
+    if isinstance(result, PlanResult):  # anything else is judged (and refused) as it is
+        result = dataclasses.replace(result, anytime=_anytime(rec.points, result))
+    return result, runtime
+
+
+def _anytime(points, result) -> tuple[AnytimePoint, ...]:
+    """The recorded points and the method's own ``progress`` pairs, in time order (reports first on a tie)."""
+    pairs = []
+    for t, v in result.progress or ():
+        try:
+            pairs.append(AnytimePoint(float(t), claimed_robustness=float(v), phase="progress"))
+        except (TypeError, ValueError):
+            continue
+    merged = [p for p in list(points) + pairs if p.time_s == p.time_s]
+    return tuple(sorted(merged, key=lambda p: p.time_s))
 
 
 def write_stage(cfg: DictConfig, stage: Path, scn: Scenario, result: PlanResult, status: Status, metrics: dict,
@@ -64,8 +82,8 @@ def write_stage(cfg: DictConfig, stage: Path, scn: Scenario, result: PlanResult,
     rundir.write_file(stage, "scenario.json", scn.json_text())
     if result.trajectory is not None and status is not Status.INVALID_OUTPUT:
         rundir.write_file(stage, "trajectory.csv", rundir.trajectory_csv(result.trajectory))
-    if result.progress:
-        rundir.write_file(stage, "progress.csv", rundir.progress_csv(result.progress))
+    if result.anytime:
+        rundir.write_file(stage, "progress.csv", rundir.progress_csv(result.anytime))
     if flight is not None:
         rundir.write_file(stage, "flown.csv", rundir.flown_csv(flight))
         rundir.write_file(stage, "flight.json", json.dumps(rundir.flight_json(flight, row), indent=2) + "\n")

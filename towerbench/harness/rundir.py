@@ -15,10 +15,12 @@ This is the one module that writes and reads run directories; ``paper_figs`` rea
 from __future__ import annotations
 
 import contextlib
+import csv
 import ctypes
 import errno
 import fcntl
 import hashlib
+import io
 import json
 import os
 import platform
@@ -31,6 +33,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from towerbench.contract import ANYTIME_FIELDS
 from towerbench.harness.io import _clean, atomic_write_bytes, atomic_write_json
 
 STAGING = ".staging"
@@ -243,10 +246,16 @@ def seal(stage: Path, row: dict, solver_info: dict | None = None) -> dict:
     return doc
 
 
-def progress_csv(progress) -> str:
-    """A method's anytime progress (PlanResult.progress) as CSV: time_s (since plan() began), claimed_robustness."""
-    lines = ["time_s,claimed_robustness"] + [f"{float(t)!r},{float(v)!r}" for t, v in progress]
-    return "\n".join(lines) + "\n"
+def progress_csv(points) -> str:
+    """A plan's anytime data (``PlanResult.anytime``) as CSV: ``time_s`` (since plan() began), then
+    ``contract.ANYTIME_FIELDS`` and ``phase``; a value the method did not give is an empty cell, never 0."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["time_s", *ANYTIME_FIELDS, "phase"])
+    for p in points:
+        w.writerow([f"{p.time_s:.6f}", *("" if getattr(p, k) is None else f"{getattr(p, k):.10g}" for k in ANYTIME_FIELDS),
+                    p.phase])
+    return buf.getvalue()
 
 
 def write_file(stage: Path, name: str, text: str) -> None:

@@ -35,7 +35,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from towerbench.dynamics import double_integrator as di
-from towerbench.contract import PlanResult, Status, Trajectory
+from towerbench.contract import PlanResult, Status, Trajectory, anytime_active, report_anytime
 from towerbench.options import check_instance, option
 from towerbench.scenarios import Scenario
 
@@ -190,14 +190,15 @@ class KinodynamicRRTStar:
             for k, (goal_p, opens, latest, hold) in enumerate(goals):
                 goal = np.concatenate([goal_p, np.zeros(3)])
                 name = f"d{d} leg {k + 1}"
-                leg, outcome = self._ompl_leg(scn, chk, state, goal)
+                leg, outcome = self._ompl_leg(scn, chk, state, goal, name)
                 plan = self._schedule(tgrid, state, leg, t, opens, latest, hold, done_p, need)
                 forbidden = np.zeros((0, 3))
                 for r in range(self.replans):  # waiting is not enough: re-plan around the others
                     if plan.min_sep >= need or not done_p:
                         break
                     forbidden = np.concatenate([forbidden, _conflict_points(plan, tgrid, done_p, need)])
-                    leg2, outcome2 = self._leg_with_corridor(scn, chk, state, goal, forbidden, need)
+                    leg2, outcome2 = self._leg_with_corridor(scn, chk, state, goal, forbidden, need,
+                                                             f"{name} re-planned {r + 1}")
                     plan2 = self._schedule(tgrid, state, leg2, t, opens, latest, hold, done_p, need)
                     if _reaches(outcome2) >= _reaches(outcome) and plan2.min_sep > plan.min_sep:
                         leg, plan = leg2, plan2
@@ -253,18 +254,19 @@ class KinodynamicRRTStar:
                 best = timed
         return best
 
-    def _leg_with_corridor(self, scn, chk, start, goal, forbidden, need):
+    def _leg_with_corridor(self, scn, chk, start, goal, forbidden, need, phase: str = ""):
         """The leg again, with the earlier drones' positions where it conflicted as forbidden
         points (within delta_min + separation_margin_m). They are a heuristic that steers the
         tree away; ``_schedule`` checks the separation at equal times again."""
         chk.corridor = cKDTree(forbidden) if len(forbidden) else None
         chk.corridor_r = need
         try:
-            return self._ompl_leg(scn, chk, start, goal)
+            return self._ompl_leg(scn, chk, start, goal, phase)
         finally:
             chk.corridor = None
 
-    def _ompl_leg(self, scn, chk, start, goal):
+    def _ompl_leg(self, scn, chk, start, goal, phase: str = ""):
+        """One leg by OMPL's RRT*; its best cost is reported (``report_anytime``, phase ``phase``) as it improves."""
         from ompl import base as ob
         from ompl import geometric as og
 
@@ -315,10 +317,20 @@ class KinodynamicRRTStar:
         planner.setGoalBias(self.goal_bias)
         planner.setProblemDefinition(pdef)
         planner.setup()
-        rounds = 0
+        rounds, best = 0, [math.inf]
+        watch = anytime_active()
+
+        def done() -> bool:
+            if watch:  # RRT*'s best cost so far (infinite until a path reaches the goal region)
+                c = planner.bestCost().value()
+                if c < best[0]:
+                    best[0] = c
+                    report_anytime(cost=c, phase=phase)
+            return chk.checks >= budget
+
         while rounds < self.leg_rounds and not pdef.hasExactSolution():
             budget = chk.checks + self.motion_checks_per_leg
-            planner.solve(ob.PlannerTerminationCondition(lambda: chk.checks >= budget))
+            planner.solve(ob.PlannerTerminationCondition(done))
             rounds += 1
         exact = pdef.hasExactSolution()
         if not pdef.hasSolution():

@@ -43,7 +43,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse
 
-from towerbench.contract import PlanResult, Status, Trajectory, report_progress
+from towerbench.contract import PlanResult, Status, Trajectory, anytime_active, report_anytime, report_progress
 from towerbench.dynamics.knots import (bernstein_weights, hull_weights, per_segment, sample_chain, sample_map,
                                       segment_columns)
 from towerbench.optim.lazy import solve_lazily
@@ -139,7 +139,7 @@ class STLMILPPlanner:
         return PlanResult(run.status, traj, raw, sum(r.get("mip_nodes", 0) for r in run.rounds), run.solve_s,
                           run.build_s, msg, {"rounds": run.rounds, "solver_robustness": rho, **info,
                                              "binaries": enc.n_bin, "lazy_rounds": len(run.rounds)},
-                          claimed_robustness=rho, gap=info.get("mip_gap"), progress=tuple(run.progress))
+                          claimed_robustness=rho, gap=info.get("mip_gap"))
 
 
 class _Rounds:
@@ -148,7 +148,6 @@ class _Rounds:
     def __init__(self, cfg: STLMILPPlanner, enc: "_Encoder", highspy, seed: int, build_s: float, t0: float):
         self.cfg, self.enc, self.highspy, self.seed, self.t0 = cfg, enc, highspy, seed, t0
         self.build_s, self.solve_s, self.rounds = build_s, 0.0, []
-        self.progress: list[tuple[float, float]] = []  # (s since plan() began, the round's rho), rounds with a plan
         self.raw, self.x, self.info, self.status = "not solved", None, {}, Status.ERROR
 
     def solve(self, rnd: int) -> dict:
@@ -166,6 +165,8 @@ class _Rounds:
         report_progress(f"HiGHS, lazy round {rnd + 1}: {h.getNumRow()} rows, {h.getNumCol()} columns, "
                         f"{max(1.0, left):.0f} s left")
         t2 = time.perf_counter()
+        if anytime_active():
+            h.cbMipImprovingSolution.subscribe(self._incumbent, rnd + 1)
         h.run()
         self.solve_s += time.perf_counter() - t2
         raw = self.raw = h.modelStatusToString(h.getModelStatus())
@@ -182,11 +183,23 @@ class _Rounds:
             self.x = None
             return {"ok": False}
         self.x = np.asarray(h.getSolution().col_value)
-        self.progress.append((time.perf_counter() - self.t0, float(self.x[enc.rho])))
+        report_anytime(robustness=float(self.x[enc.rho]), bound=self._bound(hinfo.mip_dual_bound),
+                       phase=f"lazy round {rnd + 1}: {raw}")
         if raw in _SOLVED:  # rows are only added: this optimum bounds every later round's
             enc.rho_hi = min(enc.rho_hi, float(hinfo.mip_dual_bound) + 1e-6)
         self.status = Status.SOLVED if raw in _SOLVED else (Status.TIMEOUT if raw in _TIME else Status.ERROR)
         return {"ok": True}
+
+    def _bound(self, dual_bound: float) -> float | None:
+        """HiGHS's dual bound of the objective, which bounds rho only when rho is the whole objective."""
+        return float(dual_bound) if self.cfg.reg_weight == 0 else None
+
+    def _incumbent(self, e) -> None:
+        """HiGHS found a better incumbent: its rho and the dual bound (within this lazy round's rows)."""
+        out = e.data_out
+        sol = np.asarray(out.mip_solution)
+        rho = float(sol[self.enc.rho]) if sol.size > self.enc.rho else None
+        report_anytime(robustness=rho, bound=self._bound(out.mip_dual_bound), phase=f"lazy round {e.user_data} incumbent")
 
     @staticmethod
     def usable(step: dict) -> bool:

@@ -27,12 +27,12 @@ import numpy as np
 import scipy.sparse
 
 from towerbench.dynamics.knots import hull_weights, jerk_weights, per_segment, sample_chain, sample_map, to_dm
-from towerbench.contract import PlanResult, Status, Trajectory, report_progress
+from towerbench.contract import PlanResult, Status, Trajectory, anytime_active, report_anytime, report_progress
 from towerbench.methods.initial_guess import knot_guess
 from towerbench.optim import ipopt
 from towerbench.options import check_instance, option
 from towerbench.optim.lazy import solve_lazily
-from towerbench.optim.nlp import NLPBuilder
+from towerbench.optim.nlp import NLPBuilder, listening
 from towerbench.scenarios import Scenario
 from towerbench.stl.encoding import Affine, Blocks, MissionEncoding
 from towerbench.stl.formula import MAX
@@ -74,6 +74,7 @@ class STLPlanner:
     warm_duals: bool = True  # a re-solve after rows were added starts from the last multipliers
     warm_mu_init: float = option(1e-4, gt=0)  # and from a small barrier parameter
     exact_tol: float = option(1e-6, gt=0)  # IPOPT's tol in the exact stage: at 1e-5 it stops about 0.005 m short on 2d4t
+    anytime: bool = True  # report every IPOPT iteration's robustness variable and row violation (report_anytime)
 
     def __post_init__(self):
         check_instance(self, "method")
@@ -210,15 +211,17 @@ class _Solves:
             # a re-solve with more rows: start from the last solution's multipliers
             opts.update(ipopt.warm_start(cfg.warm_mu_init))
             args = {"lam_x0": duals[0], "lam_g0": np.array([duals[1].get(k, 0.0) for k in keys])}
-        solver, hit = nlp.solver(opts)
+        anytime = cfg.anytime and anytime_active()
+        solver, hit = nlp.solver(opts, iterations=anytime)
         self.hits += int(hit)
         bnd = nlp.bounds()
         self.build_s += time.perf_counter() - t1
-        report_progress(f"{prob.stage} stage, round {sum(r['stage'] == prob.stage for r in self.rounds) + 1}: "
-                        f"IPOPT on {bnd['lbg'].size} rows, {w0.size} variables "
+        rnd = sum(r["stage"] == prob.stage for r in self.rounds) + 1
+        report_progress(f"{prob.stage} stage, round {rnd}: IPOPT on {bnd['lbg'].size} rows, {w0.size} variables "
                         f"({self.iters} iterations so far)")
         t2 = time.perf_counter()
-        cand = solver(x0=w0, lbx=bnd["lbx"], ubx=bnd["ubx"], lbg=bnd["lbg"], ubg=bnd["ubg"], **args)
+        with listening(_iterate_reporter(nlp, prob, bnd, f"{prob.stage} round {rnd}") if anytime else None):
+            cand = solver(x0=w0, lbx=bnd["lbx"], ubx=bnd["ubx"], lbg=bnd["lbg"], ubg=bnd["ubg"], **args)
         self.solve_s += time.perf_counter() - t2
         stats = solver.stats()
         cand_raw = str(stats.get("return_status", "unknown"))
@@ -253,6 +256,19 @@ class _Solves:
             return PlanResult(Status.INVALID_OUTPUT, None, raw, iters, solve_s, build_s,
                               "trajectory has NaN or inf", info)
         return PlanResult(status, traj, raw, iters, solve_s, build_s, "", info)
+
+
+def _iterate_reporter(nlp: NLPBuilder, prob: "Problem", bnd: dict, phase: str):
+    """fn(x, g) for ``listening``: the iterate's robustness variable (the root of the mission's encoding:
+    the smooth stage's LSE robustness, the exact stage's lower bound) and its largest row violation."""
+    root = nlp.offsets()["z"].start + prob.enc.root
+    lbg, ubg = bnd["lbg"], bnd["ubg"]
+
+    def fn(x: np.ndarray, g: np.ndarray) -> None:
+        worst = float(max(np.max(lbg - g, initial=0.0), np.max(g - ubg, initial=0.0))) if g.size else 0.0
+        report_anytime(robustness=float(x[root]), infeasibility=worst, phase=phase)
+
+    return fn
 
 
 # -------------------------------------------------------------------------------------------

@@ -16,6 +16,10 @@ Lagrangian), which is most of the build time, so solvers are cached by the probl
   (temporary file, then rename); a file that does not load is deleted and rebuilt. The disk
   is off by default: a saved solver is 1 to 10 MB and, with the mission's rows as sparse MX
   products, loads about as fast as it builds (2d4t: 0.12 s to load, 0.08 to 0.45 s to build).
+
+A solver asked for ``iterations=True`` calls IPOPT's iteration callback (``Iterations``) at every
+iteration, which passes the iterate to whatever ``listening(fn)`` has set (the planner's anytime
+data). Such a solver holds a Python object, so it has a key of its own and stays in memory only.
 """
 
 from __future__ import annotations
@@ -31,7 +35,63 @@ import casadi as ca
 import numpy as np
 
 MEMORY_SLOTS = 32
-_MEMORY: "OrderedDict[str, ca.Function]" = OrderedDict()
+_MEMORY: "OrderedDict[str, tuple]" = OrderedDict()  # key -> (solver, its iteration callback or None)
+_LISTENER = None  # fn(x, g) called by every Iterations callback, or None
+
+
+class listening:
+    """``with listening(fn): solver(...)``: ``fn(x, g)`` at each IPOPT iteration of a solver built with ``iterations=True``.
+
+    ``x`` and ``g`` are numpy copies of the iterate and its constraint values. What ``fn`` raises
+    is dropped (the solve goes on): the callback is a window on the solve, never a part of it.
+    """
+
+    def __init__(self, fn):
+        self.fn = fn
+
+    def __enter__(self):
+        global _LISTENER
+        self.saved, _LISTENER = _LISTENER, self.fn
+        return self
+
+    def __exit__(self, *exc):
+        global _LISTENER
+        _LISTENER = self.saved
+
+
+class Iterations(ca.Callback):
+    """IPOPT's ``iteration_callback``: hands each iterate (x, g) to the current ``listening`` function."""
+
+    def __init__(self, nx: int, ng: int, np_: int):
+        ca.Callback.__init__(self)
+        self.sizes = {"x": nx, "lam_x": nx, "g": ng, "lam_g": ng, "p": np_, "lam_p": np_, "f": 1}
+        self.construct("iterations", {})
+
+    def get_n_in(self):
+        return ca.nlpsol_n_out()
+
+    def get_n_out(self):
+        return 1
+
+    def get_name_in(self, i):
+        return ca.nlpsol_out(i)
+
+    def get_name_out(self, i):
+        return "ret"
+
+    def get_sparsity_in(self, i):
+        n = self.sizes.get(ca.nlpsol_out(i), 0)
+        return ca.Sparsity.dense(n, 1) if n else ca.Sparsity(0, 0)
+
+    def eval(self, arg):
+        fn = _LISTENER
+        if fn is not None:
+            try:
+                names = [ca.nlpsol_out(i) for i in range(ca.nlpsol_n_out())]
+                fn(np.asarray(arg[names.index("x")]).ravel(), np.asarray(arg[names.index("g")]).ravel())
+            except Exception:  # noqa: BLE001 - a listener's bug must not stop the solve
+                pass
+        return [0]
 
 
 def cache_dir() -> Path | None:
@@ -126,9 +186,11 @@ class NLPBuilder:
             out["p"] = ca.vertcat(*[s for _, s in self.params])
         return out
 
-    def solver(self, options: dict) -> tuple[ca.Function, bool]:
-        """The IPOPT solver of this problem with ``options``, and whether it came from the cache."""
-        return cached_nlpsol(self.problem(), options)
+    def solver(self, options: dict, iterations: bool = False) -> tuple[ca.Function, bool]:
+        """The IPOPT solver of this problem with ``options``, and whether it came from the cache.
+
+        ``iterations``: the solver calls ``Iterations`` at every iteration (see ``listening``)."""
+        return cached_nlpsol(self.problem(), options, iterations)
 
 
 def problem_key(nlp: dict, options: dict) -> str:
@@ -140,12 +202,19 @@ def problem_key(nlp: dict, options: dict) -> str:
     return h.hexdigest()[:32]
 
 
-def cached_nlpsol(nlp: dict, options: dict) -> tuple[ca.Function, bool]:
-    """``ca.nlpsol(..., "ipopt", nlp, options)``, reused from memory or disk when the same problem was built before."""
-    key = problem_key(nlp, options)
+def cached_nlpsol(nlp: dict, options: dict, iterations: bool = False) -> tuple[ca.Function, bool]:
+    """``ca.nlpsol(..., "ipopt", nlp, options)``, reused from memory or disk when the same problem was built before.
+
+    ``iterations``: with IPOPT's iteration callback (``Iterations``); never saved to disk."""
+    key = problem_key(nlp, options) + ("-iterations" if iterations else "")
     if key in _MEMORY:
         _MEMORY.move_to_end(key)
-        return _MEMORY[key], True
+        return _MEMORY[key][0], True
+    if iterations:
+        cb = Iterations(int(nlp["x"].numel()), int(nlp["g"].numel()), int(nlp["p"].numel()) if "p" in nlp else 0)
+        solver = ca.nlpsol("stl", "ipopt", nlp, {**options, "iteration_callback": cb})
+        _remember(key, solver, cb)
+        return solver, False
     folder = cache_dir()
     path = folder / f"{key}.casadi" if folder else None
     solver = None
@@ -169,7 +238,11 @@ def cached_nlpsol(nlp: dict, options: dict) -> tuple[ca.Function, bool]:
             except Exception:  # a read-only or full disk, or a solver CasADi cannot save: the cache is optional
                 if tmp is not None:
                     Path(tmp).unlink(missing_ok=True)
-    _MEMORY[key] = solver
+    _remember(key, solver, None)
+    return solver, hit
+
+
+def _remember(key: str, solver: ca.Function, callback) -> None:
+    _MEMORY[key] = (solver, callback)  # the callback lives as long as the solver that calls it
     while len(_MEMORY) > MEMORY_SLOTS:
         _MEMORY.popitem(last=False)
-    return solver, hit

@@ -11,6 +11,29 @@ def numeric(df, col):
     return pd.to_numeric(df[col], errors="coerce") if col in df else pd.Series(np.nan, index=df.index)
 
 
+def read_progress(root, row: dict) -> pd.DataFrame | None:
+    """A run's anytime data (its ``progress.csv``), or None when it saved none or it does not parse.
+
+    Columns: ``time_s`` and ``contract.ANYTIME_FIELDS`` as numbers (NaN where a point did not give
+    one), ``phase`` as text. ``row["run_dir"]`` is relative to ``root``.
+    """
+    from pathlib import Path
+
+    from towerbench.contract import ANYTIME_FIELDS
+
+    run_dir = row.get("run_dir")
+    f = Path(root) / run_dir / "progress.csv" if isinstance(run_dir, str) else None
+    if f is None or not f.is_file():
+        return None
+    try:
+        t = pd.read_csv(f, keep_default_na=False, na_values=[""])
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
+        return None
+    out = pd.DataFrame({k: numeric(t, k) for k in ("time_s", *ANYTIME_FIELDS)})
+    out["phase"] = t["phase"].fillna("").astype(str) if "phase" in t else ""
+    return out
+
+
 def succeeded(df: pd.DataFrame, col: str = "success") -> pd.Series:
     """``df[col]`` read as booleans (True, "True" and "true" in a CSV), all False when the column is absent."""
     return df[col].astype(str).str.lower().eq("true") if col in df else pd.Series(False, index=df.index)

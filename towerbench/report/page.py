@@ -7,7 +7,9 @@ each group (scenario, method, variant):
 - the distributions of plan time, exact robustness, energy proxy, path length and clearance;
 - success rate and median plan time against every variation column (a scenario or method
   parameter that takes several values in the rows, such as ``p_scenario_n_drones``);
-- the anytime curves a method saved (``progress.csv``: its claimed robustness over time);
+- the anytime curves a method saved (``progress.csv``), one plot for each quantity some run gave:
+  its claimed robustness, best cost, bound and iterate infeasibility over time, each point named
+  by its seed and phase;
 - a table of every run, sortable (click a heading) and filterable (the box above it), that
   names each failed check and links each run's 3-D view where ``python -m paper_figs.view``
   wrote one.
@@ -27,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 from towerbench.metrics.checks import failed_checks
-from towerbench.report.frame import numeric, succeeded, variants
+from towerbench.report.frame import numeric, read_progress, succeeded, variants
 
 # (column, label) of the distributions
 MEASURES = (("runtime_s", "plan time (s)"), ("robustness", "exact robustness"),
@@ -64,18 +66,22 @@ def variation_columns(df: pd.DataFrame, most: int = 40) -> list[str]:
 
 
 def _progress(root: Path, df: pd.DataFrame) -> dict[str, list[pd.DataFrame]]:
-    """{group: [progress table per run]} of the runs that saved one."""
+    """{group: [progress table per run]} of the runs that saved one (``read_progress``)."""
     out: dict[str, list[pd.DataFrame]] = {}
     if "run_dir" not in df:
         return out
-    for label, run_dir in zip(groups(df), df["run_dir"]):
-        f = root / str(run_dir) / "progress.csv"
-        if isinstance(run_dir, str) and f.is_file():
-            try:
-                out.setdefault(label, []).append(pd.read_csv(f))
-            except (pd.errors.ParserError, pd.errors.EmptyDataError):
-                continue
+    for label, row in zip(groups(df), df.to_dict("records")):
+        t = read_progress(root, row)
+        if t is not None and len(t):
+            out.setdefault(label, []).append(t.assign(_seed=row.get("seed")))
     return out
+
+
+# the anytime plots: (column of progress.csv, axis title), one plot for each that some run gave
+ANYTIME_PLOTS = (("claimed_robustness", "claimed robustness (the method's own)"),
+                 ("best_cost", "best cost so far (the method's own objective)"),
+                 ("bound", "proven bound of the robustness (the method's own)"),
+                 ("infeasibility", "largest constraint violation of the iterate"))
 
 
 def figures(df: pd.DataFrame, root: Path) -> list[tuple[str, object]]:
@@ -117,14 +123,21 @@ def figures(df: pd.DataFrame, root: Path) -> list[tuple[str, object]]:
                                      line=dict(dash="dot"), name=f"{m}: median time"))
         out.append((f"Against {var}", fig))
     curves = _progress(root, df)
-    if curves:
-        fig = go.Figure(layout=dict(xaxis=dict(title="time since plan() began (s)"),
-                                    yaxis=dict(title="claimed robustness (the method's own)"), height=420))
-        for g, tables in sorted(curves.items()):
+    for col, label in ANYTIME_PLOTS:
+        some = {g: [t[t[col].notna()] for t in tables] for g, tables in sorted(curves.items())}
+        some = {g: [t for t in tables if len(t)] for g, tables in some.items()}
+        some = {g: tables for g, tables in some.items() if tables}
+        if not some:
+            continue
+        fig = go.Figure(layout=dict(xaxis=dict(title="time since plan() began (s)"), yaxis=dict(title=label),
+                                    height=420))
+        for g, tables in some.items():
             for k, t in enumerate(tables):
-                fig.add_trace(go.Scatter(x=list(t["time_s"]), y=list(t["claimed_robustness"]), mode="lines+markers",
-                                         line=dict(shape="hv"), name=g, legendgroup=g, showlegend=k == 0))
-        out.append(("Anytime: what each method claimed over time", fig))
+                fig.add_trace(go.Scatter(
+                    x=list(t["time_s"]), y=list(t[col]), mode="lines+markers", line=dict(shape="hv"), name=g,
+                    legendgroup=g, showlegend=k == 0, text=[f"seed {s}: {p}" for s, p in zip(t["_seed"], t["phase"])],
+                    hovertemplate="%{text}<br>%{x:.3f} s: %{y}<extra></extra>"))
+        out.append((f"Anytime: {label.split(' (')[0]} over time", fig))
     return out
 
 
