@@ -7,7 +7,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed-stamp
 RUN := scenario=power_tower_2d4t method=stl seed=0
 
-.PHONY: run test smoke wheel wheel-check docs paper ladder figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
+.PHONY: run test smoke wheel wheel-check docs paper ladder disturbance-seeds figures bench clean slurm-deps slurm-up slurm-down slurm-check browser-deps
 
 $(STAMP): pyproject.toml setup.py
 	$(PY) -m venv $(VENV)
@@ -71,10 +71,16 @@ slurm-check: $(STAMP)
 	scripts/slurm_check.sh
 
 # every committed experiment, from scratch, at one clean commit (scripts/make_paper.sh), then
-# runs.csv, the tables and the figures; then the committed suite (make ladder)
+# runs.csv, the tables and the figures; then the seeded-disturbance pairs and the committed suite
 paper: $(STAMP)
 	scripts/make_paper.sh
+	scripts/make_disturbance_seeds.sh
 	scripts/make_ladder.sh
+
+# the seeded-disturbance pairs (replanner on and off, same pushes) at one clean commit, into
+# results/disturbance_seeds (scripts/make_disturbance_seeds.sh; about 70 min on one core, JOBS=2 halves it)
+disturbance-seeds: $(STAMP)
+	scripts/make_disturbance_seeds.sh
 
 # the committed problem suite conf/suite/ladder.yaml with stl, stl_energy and rrtstar, at one clean
 # commit, into results/ladder (scripts/make_ladder.sh; about 40 min on 2 cores)

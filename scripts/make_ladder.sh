@@ -9,20 +9,11 @@
 # stl_milp is not run: at 2 drones it already needs its 300 s limit (README, "The exact optimum").
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ROOT=$(pwd)
-PY=${PY:-$ROOT/.venv/bin/python}
-COMMIT=${COMMIT:-HEAD}
 JOBS=${JOBS:-2}
 SUITE=${SUITE:-ladder}   # a name in conf/suite, or a suite folder
 OUT=${OUT:-results/ladder}
 if [ -d "$SUITE" ]; then SUITE=$(cd "$SUITE" && pwd); fi
-sha=$(git rev-parse "$COMMIT^{commit}")
-scratch=${SCRATCH:-$(mktemp -d "${TMPDIR:-/tmp}/towerbench-ladder-XXXXXX")}
-tree="$scratch/tree"
-cleanup() { git -C "$ROOT" worktree remove --force "$tree" 2>/dev/null || true; }
-trap cleanup EXIT
-git worktree add --quiet --detach "$tree" "$sha"
-in_tree() { (cd "$tree" && PYTHONPATH="$tree" "$PY" "$@"); }
+source scripts/at_commit.sh ladder
 echo "make ladder: commit $sha -> $scratch/runs"
 in_tree -m towerbench -m "suite=$SUITE" method=stl,stl_energy,rrtstar harness.timeout_s=240 \
   hydra/launcher=joblib "hydra.launcher.n_jobs=$JOBS" "runs_dir=$scratch/runs"

@@ -9,16 +9,8 @@
 # failed regeneration leaves results/ as it was.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ROOT=$(pwd)
-PY=${PY:-$ROOT/.venv/bin/python}
-COMMIT=${COMMIT:-HEAD}
 EXPERIMENTS=${EXPERIMENTS:-"paper rrtstar20 milp milp_4d8t energy energy_tradeoff allocation flight flight_4d8t disturbance replanner_sensitivity replanner_start replanner_hold"}
-sha=$(git rev-parse "$COMMIT^{commit}")
-scratch=${SCRATCH:-$(mktemp -d "${TMPDIR:-/tmp}/towerbench-paper-XXXXXX")}
-tree="$scratch/tree"
-cleanup() { git -C "$ROOT" worktree remove --force "$tree" 2>/dev/null || true; }
-trap cleanup EXIT
-git worktree add --quiet --detach "$tree" "$sha"
+source scripts/at_commit.sh paper
 echo "make paper: commit $sha, experiments: $EXPERIMENTS -> $scratch/runs"
 for e in $EXPERIMENTS; do
   (cd "$tree" && PYTHONPATH="$tree" "$PY" -m towerbench "experiment=$e" "runs_dir=$scratch/runs")
@@ -31,7 +23,6 @@ if [ -d results/runs ]; then mv results/runs results/runs.old; fi
 mv "$scratch/runs" results/runs
 rm -rf results/runs.old
 # the tables, figures and claims by the same commit's code, into this tree's results/
-in_tree() { (cd "$tree" && PYTHONPATH="$tree" "$PY" "$@"); }
 in_tree -m towerbench.collect "$ROOT/results/runs" --out "$ROOT/results" --force
 in_tree -m paper_figs.make_all "$ROOT/results"
 in_tree -m towerbench.claims "$ROOT/results" --readme "$ROOT/README.md"

@@ -20,3 +20,4 @@ replanner:
                    # the reference's velocity and acceleration
   budget_ms: 500   # wall time a trigger may spend before the drone goes back to the plan
   hold_force_N: null  # (not the paper's) hold triggers while an estimated external force > this acts
+  accept: always      # every checked segment is flown (Sec. IV-B); "better": only one predicted to beat the controller

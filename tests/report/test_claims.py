@@ -3,11 +3,11 @@
 import pandas as pd
 
 from conftest import ROOT
-from towerbench.report.claims import BEGIN, END, compute, readme_block
+from towerbench.report.claims import BEGIN, END, compute, load, readme_block
 
 
 def test_committed_claims_are_what_the_committed_rows_say():
-    text = compute(pd.read_csv(ROOT / "results" / "runs.csv"))
+    text = compute(*load(ROOT / "results"))
     assert (ROOT / "results" / "claims.md").read_text() == text
     readme = (ROOT / "README.md").read_text()
     assert readme.count(BEGIN) == 1 and readme.count(END) == 1
@@ -23,5 +23,59 @@ def test_claims_count_replicates_and_state_disagreements():
     line = next(x for x in text.splitlines() if x.startswith("| power_tower_4d8t | rrtstar |"))
     cells = [c.strip() for c in line.strip("|").split("|")]
     assert cells[2] == "2/3"  # seeds 1 and 2 planned the same trajectory: one sample
-    assert cells[3] == "20 [15, 30]" and cells[6] == "-1.000"
+    assert cells[3] == "20 [15, 30]" and cells[7] == "-1.000"
+    assert cells[4] == "seed 3: 40 s, +0.200"  # the slowest replicate, named with its robustness
     assert "ours is a checked solution in 2 of 3 replicates on power_tower_4d8t" in text
+
+
+def test_a_slow_seed_is_named_as_a_tail_and_milp_rows_state_their_gap_and_checked_incumbents():
+    base = {"scenario": "power_tower_2d4t", "method": "stl", "overrides": "", "status": "solved", "success": True}
+    rows = [dict(base, seed=s, runtime_s=t, robustness=r, trajectory_sha256=str(s))
+            for s, t, r in ((0, 1.0, 0.99), (1, 1.2, 0.98), (2, 0.9, 0.99), (3, 9.0, 0.5))]
+    checks = {c: True for c in ("stl_satisfied", "collision_free", "in_workspace", "separated", "within_bounds",
+                                "consistent")}
+    milp = {"scenario": "power_tower_2d4t", "method": "stl_milp", "overrides": "", "p_method_mip_rel_gap": 1e-3}
+    rows += [dict(milp, seed=0, status="timeout", solver_status="Time limit reached", success=False, runtime_s=300,
+                  robustness=0.3, solver_robustness=0.4, mip_gap=0.5, trajectory_sha256="m0", **checks),
+             dict(milp, seed=1, status="timeout", solver_status="Time limit reached", success=False, runtime_s=300,
+                  robustness=-0.3, solver_robustness=0.4, mip_gap=0.6, trajectory_sha256="m1",
+                  **dict(checks, stl_satisfied=False)),
+             dict(milp, seed=2, status="solved", solver_status="Optimal", success=True, runtime_s=100,
+                  robustness=0.9999995, solver_robustness=1.0, mip_gap=2e-4, trajectory_sha256="m2", **checks)]
+    text = compute(pd.DataFrame(rows))
+    # seed 3 takes 9 s against a median of 1.1 s (over 3x): named, with its robustness
+    assert "A tail: on power_tower_2d4t, stl's seed 3 takes 9 s, 8.2x the median of 1.1 s, and ends at exact " \
+           "robustness +0.500" in text
+    line = next(x for x in text.splitlines() if x.startswith("| power_tower_2d4t | stl_milp |"))
+    cells = [c.strip() for c in line.strip("|").split("|")]
+    assert cells[7] == "Optimal (gap 2.0e-04); Time limit reached"
+    assert cells[8] == "1 of 2"  # seed 0's incumbent passes every check, seed 1's does not
+    assert "exact robustness is below the MILP's rho by up to 5.0e-07 m" in text
+    # without a slow seed, the claims say so
+    assert "No slowest seed takes over 3x its median" in compute(pd.DataFrame(rows[:3]))
+
+
+def test_seeded_pairs_give_shares_a_paired_interval_and_a_verdict():
+    def row(seed, on, ok, r, trig=0):
+        return {"scenario": "power_tower_2d4t", "method": "stl", "seed": seed, "flight": "random_pushes",
+                "flight_status": "flown", "p_flight_replanner_enabled": on, "flown_success": ok,
+                "flown_robustness": r, "n_triggers": trig, "n_replanned": trig, "git_sha": "abc", "git_dirty": False}
+
+    # the controller alone fails seed 2; the replanner recovers it and loses nothing
+    rows = [row(s, False, s != 2, r) for s, r in ((0, 0.5), (1, 0.4), (2, -0.2), (3, 0.6))]
+    rows += [row(s, True, True, r, 2) for s, r in ((0, 0.5), (1, 0.45), (2, 0.1), (3, 0.6))]
+    main = pd.DataFrame([{"scenario": "x", "method": "stl", "seed": 0, "status": "solved", "success": True,
+                          "runtime_s": 1.0, "robustness": 1.0, "trajectory_sha256": "t"}])
+    text = compute(main, pd.DataFrame(rows))
+    line = next(x for x in text.splitlines() if x.startswith("| power_tower_2d4t | stl | accept=always, no hold | 4 |"))
+    cells = [c.strip() for c in line.strip("|").split("|")]
+    assert cells[4:6] == ["4/4", "3/4"]  # satisfied on, off
+    assert cells[8].startswith("+0.025 [")  # median of (0, 0.05, 0.3, 0): 0.025
+    assert cells[9] == "2 / 2 / 0" and cells[10] == "1 / 0" and cells[11] == "8"
+    assert "It recovered 1 of the 1 flights the controller alone failed, as the paper claims." in text
+    # the same pairs where the replanner made things worse: said plainly, among the disagreements
+    worse = [dict(r, flown_robustness=r["flown_robustness"] - 0.3, flown_success=r["flown_robustness"] > 0.3)
+             if r["p_flight_replanner_enabled"] else r for r in rows]
+    text = compute(main, pd.DataFrame(worse))
+    disagree = text.split("## Where our data disagree with the paper")[1].split("## Where they agree")[0]
+    assert "the paper's claim that replanning recovers the mission does not hold" in disagree

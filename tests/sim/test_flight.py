@@ -142,7 +142,8 @@ def test_replanner_triggers_replans_within_bounds_and_rejoins(mini):
     plan = leg_plan(mini)
     spec = {"enabled": True,
             "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
-            "replanner": {"enabled": True, "T_e": 0.25, "T_g": 2.0, "eta": 0.4}}
+            "replanner": {"enabled": True, "T_e": 0.25, "T_g": 2.0, "eta": 0.4, "accept": "always",
+                          "hold_force_N": None}}  # Sec. IV-B's replanner: every checked segment is flown
     res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
     trig = res.triggers
     assert trig and all(tr.drone == 1 and 2.0 <= tr.t <= 4.0 for tr in trig)
@@ -193,7 +194,7 @@ def test_cli_flight_run_writes_flight_columns_and_files(tmp_path):
     from towerbench.harness.schema import spec_of
 
     assert sorted(c for c in row if spec_of(c) is None) == ["files", "row_sha256", "solver_info"]
-    assert set(row["files"]) == {"config.yaml", "scenario.json", "trajectory.csv", "flown.csv", "flight.json"}
+    assert set(row["files"]) == {"config.yaml", "scenario.json", "trajectory.csv", "progress.csv", "flown.csv", "flight.json"}
     plain = _app("scenario=mini_flight", "method=stl", f"runs_dir={tmp_path}")
     assert plain.returncode in (0, 3)
     plain_row = json.loads((find_run(tmp_path, "mini_flight", "stl") / "result.json").read_text())
@@ -237,7 +238,7 @@ def test_replanned_segment_starts_where_the_option_says(mini, start):
     plan = leg_plan(mini)
     spec = {"enabled": True,
             "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
-            "replanner": {"enabled": True, "eta": 0.4, "start": start}}
+            "replanner": {"enabled": True, "eta": 0.4, "start": start, "accept": "always", "hold_force_N": None}}
     res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
     first = next(tr for tr in res.triggers if tr.replanned)
     seg = next(s for s in res.reference_ref.segments[0] if s.knots is not None)
@@ -261,3 +262,58 @@ def test_hold_force_waits_for_the_push_to_end(mini):
     calm = fly(mini, plan, FlightConfig.from_config({"enabled": True, "replanner": {"enabled": True,
                                                                                       "hold_force_N": 3.0}}, mini, 0))
     assert calm.n_held == 0 and not calm.triggers  # still air: the force estimate stays under 3 N
+
+
+def test_the_reference_at_many_times_is_the_reference_at_each(mini):
+    """Reference.at over a grid (vectorised) gives what it gives one time at a time, segments and returns included."""
+    plan = leg_plan(mini)
+    ref = Reference(plan)
+    t0 = 3.0
+    kn = np.stack([np.stack([np.linspace(plan.p[0, 60, j], plan.p[0, 80, j], 3), np.zeros(3), np.zeros(3)])
+                   for j in range(3)])
+    ref.add(0, Segment(np.array([t0, t0 + 0.5, t0 + 1.0]), kn))
+    ref.add(0, Segment.back_to_plan(3.6))
+    ref.add(0, Segment(np.array([5.0, 5.5, 6.0]), kn))
+    grid = np.linspace(0.0, mini.params.T, mini.params.n_steps)
+    many = ref.at(0, grid)
+    one = [ref.at(0, [t]) for t in grid]
+    for k in ("p", "v", "a", "j"):
+        assert np.array_equal(many[k], np.concatenate([o[k] for o in one])), k
+    seg_t = (grid >= 5.0) & (grid <= 6.0)
+    assert not np.allclose(many["p"][seg_t], ref.planned(0, grid[seg_t])["p"])  # the segment is used there
+
+
+@pytest.mark.parametrize("accept", ["better", "always"])
+def test_a_segment_is_flown_only_when_it_is_predicted_to_beat_the_controller(mini, accept):
+    plan = leg_plan(mini)
+    spec = {"enabled": True,
+            "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
+            "replanner": {"enabled": True, "eta": 0.4, "accept": accept, "hold_force_N": None}}
+    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    assert res.triggers
+    margin = ReplannerConfig().accept_margin_m
+    for tr in res.triggers:
+        if accept == "always":
+            assert math.isnan(tr.predicted_segment_m) and math.isnan(tr.predicted_return_m)
+            continue
+        if tr.replanned:  # flown because its mission robustness beat the controller's return by the margin
+            assert tr.predicted_segment_m > tr.predicted_return_m + margin
+        elif not math.isnan(tr.predicted_segment_m):  # checked, scored, and not better: the plan again
+            assert tr.predicted_segment_m <= tr.predicted_return_m + margin and "predicted as good" in tr.solver_status
+    if accept == "better":
+        assert any(not math.isnan(tr.predicted_return_m) for tr in res.triggers)  # the decision was scored
+
+
+def test_the_controllers_return_is_predicted_from_its_gains(mini):
+    """With no deviation the predicted return is the plan itself; a deviation decays as the PD loop's error."""
+    plan = leg_plan(mini)
+    rp = Replanner(mini, Reference(plan), ReplannerConfig(), gains=([6.5] * 3, [4.0] * 3))
+    p3, v3 = Reference(plan).planned(0, [3.0])["p"][0], Reference(plan).planned(0, [3.0])["v"][0]
+    flat = rp._judge(0, 3.0, p3, v3)
+    seg = Segment(np.array([3.0, 4.0]), np.stack([np.stack([Reference(plan).planned(0, [3.0, 4.0])[c][:, j]
+                                                             for c in ("p", "v", "a")]) for j in range(3)]))
+    s, r = flat(seg)
+    assert s == pytest.approx(r, abs=1e-6)  # the plan's own piece against the plan: a tie
+    off = rp._judge(0, 3.0, p3 + np.array([0.0, -1.0, 0.0]), v3)
+    s2, r2 = off(seg)
+    assert r2 < r + 1e-9  # being 1 m off the plan can only cost robustness until the loop brings it back

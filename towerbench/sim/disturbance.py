@@ -158,19 +158,32 @@ def _range(key: str, v) -> tuple[float, float]:
     return lo, hi
 
 
+def _count(key: str, v) -> int | tuple[int, int]:
+    """A number of disturbances: a count, or [low, high] to draw it from (both ends included)."""
+    if isinstance(v, (list, tuple)):
+        if len(v) != 2:
+            raise DisturbanceError(f"{key} must be a count or [low, high] (got {list(v)!r})")
+        lo, hi = (check_value(f"{key}[{i}]", int, x, Range(lo=0), DisturbanceError) for i, x in enumerate(v))
+        if hi < lo:
+            raise DisturbanceError(f"{key} must have low <= high (got {list(v)!r})")
+        return int(lo), int(hi)
+    return int(check_value(key, int, v, Range(lo=0), DisturbanceError))
+
+
 def _random(spec: dict, n_drones: int, T: float, seed: int) -> tuple[list[Gust], list[Push]]:
-    """Seeded gusts and pushes: times uniform in [0.1 T, 0.9 T], horizontal directions uniform."""
+    """Seeded gusts and pushes: counts fixed or uniform in [low, high], times uniform in [0.1 T, 0.9 T],
+    horizontal directions uniform, pushes on a drone drawn uniformly."""
     key = "flight.disturbances.random"
     _check_keys(key, spec, {"gusts", "pushes", "gust_speed_mps", "gust_duration_s", "push_force_N",
                             "push_duration_s"})
-    n_g, n_p = spec.get("gusts", 0), spec.get("pushes", 0)
-    for k, n in (("gusts", n_g), ("pushes", n_p)):
-        check_value(f"{key}.{k}", int, n, Range(lo=0), DisturbanceError)
+    counts = {k: _count(f"{key}.{k}", spec.get(k, 0)) for k in ("gusts", "pushes")}
     sp = _range(f"{key}.gust_speed_mps", spec.get("gust_speed_mps", [3.0, 8.0]))
     gd = _range(f"{key}.gust_duration_s", spec.get("gust_duration_s", [1.0, 4.0]))
     pf = _range(f"{key}.push_force_N", spec.get("push_force_N", [5.0, 15.0]))
     pd = _range(f"{key}.push_duration_s", spec.get("push_duration_s", [0.3, 1.0]))
     rng = np.random.default_rng([seed, 7])
+    # a [low, high] count is drawn first; a fixed count draws nothing, so its flights are as before
+    n_g, n_p = (c if isinstance(c, int) else int(rng.integers(c[0], c[1] + 1)) for c in counts.values())
 
     def horizontal(mag):
         ang = rng.uniform(0, 2 * np.pi)

@@ -125,9 +125,11 @@ class _Fleet:
         self.n = (n_grid - 1) * self.stride
         self.D = D = plan.n_drones
         self.ref = Reference(plan)
+        self.controllers = [SE3Control(F450) for _ in range(D)]
         self.replanner, self.prepare_s, self.check_every = None, 0.0, 0
         if cfg.replanner.enabled:
-            self.replanner = Replanner(scn, self.ref, cfg.replanner)
+            ctl = self.controllers[0]  # its gains predict the drone's return to the plan (accept="better")
+            self.replanner = Replanner(scn, self.ref, cfg.replanner, gains=(ctl.kp_pos, ctl.kd_pos))
             if cfg.replanner.prebuild:
                 self.replanner.prepare()
                 self.prepare_s = self.replanner.prepare_s
@@ -140,7 +142,6 @@ class _Fleet:
             self.vehicles.append(_pushed_multirotor()(F450, initial_state=st, control_abstraction="cmd_motor_speeds",
                                                       aero=True))
             self.states.append({k: np.array(v, float) for k, v in st.items()})
-        self.controllers = [SE3Control(F450) for _ in range(D)]
         self.P, self.V, self.R, self.A = (np.empty((D, n_grid, 3)) for _ in range(4))
         self.v_prev = [s["v"].copy() for s in self.states]
         self.a_meas = [np.zeros(3) for _ in range(D)]

@@ -75,12 +75,22 @@ class Reference:
         """The reference being tracked at times t (a replanned segment where one is active)."""
         t = np.atleast_1d(np.asarray(t, float))
         out = self.planned(drone, t)
-        for i, ti in enumerate(t):
-            seg = self.active(drone, float(ti))
-            if seg is not None:
-                s = seg.sample([ti])
+        segs = self.segments[drone]
+        if not segs:
+            return out
+        # the latest segment that started at or before each time owns it (as ``active``)
+        owner = np.full(t.shape, -1)
+        for i, seg in enumerate(segs):
+            owner[t >= seg.t0] = i
+        for i in np.unique(owner[owner >= 0]):
+            seg = segs[i]
+            if seg.knots is None:
+                continue
+            sel = (owner == i) & (t <= seg.t1)
+            if sel.any():
+                s = seg.sample(t[sel])
                 for k in out:
-                    out[k][i] = s[k][0]
+                    out[k][sel] = s[k]
         return out
 
 

@@ -20,6 +20,16 @@ plan, so the new segment stays close to a path that satisfies the mission. One N
 length is built (CasADi derivatives included) before the flight, so a trigger pays only the
 solve. Every solution is then checked exactly (obstacle face distances, workspace, separation
 on the Ts grid, bounds from the segment extrema) before the drone is given it.
+
+Beyond the paper (``accept="better"``, the default): a checked segment is given to the drone only
+when it is predicted to keep the mission better than the controller alone would. Both futures are
+scored by the mission's exact robustness on the Ts grid, every drone at its current reference:
+the segment, against the drone pulled back to the plan by its position controller (the
+closed-loop error of a PD law with the controller's gains, from the measured deviation and
+velocity). Only the sub-formulas the two futures change are compared, the smallest of each;
+the segment must win by ``accept_margin_m``. ``accept="always"`` is Sec. IV-B: every checked
+segment is flown. Triggers are also held while a push still acts (``hold_force_N``, default 3 N),
+so the replanner plans once the controller has stopped fighting it.
 """
 
 from __future__ import annotations
@@ -31,6 +41,7 @@ from typing import Literal
 
 import casadi as ca
 import numpy as np
+from scipy.linalg import expm
 
 from towerbench.dynamics import Primitive, segment_extrema
 from towerbench.dynamics.knots import (
@@ -81,7 +92,12 @@ class ReplannerConfig:
     # measured acceleration minus thrust and gravity, low-passed over 0.1 s; drag and wind count)
     # exceeds this many newtons, so the controller fights a push that is still acting and the
     # replanner plans once it has passed. None: trigger as Sec. IV-B does.
-    hold_force_N: float | None = option(None, gt=0)
+    hold_force_N: float | None = option(3.0, gt=0)
+    # beyond the paper: "better" flies a checked segment only when it is predicted to keep the mission's
+    # exact robustness better than the controller pulling the drone back to the plan (by accept_margin_m);
+    # "always" flies every checked segment (Sec. IV-B)
+    accept: Literal["always", "better"] = "better"
+    accept_margin_m: float = option(0.02, ge=0)
 
     def __post_init__(self):
         check_instance(self, "flight.replanner", ReplannerError)
@@ -117,19 +133,37 @@ class Trigger:
     solver_status: str
     rejoin_error_m: float = math.nan  # |p_flown - p_plan| when the drone reaches rejoin_t
     rejoined: bool | None = None  # rejoin_error_m <= eta
+    # accept="better": the mission's exact robustness predicted with the best checked segment and with the
+    # controller's return to the plan (the smallest of the sub-formulas they change; NaN when not scored)
+    predicted_segment_m: float = math.nan
+    predicted_return_m: float = math.nan
 
     def to_json(self) -> dict:
         return asdict(self)
 
 
 class Replanner:
-    def __init__(self, scn: Scenario, ref: Reference, cfg: ReplannerConfig):
+    def __init__(self, scn: Scenario, ref: Reference, cfg: ReplannerConfig, gains=None):
+        """``gains``: the position controller's (kp, kd) per axis, for the prediction of its return to the
+        plan (``accept="better"``); None takes RotorPy's SE3 controller on the F450 the flights use."""
         self.scn, self.ref, self.cfg = scn, ref, cfg
         self.plan = ref.plan
         self._nlps: dict[int, dict] = {}
         self.prepare_s = 0.0
         # the margin the replanner aims for: no more than the plan's own exact robustness
         self.r_cap = float(scn.mission.robustness(Signal(ref.plan.p, scn.params.Ts)))
+        if gains is None:
+            from rotorpy.controllers.quadrotor_control import SE3Control
+
+            from towerbench.sim.vehicle import F450
+
+            ctl = SE3Control(F450)
+            gains = (ctl.kp_pos, ctl.kd_pos)
+        kp, kd = (np.broadcast_to(np.asarray(g, float), (3,)) for g in gains)
+        Ts = scn.params.Ts
+        # one Ts step of the closed-loop error e'' = -kd e' - kp e, per axis: (3, 2, 2)
+        self._return_step = np.stack([expm(np.array([[0.0, 1.0], [-kp[j], -kd[j]]]) * Ts) for j in range(3)])
+        self.t_grid = np.linspace(0.0, scn.params.T, scn.params.n_steps)
 
     # windows -------------------------------------------------------------------------------
     def _steps(self, window: float) -> int:
@@ -224,6 +258,8 @@ class Replanner:
         v0 = np.clip(v, -0.999 * prm.v_max, 0.999 * prm.v_max)
         a0 = np.clip(a, -0.999 * prm.a_max, 0.999 * prm.a_max)
         solve_ms, tried, status = 0.0, 0, "no topic waypoint ahead"
+        judge = None  # accept="better": made at the first checked segment (the solves come first in the budget)
+        best = (math.nan, math.nan)
         for tr in self.rejoin_times(t):
             if 1e3 * (time.perf_counter() - t_start) >= cfg.budget_ms:
                 status = f"budget of {cfg.budget_ms:g} ms spent"
@@ -270,15 +306,61 @@ class Replanner:
                 continue
             knots = xs.reshape(3, 3, K) / np.array(scale)[None, :, None]  # (axis, comp, knot), back to p, v, a
             segm = Segment(knot_t, knots)
-            if self.check(drone, segm):
-                self.ref.add(drone, segm)
-                return Trigger(drone + 1, t, deviation, tr, True, "replanned",
-                               1e3 * (time.perf_counter() - t_start), solve_ms, tried, status)
-        # no checked reconnection: the original plan, which satisfied the mission, is the reference
-        # again, and the controller pulls the drone back to it
+            if not self.check(drone, segm):
+                continue
+            if cfg.accept == "better":
+                judge = judge or self._judge(drone, t, p, v)
+                seg_m, ret_m = judge(segm)
+                if not best[0] >= seg_m:  # the best segment so far (NaN: the first)
+                    best = (seg_m, ret_m)
+                if not seg_m > ret_m + cfg.accept_margin_m:
+                    status = f"{status}; the controller's return predicted as good ({ret_m:+.3f} m against {seg_m:+.3f} m)"
+                    continue
+            self.ref.add(drone, segm)
+            return Trigger(drone + 1, t, deviation, tr, True, "replanned",
+                           1e3 * (time.perf_counter() - t_start), solve_ms, tried, status,
+                           predicted_segment_m=best[0], predicted_return_m=best[1])
+        # no checked (or no better) reconnection: the original plan, which satisfied the mission, is the
+        # reference again, and the controller pulls the drone back to it
         self.ref.add(drone, Segment.back_to_plan(t))
         return Trigger(drone + 1, t, deviation, math.nan, False, "back_to_plan",
-                       1e3 * (time.perf_counter() - t_start), solve_ms, tried, status)
+                       1e3 * (time.perf_counter() - t_start), solve_ms, tried, status,
+                       predicted_segment_m=best[0], predicted_return_m=best[1])
+
+    def _judge(self, drone: int, t: float, p: np.ndarray, v: np.ndarray):
+        """fn(segment) -> (its score, the controller's return's score) for a trigger of ``drone`` at ``t``.
+
+        Every drone is at its current reference on the Ts grid; from t on, ``drone`` either flies the
+        segment (then the plan) or returns to the plan as its PD position loop would from the measured
+        deviation and velocity. Each future's score is the least exact robustness among the named
+        sub-formulas (and the mission) whose values the two futures do not share.
+        """
+        grid, mission = self.t_grid, self.scn.mission
+        base = np.stack([self.ref.at(k, grid)["p"] for k in range(self.scn.n_drones)])
+        after = grid >= t - 1e-9
+        plan = self.ref.planned(drone, grid[after])
+        now = self.ref.planned(drone, [t])
+        err = np.stack([p - now["p"][0], v - now["v"][0]], axis=1)  # (3 axes, e and e')
+        e = np.empty((int(after.sum()), 3))
+        for k in range(e.shape[0]):
+            e[k] = err[:, 0]
+            err = np.einsum("jab,jb->ja", self._return_step, err)
+        ret = base.copy()
+        ret[drone, after] = plan["p"] + e
+        r_ret = mission.named_robustness(Signal(ret, self.scn.params.Ts))
+
+        def fn(seg: Segment) -> tuple[float, float]:
+            fly = base.copy()
+            on = after & (grid <= seg.t1)
+            fly[drone, after] = plan["p"]
+            fly[drone, on] = seg.sample(grid[on])["p"]
+            r_seg = mission.named_robustness(Signal(fly, self.scn.params.Ts))
+            moved = [n for n in r_seg if abs(r_seg[n] - r_ret[n]) > 1e-9]
+            if not moved:
+                return r_ret["mission"], r_ret["mission"]
+            return min(r_seg[n] for n in moved), min(r_ret[n] for n in moved)
+
+        return fn
 
     def check(self, drone: int, seg: Segment) -> bool:
         """Exact checks of a replanned segment: bounds (extrema), obstacles, workspace, separation (Ts grid)."""
