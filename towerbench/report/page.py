@@ -123,6 +123,9 @@ def figures(df: pd.DataFrame, root: Path) -> list[tuple[str, object]]:
                                      line=dict(dash="dot"), name=f"{m}: median time"))
         out.append((f"Against {var}", fig))
     curves = _progress(root, df)
+    import plotly.colors
+
+    palette = plotly.colors.qualitative.Plotly
     for col, label in ANYTIME_PLOTS:
         some = {g: [t[t[col].notna()] for t in tables] for g, tables in sorted(curves.items())}
         some = {g: [t for t in tables if len(t)] for g, tables in some.items()}
@@ -132,9 +135,11 @@ def figures(df: pd.DataFrame, root: Path) -> list[tuple[str, object]]:
         fig = go.Figure(layout=dict(xaxis=dict(title="time since plan() began (s)"), yaxis=dict(title=label),
                                     height=420))
         for g, tables in some.items():
+            color = palette[sorted(curves).index(g) % len(palette)]  # one colour per group, whatever the runs
             for k, t in enumerate(tables):
                 fig.add_trace(go.Scatter(
-                    x=list(t["time_s"]), y=list(t[col]), mode="lines+markers", line=dict(shape="hv"), name=g,
+                    x=list(t["time_s"]), y=list(t[col]), mode="lines+markers", line=dict(shape="hv", color=color),
+                    marker=dict(color=color, size=4), name=g,
                     legendgroup=g, showlegend=k == 0, text=[f"seed {s}: {p}" for s, p in zip(t["_seed"], t["phase"])],
                     hovertemplate="%{text}<br>%{x:.3f} s: %{y}<extra></extra>"))
         out.append((f"Anytime: {label.split(' (')[0]} over time", fig))
