@@ -29,6 +29,13 @@ def test_every_method_composes_and_instantiates(method):
     m = build_method_from_cfg(cfg.method)
     assert m.name == cfg.method.name
     assert callable(m.plan)
+    # every option is in its YAML, so every row records it as a p_method_ column (guess_jitter_m makes
+    # stl's seeds differ: a replicate's difference must be in its row)
+    import dataclasses
+
+    if dataclasses.is_dataclass(m):
+        missing = sorted(f.name for f in dataclasses.fields(m) if f.init and f.name not in cfg.method)
+        assert not missing, f"conf/method/{method}.yaml lacks {missing}"
 
 
 def test_groups_are_not_empty():
