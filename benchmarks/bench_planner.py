@@ -35,8 +35,11 @@ _ONE = r"""
 import json, os, sys
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 from hydra import compose, initialize_config_dir
-from towerbench.harness.config import build_method_from_cfg, build_scenario_from_cfg
-from towerbench.harness.execute import plan_and_check
+if os.path.isdir(os.path.join("towerbench", "harness")):  # the layout since the re-layout (issue 23)
+    from towerbench.harness.config import build_method_from_cfg, build_scenario_from_cfg
+    from towerbench.harness.execute import plan_and_check
+else:  # an older commit's: the harness was towerbench/run.py (an editable install would otherwise mix trees)
+    from towerbench.run import build_method_from_cfg, build_scenario_from_cfg, plan_and_check
 conf, scenario, method, *over = sys.argv[1:]
 with initialize_config_dir(config_dir=conf, version_base="1.3"):
     cfg = compose("config", overrides=[f"scenario={scenario}", f"method={method}", *over])
