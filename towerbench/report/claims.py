@@ -312,7 +312,8 @@ def _seeded(df: pd.DataFrame, disagree: list[str], agree: list[str]) -> list[str
     if rows:
         out += _table(["scenario", "method", "replanner", "seeds", "satisfied (on)", "satisfied (off)",
                        "flown robustness (on)", "flown robustness (off)", "median difference [95 % CI]",
-                       "better / same / worse", "recovered / lost", "triggers", "replanned"], rows) + [""]
+                       "better / same / worse", "recovered / lost", "triggers", "replanned",
+                       "slowest trigger (ms)"], rows) + [""]
     return out
 
 
@@ -343,7 +344,8 @@ def _pair(scn: str, meth: str, who: str, on: pd.DataFrame, off: pd.DataFrame, di
            _f(float(r_on.median()), "{:+.3f}"), _f(float(r_off.median()), "{:+.3f}"),
            f"{np.median(d):+.3f} [{lo:+.3f}, {hi:+.3f}]", f"{better} / {len(seeds) - better - worse} / {worse}",
            f"{rescued} / {lost}", _f(float(numeric(on, "n_triggers").sum()), "{:.0f}"),
-           _f(float(numeric(on, "n_replanned").sum()), "{:.0f}")]
+           _f(float(numeric(on, "n_replanned").sum()), "{:.0f}"),
+           _f(float(numeric(on, "replan_latency_max_ms").max()), "{:.0f}")]
     failed_off = int((~ok_off).sum())
     holds = ok_on.sum() >= ok_off.sum() and np.median(d) >= 0
     what = (f"On {scn} / {meth} with the replanner {who}, over {len(seeds)} seeded flights, {int(ok_on.sum())} "
