@@ -39,7 +39,7 @@ def _files(root):
     ("scenario.params.delta_min=-3", "scenario.params.delta_min must be a finite number > 0 (got -3.0)"),
     ("scenario.params.c=0", "scenario.params.c must be a finite number > 0 (got 0.0)"),
     ("method.knot_dt=0.7", "method.knot_dt must divide the horizon T = 60.0 (got 0.7)"),
-    ("+method.bogus=1", "method.bogus is not an option of STLPlanner (got 1; options: c, cruise_mps,"),
+    ("+method.bogus=1", "method.bogus is not an option of STLPlanner (got 1; options: anytime, c, cruise_mps,"),
     ("seed=abc", "seed must be an integer in [0, 4294967295] (got 'abc')"),
     # issue 14: typed values, options checked before anything runs, no tracebacks
     ("method.lazy='false'", "method.lazy must be true or false (got 'false')"),
