@@ -20,12 +20,7 @@ for e in $EXPERIMENTS; do
 done
 in_tree -m towerbench.collect "$scratch/runs" --out "$scratch"
 in_tree -m towerbench.check_runs "$scratch/runs.csv" --clean-at "$sha" --expect 100
-case "$OUT" in /*) ;; *) OUT="$ROOT/$OUT" ;; esac
-rm -rf "$OUT.old"
-if [ -e "$OUT" ]; then mv "$OUT" "$OUT.old"; fi
-mkdir -p "$OUT"
-mv "$scratch/runs" "$OUT/runs"
-rm -rf "$OUT.old"
+publish_runs "$OUT"
 in_tree -m towerbench.collect "$OUT/runs" --out "$OUT" --force
 in_tree -m towerbench.claims "$ROOT/results" --readme "$ROOT/README.md"
 echo "make disturbance-seeds: $OUT regenerated at $sha; commit it with results/claims.md and README.md"

@@ -21,12 +21,7 @@ in_tree -m towerbench.collect "$scratch/runs" --out "$scratch"
 if [ -d "$SUITE" ]; then manifest=$SUITE/manifest.json; else manifest=$scratch/runs/suites/$SUITE/manifest.json; fi
 n=$(in_tree -c "import json,sys; print(3 * len(json.load(open(sys.argv[1]))['instances']))" "$manifest")
 in_tree -m towerbench.check_runs "$scratch/runs.csv" --clean-at "$sha" --expect "$n"
-case "$OUT" in /*) ;; *) OUT="$ROOT/$OUT" ;; esac
-rm -rf "$OUT.old"
-if [ -e "$OUT" ]; then mv "$OUT" "$OUT.old"; fi
-mkdir -p "$OUT"
-mv "$scratch/runs" "$OUT/runs"
-rm -rf "$OUT.old"
+publish_runs "$OUT"
 in_tree -m towerbench.collect "$OUT/runs" --out "$OUT" --force
 in_tree -m paper_figs.make_all "$OUT"
 echo "make ladder: $OUT regenerated at $sha; commit it"

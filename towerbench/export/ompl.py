@@ -154,11 +154,11 @@ def experiment_log(scenario: str, df: pd.DataFrame, source: Path) -> str:
         curves = [read_progress(root, r) for r in g.to_dict("records")]
         have = [k for k in ANYTIME_FIELDS if any(c is not None and c[k].notna().any() for c in curves)]
         if have:  # OMPL's progress block: the anytime data of each run, in the runs' order
-            cols = ["time_s", *have]
-            lines += [f"{len(cols)} progress properties for each run", "time REAL",
+            fields = ["time_s", *have]
+            lines += [f"{len(fields)} progress properties for each run", "time REAL",
                       *(f"{k.replace('_', ' ')} REAL" for k in have), f"{len(g)} runs"]
             lines += ["" if c is None else
-                      "".join("".join(f"{_value(v, 'REAL')}," for v in pt) + ";" for pt in c[cols].itertuples(index=False))
+                      "".join("".join(f"{_value(v, 'REAL')}," for v in pt) + ";" for pt in c[fields].itertuples(index=False))
                       for c in curves]
         lines.append(".")
     return "\n".join(lines) + "\n"

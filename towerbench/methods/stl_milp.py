@@ -126,7 +126,7 @@ class STLMILPPlanner:
 
         t0 = time.perf_counter()
         enc = _Encoder(scenario, self)
-        run = _Rounds(self, enc, highspy, seed, build_s=time.perf_counter() - t0, t0=t0)
+        run = _Rounds(self, enc, highspy, seed, build_s=time.perf_counter() - t0)
         out = solve_lazily(self.lazy_rounds, run.solve, run.usable, run.grow)
         raw, info = run.raw, run.info
         if out.exhausted and enc.violated_count(run.x):
@@ -145,8 +145,8 @@ class STLMILPPlanner:
 class _Rounds:
     """The HiGHS solves of one plan, one per lazy round, for ``towerbench.optim.lazy.solve_lazily``."""
 
-    def __init__(self, cfg: STLMILPPlanner, enc: "_Encoder", highspy, seed: int, build_s: float, t0: float):
-        self.cfg, self.enc, self.highspy, self.seed, self.t0 = cfg, enc, highspy, seed, t0
+    def __init__(self, cfg: STLMILPPlanner, enc: "_Encoder", highspy, seed: int, build_s: float):
+        self.cfg, self.enc, self.highspy, self.seed = cfg, enc, highspy, seed
         self.build_s, self.solve_s, self.rounds = build_s, 0.0, []
         self.raw, self.x, self.info, self.status = "not solved", None, {}, Status.ERROR
 

@@ -65,6 +65,8 @@ class Iterations(ca.Callback):
     def __init__(self, nx: int, ng: int, np_: int):
         ca.Callback.__init__(self)
         self.sizes = {"x": nx, "lam_x": nx, "g": ng, "lam_g": ng, "p": np_, "lam_p": np_, "f": 1}
+        names = [ca.nlpsol_out(i) for i in range(ca.nlpsol_n_out())]
+        self.ix, self.ig = names.index("x"), names.index("g")
         self.construct("iterations", {})
 
     def get_n_in(self):
@@ -87,8 +89,7 @@ class Iterations(ca.Callback):
         fn = _LISTENER
         if fn is not None:
             try:
-                names = [ca.nlpsol_out(i) for i in range(ca.nlpsol_n_out())]
-                fn(np.asarray(arg[names.index("x")]).ravel(), np.asarray(arg[names.index("g")]).ravel())
+                fn(np.asarray(arg[self.ix]).ravel(), np.asarray(arg[self.ig]).ravel())
             except Exception:  # noqa: BLE001 - a listener's bug must not stop the solve
                 pass
         return [0]

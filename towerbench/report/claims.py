@@ -294,7 +294,7 @@ SAME_M = 1e-3  # paired flown robustness within this is "the same"
 
 def _seeded(df: pd.DataFrame, disagree: list[str], agree: list[str]) -> list[str]:
     """The seeded-disturbance pairs: every seed flown with the replanner on and off, the same pushes."""
-    fl = df[(df.get("flight_status", pd.Series(dtype=str)) == "flown")] if "flight_status" in df else df.iloc[0:0]
+    fl = df[df["flight_status"] == "flown"] if "flight_status" in df else df.iloc[0:0]
     out = ["## Seeded disturbances: the replanner on and off (`make disturbance-seeds`)", ""]
     out += _provenance(df)
     out += ["Each seed draws one or two 12 N pushes of 1 s (`flight=random_pushes`) and a seeded plan, and is flown "
