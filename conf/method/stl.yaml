@@ -30,9 +30,13 @@ lazy_min_leaves: 64   # epigraph blocks with this many leaves have lazy rows
 lazy_rounds: 5        # solves per stage at most; the last but one adds every row left out
 polish: true          # exact stage: each F / or fixed to its witness, each keep-out to its face, on the Ts grid
 trust_m: 0.5          # the exact stage moves position knots at most this far per solve
+trust_moves: 4        # the exact stage re-centres its trust region at most this often (rounds of their own)
+trust_gain_m: 0.005   # and again only when the robustness rose this much (m) since the last re-centring
 exact_margin_m: 0.4   # the exact stage's lazy margin
 mu_strategy: adaptive  # IPOPT's barrier update (adaptive or monotone)
 warm_duals: true      # a re-solve after rows were added starts from the last multipliers
 warm_mu_init: 1.0e-4
 exact_tol: 1.0e-6       # IPOPT tol of the exact stage
+restarts: 2           # new starts (drawn from seed and attempt) when a plan ends under restart_below x the mission's ceiling
+restart_below: 0.95   # the ceiling: what no plan from these starts can exceed (towerbench/stl/bounds.py)
 anytime: true         # anytime data: each IPOPT iteration's robustness variable and row violation (progress.csv)

@@ -176,3 +176,35 @@ def test_a_param_changed_at_the_entry_point_moves_the_plan_and_the_score(tmp_pat
         assert row["p_scenario_T"] == 45.0 and row["success"]
         assert scn.mission_text["safe_d1"] == "G[0,45](safe(d1))"
         assert scn.mission_text["home_d1"] == "G[41,45](in(home1))"  # 30 + 3 (45 - 30) / 4 = 41.25, on 0.5 s
+
+
+@pytest.fixture(scope="module")
+def full():
+    return load_scenario("power_tower_2d4t")
+
+
+def test_a_start_that_falls_under_the_ceiling_is_planned_again(full):
+    """2d4t seed 102 (never tuned for): its own start's smooth stage sinks to a local optimum near +0.53
+    (a round under 0.95 of the mission's ceiling, +1.0), so the planner ends that attempt and plans again
+    from a start drawn from (seed, 1); the plan kept reaches the ceiling's neighbourhood."""
+    res = STLPlanner().plan(full, seed=102)
+    tried = res.info["restarts"]
+    assert tried[0]["ended_early"] and tried[0]["robustness"] < res.info["restart_bar"] == pytest.approx(0.95)
+    assert len(tried) == 2 and not tried[1]["ended_early"]
+    status, m = evaluate_plan(full, res)
+    assert status is Status.SOLVED and m["robustness"] >= 0.95
+    assert m["robustness"] == pytest.approx(tried[1]["robustness"], abs=1e-6)
+    assert res.iterations == sum(t["iterations"] for t in tried)  # every attempt's work is counted
+    assert res.solve_time_s + res.build_time_s == pytest.approx(sum(t["plan_s"] for t in tried), abs=1e-3)
+
+
+def test_trust_region_moves_do_not_pull_every_row_in(full):
+    """2d4t seed 109: the exact stage re-centres its trust region several times. Those rounds used to count
+    as lazy rounds, so the last-but-one added all 38 k candidate rows and one solve took 15 s; they are
+    counted apart now, and the working set stays a small part of the candidates."""
+    res = STLPlanner(restarts=0).plan(full, seed=109)
+    exact = [r for r in res.info["rounds"] if r["stage"] == "exact"]
+    assert any(r["trust_recentred"] for r in exact)
+    assert max(r["rows"] for r in exact) < 0.25 * res.info["n_candidate_rows"]
+    status, m = evaluate_plan(full, res)
+    assert status is Status.SOLVED and m["robustness"] >= 0.95

@@ -117,17 +117,18 @@ def timed_route(scn: Scenario, drone: int, *, cruise_mps: float, margin_m: float
 
 
 def knot_guess(scn: Scenario, knot_t: np.ndarray, *, cruise_mps: float, margin_m: float, seed: int = 0,
-               jitter_m: float = 0.0) -> np.ndarray:
+               jitter_m: float = 0.0, attempt: int = 0) -> np.ndarray:
     """Knot states (n_drones, 3 axes, 3 [p, v, a], K) from the timed routes.
 
     Seed 0 is the plain route; any other seed a seeded variant of it (``timed_route``), so the
-    optimizer starts elsewhere and the seeds of a sweep are replicates of the method.
+    optimizer starts elsewhere and the seeds of a sweep are replicates of the method. A restart
+    (``attempt`` > 0) is a variant drawn from (seed, attempt), seed 0 included.
     """
     K = knot_t.size
     out = np.zeros((scn.n_drones, 3, 3, K))
     dt = knot_t[1] - knot_t[0]
     vlim, alim = 0.9 * scn.params.v_max, 0.9 * scn.params.a_max
-    rng = np.random.default_rng(seed) if seed else None
+    rng = np.random.default_rng([seed, attempt]) if attempt else np.random.default_rng(seed) if seed else None
     for d in range(scn.n_drones):
         times, pts = timed_route(scn, d + 1, cruise_mps=cruise_mps, margin_m=margin_m, rng=rng, jitter_m=jitter_m)
         for j in range(3):

@@ -35,7 +35,7 @@ from towerbench.optim.lazy import solve_lazily
 from towerbench.optim.nlp import NLPBuilder, listening
 from towerbench.scenarios import Scenario
 from towerbench.stl.encoding import Affine, Blocks, MissionEncoding
-from towerbench.stl.formula import MAX
+from towerbench.stl.formula import MAX, Signal
 
 
 @dataclass
@@ -69,12 +69,16 @@ class STLPlanner:
     lazy_rounds: int = option(5, ge=1)  # solves at most; the last but one adds every row left out
     polish: bool = True  # then fix each F/or to its best witness time and maximise the exact robustness
     trust_m: float = option(0.5, gt=0)  # the exact stage moves position knots at most this far per solve
+    trust_moves: int = option(4, ge=0)  # the exact stage re-centres its trust region at most this often (its own rounds)
+    trust_gain_m: float = option(0.005, ge=0)  # and again only when the robustness rose this much since the last time
     exact_margin_m: float = option(0.4, gt=0)  # the exact stage's lazy margin (it starts near its optimum, in a trust region)
     mu_strategy: Literal["adaptive", "monotone"] = "adaptive"  # IPOPT's barrier update
     warm_duals: bool = True  # a re-solve after rows were added starts from the last multipliers
     warm_mu_init: float = option(1e-4, gt=0)  # and from a small barrier parameter
     exact_tol: float = option(1e-6, gt=0)  # IPOPT's tol in the exact stage: at 1e-5 it stops about 0.005 m short on 2d4t
     anytime: bool = True  # report every IPOPT iteration's robustness variable and row violation (report_anytime)
+    restarts: int = option(2, ge=0)  # new starts when a solve ends far below the mission's ceiling
+    restart_below: float = option(0.95, gt=0, le=1)  # "far below": under this fraction of the ceiling
 
     def __post_init__(self):
         check_instance(self, "method")
@@ -96,12 +100,12 @@ class STLPlanner:
         aimed up to ``guess_jitter_m`` from their centres, cruise speed scaled by 0.8-1.2), so
         seeds are replicates of where the optimizer starts; the solve itself is deterministic.
         """
-        first = self._solve(scenario, self, seed)
+        first = self._restarting(scenario, self, seed)
         if not self.fallback or first.status not in (Status.INFEASIBLE, Status.ERROR, Status.INVALID_OUTPUT):
             return first
         slower = dataclasses.replace(self, cruise_mps=0.6 * self.cruise_mps, guess_margin_m=1.5 * self.guess_margin_m,
                                      fallback=False)
-        second = self._solve(scenario, slower, seed)
+        second = self._restarting(scenario, slower, seed)
         info = dict(second.info, attempts=2, first_solver_status=first.solver_status)
         return dataclasses.replace(
             second, info=info,
@@ -110,11 +114,62 @@ class STLPlanner:
             message=f"first attempt: {first.solver_status}; retried from a slower initial route")
 
     @staticmethod
-    def _solve(scenario: Scenario, cfg: "STLPlanner", seed: int = 0) -> PlanResult:
-        """The smooth stage, then (``polish``) the exact stage from its plan: each a lazy-rounds solve."""
-        solves = _Solves(cfg)
-        prob = solves.build(lambda: Problem(scenario, cfg, seed=seed))
+    def _restarting(scenario: Scenario, cfg: "STLPlanner", seed: int) -> PlanResult:
+        """Solve from the seed's start; while the robustness stays under ``restart_below`` of the mission's
+        ceiling (``towerbench.stl.bounds``: no trajectory can exceed it), solve again from a new start drawn
+        from (seed, attempt), at most ``restarts`` times, and keep the most robust plan.
+
+        An attempt ends as soon as a round of its smooth stage is under the bar (each round is a
+        relaxation of the next: the rows it leaves out would only lower it); the last attempt always runs
+        to the end, and a finished plan is preferred to one ended early. Times and iterations add up over
+        the attempts (each one's are in info ``restarts``), and the plan budget ``max_wall_time_s`` is
+        theirs together. The ceiling knows the starts, so a cap they set (drones that start 3.2 m apart
+        keep at most 0.2 m of a 3 m separation) is not taken for a poor optimum.
+        """
+        from towerbench.stl.bounds import robustness_range
+
+        ceiling = robustness_range(scenario.mission, scenario.starts)[1]
+        bar = cfg.restart_below * ceiling if 0 < ceiling < np.inf and cfg.restarts else None
+        t0, kept, tried = time.perf_counter(), None, []
+        iters = solve_s = build_s = 0.0
+        for k in range(cfg.restarts + 1 if bar is not None else 1):
+            last = bar is None or k == cfg.restarts
+            res = STLPlanner._solve(scenario, cfg, seed, attempt=k, bar=None if last else bar, t0=t0)
+            iters, solve_s, build_s = iters + (res.iterations or 0), solve_s + (res.solve_time_s or 0.0), \
+                build_s + (res.build_time_s or 0.0)
+            early = "poor_at" in res.info
+            r = res.info["poor_at"] if early else None
+            if not early and res.status.has_plan and res.trajectory is not None:
+                r = float(scenario.mission.robustness(Signal(res.trajectory.p, scenario.params.Ts)))
+            tried.append({"attempt": k, "status": res.solver_status, "ended_early": early,
+                          "robustness": None if r is None else round(r, 6), "iterations": res.iterations,
+                          "plan_s": round((res.build_time_s or 0.0) + (res.solve_time_s or 0.0), 4)})
+            # a finished plan beats one ended early; among finished plans, one with a plan, then the most robust
+            score = (not early, res.status.has_plan, -np.inf if r is None else r)
+            if kept is None or score > kept[1]:
+                kept = (res, score)
+            if last or (not early and r is not None and r >= bar) or res.status in (Status.TIMEOUT,
+                                                                                 Status.ITERATION_LIMIT):
+                break  # good enough, or the user's budget is spent: limits are not retried
+        res = kept[0]
+        if len(tried) == 1:
+            return res
+        info = dict(res.info, restarts=tried, restart_bar=round(bar, 6))
+        info.pop("poor_at", None)
+        return dataclasses.replace(res, info=info, iterations=int(iters), solve_time_s=solve_s, build_time_s=build_s)
+
+    @staticmethod
+    def _solve(scenario: Scenario, cfg: "STLPlanner", seed: int = 0, attempt: int = 0,
+               bar: float | None = None, t0: float | None = None) -> PlanResult:
+        """The smooth stage, then (``polish``) the exact stage from its plan: each a lazy-rounds solve.
+        With ``bar``, a smooth stage with a round under it stops there (info ``poor_at``). The plan budget
+        counts from ``t0`` (the first attempt's start; default now)."""
+        solves = _Solves(cfg, bar, t0)
+        prob = solves.build(lambda: Problem(scenario, cfg, seed=seed, attempt=attempt))
         sol, raw, _ = solves.stage(prob, None, "not solved")
+        if solves.poor_at is not None:
+            res = solves.result(scenario, prob, sol, raw)
+            return dataclasses.replace(res, info=dict(res.info, poor_at=solves.poor_at))
         if cfg.polish and ipopt.converged(raw) and not solves.rounds[-1].get("added", 0):
             smooth, x = prob, np.asarray(sol["x"]).ravel()
             # the smooth robustness reached predicts the exact one: rows near it enter the working set
@@ -156,10 +211,11 @@ class _Solves:
 
     WALL = "Maximum_WallTime_Exceeded"
 
-    def __init__(self, cfg: "STLPlanner"):
-        self.cfg, self.t0 = cfg, time.perf_counter()
+    def __init__(self, cfg: "STLPlanner", bar: float | None = None, t0: float | None = None):
+        self.cfg, self.t0, self.bar = cfg, time.perf_counter() if t0 is None else t0, bar
         self.build_s, self.solve_s, self.iters, self.hits, self.rounds = 0.0, 0.0, 0, 0, []
         self.nlp = None  # the last problem assembled
+        self.poor_at = None  # the smooth stage's first-round robustness, when it ended the attempt under ``bar``
 
     def build(self, make):
         t1 = time.perf_counter()
@@ -172,6 +228,10 @@ class _Solves:
         """Lazy rounds on ``prob``: (solution, IPOPT status, reverted). ``sol`` and ``raw`` are the previous
         stage's, kept when this stage's first solve is discarded (an exact stage that fails)."""
         cfg, warm = self.cfg, {"w0": prob.w0, "duals": None}
+        # rounds that add rows and rounds that only re-centre the trust region are counted apart: the
+        # last-but-one adding round adds every row left out, which re-centring must not bring forward
+        count = {"adds": 0, "moves": 0, "at_move": -np.inf}
+        root = prob.n_x + prob.n_q + prob.enc.root
 
         def solve(rnd: int):
             cand, cand_raw, w, keys = self._round(prob, warm["w0"], warm["duals"])
@@ -182,9 +242,18 @@ class _Solves:
 
         def grow(step, rnd: int) -> bool:
             cand, _, w, keys, _ = step
-            added = prob.add_violated(w, last=rnd == cfg.lazy_rounds - 2)
+            self.rounds[-1]["robustness"] = round(float(w[root]), 6)
+            if self.bar is not None and not prob.exact and w[root] < self.bar:
+                self.poor_at = float(w[root])  # a relaxation's optimum: the rows left out would only lower it
+                return False
+            added = prob.add_violated(w, last=count["adds"] == cfg.lazy_rounds - 2)
+            count["adds"] += added > 0
             self.rounds[-1]["added"] = added
-            moved = prob.exact and rnd < cfg.lazy_rounds - 1 and prob.at_trust_bound(w)
+            # re-centred while it pays: by trust_gain_m of robustness since the last re-centring
+            moved = (prob.exact and count["moves"] < cfg.trust_moves and w[root] >= count["at_move"] + cfg.trust_gain_m
+                     and prob.at_trust_bound(w))
+            if moved:
+                count["moves"], count["at_move"] = count["moves"] + 1, float(w[root])
             self.rounds[-1]["trust_recentred"] = bool(moved)
             if added == 0 and not moved:
                 return False
@@ -192,7 +261,7 @@ class _Solves:
             warm["duals"] = (np.asarray(cand["lam_x"]).ravel(), dict(zip(keys, np.asarray(cand["lam_g"]).ravel())))
             return True
 
-        out = solve_lazily(cfg.lazy_rounds, solve, lambda step: step[4], grow)
+        out = solve_lazily(cfg.lazy_rounds + (cfg.trust_moves if prob.exact else 0), solve, lambda step: step[4], grow)
         if out.solution is not None:
             sol, raw = out.solution[0], out.solution[1]
         return sol, raw, out.discarded
@@ -298,7 +367,7 @@ class Problem:
     """
 
     def __init__(self, scn: Scenario, cfg: "STLPlanner", stage: str = "smooth", start: np.ndarray | None = None,
-                 r_hint: float = 0.0, seed: int = 0):
+                 r_hint: float = 0.0, seed: int = 0, attempt: int = 0):
         p = scn.params
         self.scn, self.cfg, self.stage = scn, cfg, stage
         self.exact = stage == "exact"
@@ -325,7 +394,7 @@ class Problem:
 
         if start is None:  # the timed route through each drone's targets
             start = knot_guess(scn, self.knot_t, cruise_mps=cfg.cruise_mps, margin_m=cfg.guess_margin_m, seed=seed,
-                               jitter_m=cfg.guess_jitter_m).reshape(-1)
+                               jitter_m=cfg.guess_jitter_m, attempt=attempt).reshape(-1)
         self.x0 = np.array(start, float)  # (D, 3 axes, 3 comps, K): the variable layout
         self.lbx, self.ubx = np.full(self.x0.size, -np.inf), np.full(self.x0.size, np.inf)
         for d in range(D):
@@ -439,7 +508,7 @@ class Problem:
         hout = np.ones(hv.size, bool)
         hout[self.hull_sel] = False
         violated += int(np.count_nonzero(hout & (hv > self.hull_bound * (1 + 1e-9))))
-        if violated == 0 and not last:
+        if violated == 0:  # the solution satisfies every row of the full problem
             return 0
         added = 0
         for n, ci, new in plans:
