@@ -45,6 +45,12 @@ class Region:
             )
         if not (np.all(np.isfinite(A)) and np.all(np.isfinite(b))):
             raise GeometryError(f"region {name!r}: A and b must be finite (NaN or inf found)")
+        A, b, verts = _validated(name, A.shape, A.tobytes(), b.tobytes())
+        return cls(name, A.copy(), b.copy(), verts.copy(), box)
+
+    @staticmethod
+    def _validate(name: str, A: np.ndarray, b: np.ndarray):
+        """(A, b) normalised and the vertices, or GeometryError: seven LPs and a qhull call (``_validated``)."""
         norms = np.linalg.norm(A, axis=1)
         if np.any(norms < _EPS):
             raise GeometryError(f"region {name!r}: row {int(np.argmin(norms))} of A is zero")
@@ -69,8 +75,7 @@ class Region:
         except QhullError as e:  # pragma: no cover - guarded by the checks above
             first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
             raise GeometryError(f"region {name!r}: vertex enumeration failed ({first})") from None
-        verts = _unique_rows(hs.intersections)
-        return cls(name, A, b, verts, box)
+        return A, b, _unique_rows(hs.intersections)
 
     @classmethod
     def from_box(cls, name: str, lo, hi) -> "Region":
@@ -165,9 +170,10 @@ class Region:
 
     @functools.cached_property
     def center(self) -> np.ndarray:
-        """The Chebyshev centre (one linear program, computed once per region)."""
-        c = chebyshev_center(self.A, self.b)[0]
+        """The Chebyshev centre (one linear program, computed once per polytope and process)."""
+        c = _center(self.A.shape, self.A.tobytes(), self.b.tobytes())
         if c is not None:
+            c = c.copy()
             c.setflags(write=False)
         return c
 
@@ -204,6 +210,21 @@ class Region:
 
     def to_json(self) -> dict:
         return {"name": self.name, "A": self.A.tolist(), "b": self.b.tolist(), "vertices": self.vertices.tolist()}
+
+
+@functools.lru_cache(maxsize=4096)
+def _validated(name: str, shape: tuple, A_bytes: bytes, b_bytes: bytes):
+    """Region._validate for one (name, A, b), computed once per process: a scenario is built by validation
+    and again by the run (and a test session builds the same scenes over and over), and its LPs were most
+    of a short run's time. The arrays come back copied, so the cached ones are never changed."""
+    A = np.frombuffer(A_bytes, dtype=float).reshape(shape).copy()
+    b = np.frombuffer(b_bytes, dtype=float).copy()
+    return Region._validate(name, A, b)
+
+
+@functools.lru_cache(maxsize=4096)
+def _center(shape: tuple, A_bytes: bytes, b_bytes: bytes) -> np.ndarray | None:
+    return chebyshev_center(np.frombuffer(A_bytes, dtype=float).reshape(shape), np.frombuffer(b_bytes, dtype=float))[0]
 
 
 def chebyshev_center(A: np.ndarray, b: np.ndarray) -> tuple[np.ndarray | None, float]:
