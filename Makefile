@@ -19,8 +19,10 @@ run: $(STAMP)
 	$(BIN)/towerbench $(RUN)
 	$(BIN)/python -m paper_figs.make_run_figs "$$($(BIN)/python -m towerbench.locate $(RUN))"
 
+# the tests on TEST_JOBS worker processes (pytest-xdist; default: one per core), the slowest ten named
+TEST_JOBS ?= auto
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --durations=10
 
 # every method on the reduced-horizon scenario, in parallel, and one flown run; collected and checked
 smoke: $(STAMP)

@@ -31,7 +31,8 @@ CHECKS = ("the config builds and validate accepts it", "validate refuses an unkn
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("args", [["method=stl"], ["method=stl_energy"], ["method=rrtstar"],
+# rrtstar and stl_milp on smaller budgets than their defaults: the contract is the same, the plans cheaper
+@pytest.mark.parametrize("args", [["method=stl"], ["method=stl_energy"], ["method=rrtstar", "method.motion_checks_per_leg=300"],
                                   ["method=stl_milp", "method.time_limit_s=15"]], ids=lambda a: a[0])
 def test_every_built_in_method_keeps_the_contract(args):
     proc = _check(*args)
