@@ -1,13 +1,14 @@
 """Solve time against fleet size on the generated tower family (n drones, 2n targets, T = 60 s).
 
-    python benchmarks/bench_scaling.py [--sizes 1 2 4 8 16] [--seed 0] [--out results/benchmarks/scaling.csv]
+    python benchmarks/bench_scaling.py [--sizes 1 2 4 8 16 32] [--seed 0] [--out results/benchmarks/scaling.csv]
                                        [overrides ...]
 
 Each size is planned once through the harness (exact robustness and checks computed from the
 trajectory). Prints build time (our Python plus CasADi's derivatives), IPOPT's solve time, total
 plan() time, iterations, time per iteration, robustness and whether every check passed; a size
 that fails is a row with its status (an exception becomes status ``error`` with its message),
-never a crash. ``--out`` writes the rows as CSV (written whole, then renamed), for
+never a crash. Then the fitted exponent b of time ~ n^b (least squares on log-log, the successful
+sizes from 2 drones up) for plan(), build and solve. ``--out`` writes the rows as CSV (written whole, then renamed), for
 ``paper_figs/fig_scaling.py``. The paper reports 21 s for 2 drones / 4 targets and 43 s for 4 / 8
 (MATLAB + CasADi, i7-8565U).
 """
@@ -24,6 +25,7 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+import pandas as pd  # noqa: E402
 from hydra import compose, initialize_config_dir  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
@@ -31,6 +33,9 @@ from towerbench.harness.provenance import provenance  # noqa: E402
 from towerbench.harness.config import build_method_from_cfg  # noqa: E402
 from towerbench.harness.execute import plan_and_check  # noqa: E402
 from towerbench.scenarios.generate import tower_family  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from paper_figs.fig_scaling import fitted_exponent  # noqa: E402
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 COLUMNS = ["drones", "targets", "build_s", "solve_s", "total_s", "iters", "s_per_iter", "robustness", "status",
@@ -57,7 +62,7 @@ def one(n: int, seed: int, method_cfg) -> dict:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sizes", type=int, nargs="+", default=[1, 2, 4, 8, 16])
+    ap.add_argument("--sizes", type=int, nargs="+", default=[1, 2, 4, 8, 16, 32])
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--method", default="stl")
     ap.add_argument("--out", type=Path)
@@ -77,6 +82,11 @@ def main() -> int:
         print(f"{n:>6} {2 * n:>7} {r['build_s']:8.2f} {r['solve_s']:8.2f} {r['total_s']:8.2f} {r['iters']:>6} "
               f"{1e3 * r['s_per_iter']:8.1f} {r['robustness']:+8.3f}  {r['status']} ({r['solver_status']}), "
               f"success={r['success']} {r['message']}", flush=True)
+    df = pd.DataFrame(rows)
+    for col, what in (("total_s", "plan()"), ("build_s", "build"), ("solve_s", "solve")):
+        fit = fitted_exponent(df, col)
+        print(f"fitted exponent of {what} time against drones: "
+              + ("n/a (fewer than two successful sizes from 2 drones)" if fit is None else f"{fit[0]:.2f}"))
     if a.out:
         a.out.parent.mkdir(parents=True, exist_ok=True)
         tmp = a.out.with_suffix(".tmp")
