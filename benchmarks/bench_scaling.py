@@ -86,7 +86,8 @@ def main() -> int:
     for col, what in (("total_s", "plan()"), ("build_s", "build"), ("solve_s", "solve")):
         fit = fitted_exponent(df, col)
         print(f"fitted exponent of {what} time against drones: "
-              + ("n/a (fewer than two successful sizes from 2 drones)" if fit is None else f"{fit[0]:.2f}"))
+              + ("n/a (fewer than two successful sizes from 2 drones)" if fit is None
+                 else f"{fit[0]:.2f} (the successful sizes {fit[2]}-{fit[3]})"))
     if a.out:
         a.out.parent.mkdir(parents=True, exist_ok=True)
         tmp = a.out.with_suffix(".tmp")

@@ -20,14 +20,15 @@ from towerbench.report.frame import succeeded  # noqa: E402
 PAPER = {2: 21.0, 4: 43.0}  # Silano et al. 2021, Sec. V: MATLAB + CasADi on an i7-8565U
 
 
-def fitted_exponent(df: pd.DataFrame, col: str = "total_s", min_drones: int = 2) -> tuple[float, float] | None:
-    """(b, a) of the least-squares line log t = log a + b log n over the successful sizes with at least
-    ``min_drones`` drones (the smallest sizes are start-up, not growth); None with fewer than two sizes."""
+def fitted_exponent(df: pd.DataFrame, col: str = "total_s", min_drones: int = 2) -> tuple[float, float, int, int] | None:
+    """(b, a, n_lo, n_hi) of the least-squares line log t = log a + b log n over the successful sizes with
+    at least ``min_drones`` drones (the smallest sizes are start-up, not growth), n_lo..n_hi the sizes fitted;
+    None with fewer than two sizes."""
     ok = df[succeeded(df) & (df.drones >= min_drones) & (df[col] > 0)]
     if ok.drones.nunique() < 2:
         return None
     b, log_a = np.polyfit(np.log(ok.drones.astype(float)), np.log(ok[col].astype(float)), 1)
-    return float(b), float(np.exp(log_a))
+    return float(b), float(np.exp(log_a)), int(ok.drones.min()), int(ok.drones.max())
 
 
 def make(df: pd.DataFrame):
@@ -42,10 +43,10 @@ def make(df: pd.DataFrame):
     ax.loglog(list(PAPER), list(PAPER.values()), "D", color="black", label="paper (MATLAB, i7-8565U)")
     fit = fitted_exponent(df)
     if fit is not None:
-        b, a = fit
-        n = np.array([max(2, df.drones.min()), df.drones.max()], float)
+        b, a, lo, hi = fit
+        n = np.array([lo, hi], float)
         ax.loglog(n, a * n**b, ":", color="tab:blue", lw=1.2,
-                  label=f"fit over {int(n[0])}-{int(n[1])} drones: plan() ~ n^{b:.2f}")
+                  label=f"fit over the successes, {lo}-{hi} drones: plan() ~ n^{b:.2f}")
     for _, r in bad[bad.total_s.isna()].iterrows():  # no time to draw: say what happened where it would be
         ax.axvline(r.drones, color="tab:red", ls=":", lw=1)
         ax.text(r.drones, ax.get_ylim()[0] * 1.5, f" {int(r.drones)}d/{int(r.targets)}t: {r.status}\n {str(r.message)[:40]}",
