@@ -299,7 +299,10 @@ def test_a_segment_is_flown_only_when_it_is_predicted_to_beat_the_controller(min
         if tr.replanned:  # flown because its mission robustness beat the controller's return by the margin
             assert tr.predicted_segment_m > tr.predicted_return_m + margin
         elif not math.isnan(tr.predicted_segment_m):  # checked, scored, and not better: the plan again
-            assert tr.predicted_segment_m <= tr.predicted_return_m + margin and "predicted as good" in tr.solver_status
+            assert tr.predicted_segment_m <= tr.predicted_return_m + margin
+            # it says so, unless the trigger's wall-time budget ran out on the next waypoints first (a loaded
+            # machine: the scored one still was not flown)
+            assert "predicted as good" in tr.solver_status or "budget of" in tr.solver_status, tr.solver_status
     if accept == "better":
         assert any(not math.isnan(tr.predicted_return_m) for tr in res.triggers)  # the decision was scored
 
