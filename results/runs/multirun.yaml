@@ -94,13 +94,13 @@ hydra:
   searchpath: []
   callbacks:
     sweep_progress:
-      _target_: towerbench.sweep.SweepProgress
+      _target_: towerbench.harness.sweep.SweepProgress
   output_subdir: null
   overrides:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-S3WuMr/runs
+    - runs_dir=/tmp/towerbench-paper-iXVV5k/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-S3WuMr/tree
+    cwd: /tmp/towerbench-paper-iXVV5k/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-S3WuMr/tree/conf
+    - path: /tmp/towerbench-paper-iXVV5k/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -323,6 +323,7 @@ method:
   rest_at_end: true
   cruise_mps: 1.5
   guess_margin_m: 1.0
+  guess_jitter_m: 0.5
   max_iter: 1000
   max_wall_time_s: 300.0
   tol: 0.0001
@@ -337,16 +338,21 @@ method:
   lazy_rounds: 5
   polish: true
   trust_m: 0.5
+  trust_moves: 4
+  trust_gain_m: 0.005
   exact_margin_m: 0.4
   mu_strategy: adaptive
   warm_duals: true
   warm_mu_init: 0.0001
   exact_tol: 1.0e-06
+  restarts: 2
+  restart_below: 0.95
+  anytime: true
 flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-S3WuMr/runs
+runs_dir: /tmp/towerbench-paper-iXVV5k/runs
 force: false
 harness:
   isolate: true
