@@ -215,7 +215,7 @@ class _Solves:
         self.cfg, self.t0, self.bar = cfg, time.perf_counter() if t0 is None else t0, bar
         self.build_s, self.solve_s, self.iters, self.hits, self.rounds = 0.0, 0.0, 0, 0, []
         self.nlp = None  # the last problem assembled
-        self.poor_at = None  # the smooth stage's first-round robustness, when it ended the attempt under ``bar``
+        self.poor_at = None  # the robustness of the smooth round that ended the attempt under ``bar``
 
     def build(self, make):
         t1 = time.perf_counter()
