@@ -4,7 +4,11 @@ A gust is the "1 - cosine" discrete gust of MIL-F-8785C (sec. 3.7.3): the wind v
 smoothly from zero to ``velocity`` at mid-gust and back to zero over ``duration`` seconds. It
 acts through the airspeed, so its effect on each drone follows RotorPy's drag model. A push is
 a constant world-frame force (N) on one drone for ``duration`` seconds: a bump, a tether snag,
-a bird. Random disturbances are drawn from the run's seed, so a flight is reproducible.
+a bird. A dropout is a lost link to the ground station for ``duration`` seconds: the drone's
+autopilot holds the reference position it had when the link went (hovering there), and no new
+reference reaches it, so the replanner cannot act on it either; when the link is back the drone
+tracks its reference again, which has moved on meanwhile. Random disturbances are drawn from the
+run's seed, so a flight is reproducible.
 """
 
 from __future__ import annotations
@@ -62,10 +66,25 @@ class Push:
 
 
 @dataclass(frozen=True)
+class Dropout:
+    t: float  # start (s)
+    duration: float  # s
+    drone: int  # 1-based
+
+    def active(self, drone: int, t: float) -> bool:
+        return drone == self.drone and self.t <= t < self.t + self.duration
+
+
+@dataclass(frozen=True)
 class Disturbances:
     steady_wind: np.ndarray = field(default_factory=lambda: np.zeros(3))
     gusts: tuple[Gust, ...] = ()
     pushes: tuple[Push, ...] = ()
+    dropouts: tuple[Dropout, ...] = ()
+
+    def dropout(self, drone: int, t: float) -> Dropout | None:
+        """The link dropout drone ``drone`` (1-based) is in at t, or None."""
+        return next((d for d in self.dropouts if d.active(drone, t)), None)
 
     def wind(self, drone: int, t: float) -> np.ndarray:
         w = self.steady_wind.copy()
@@ -84,31 +103,35 @@ class Disturbances:
                 "gusts": [{"t": g.t, "duration": g.duration, "velocity": g.velocity.tolist(),
                            "drones": list(g.drones) if g.drones is not None else None} for g in self.gusts],
                 "pushes": [{"t": p.t, "duration": p.duration, "force": p.force.tolist(), "drone": p.drone}
-                           for p in self.pushes]}
+                           for p in self.pushes],
+                "dropouts": [{"t": d.t, "duration": d.duration, "drone": d.drone} for d in self.dropouts]}
 
     @classmethod
     def from_config(cls, spec: dict | None, *, n_drones: int, T: float, seed: int) -> "Disturbances":
-        """``flight.disturbances``: steady_wind, gusts, pushes (explicit lists) and random (seeded)."""
+        """``flight.disturbances``: steady_wind, gusts, pushes, dropouts (explicit lists) and random (seeded)."""
         spec = dict(spec or {})
-        known = {"steady_wind", "gusts", "pushes", "random"}
+        known = {"steady_wind", "gusts", "pushes", "dropouts", "random"}
         for k in spec:
             if k not in known:
                 raise DisturbanceError(f"flight.disturbances.{k} is not an option (options: {', '.join(sorted(known))})")
         wind = _vec3("flight.disturbances.steady_wind", spec.get("steady_wind") or [0, 0, 0])
-        for k in ("gusts", "pushes"):
+        for k in ("gusts", "pushes", "dropouts"):
             if spec.get(k) is not None and not isinstance(spec[k], (list, tuple)):
                 raise DisturbanceError(f"flight.disturbances.{k} must be a list of {k} (got {spec[k]!r})")
         gusts = [_gust(f"flight.disturbances.gusts[{i}]", g, n_drones, T) for i, g in enumerate(spec.get("gusts") or [])]
         pushes = [_push(f"flight.disturbances.pushes[{i}]", p, n_drones, T)
                   for i, p in enumerate(spec.get("pushes") or [])]
+        drops = [_dropout(f"flight.disturbances.dropouts[{i}]", d, n_drones, T)
+                 for i, d in enumerate(spec.get("dropouts") or [])]
         if spec.get("random") is not None and not isinstance(spec["random"], dict):
             raise DisturbanceError(f"flight.disturbances.random must be a mapping (got {spec['random']!r})")
         rnd = spec.get("random")
         if rnd:
-            g2, p2 = _random(dict(rnd), n_drones, T, seed)
+            g2, p2, d2 = _random(dict(rnd), n_drones, T, seed)
             gusts += g2
             pushes += p2
-        return cls(wind, tuple(gusts), tuple(pushes))
+            drops += d2
+        return cls(wind, tuple(gusts), tuple(pushes), tuple(drops))
 
 
 def _check_keys(key: str, spec, allowed: set[str]) -> dict:
@@ -149,6 +172,12 @@ def _push(key: str, spec, n_drones: int, T: float) -> Push:
     return Push(t, dur, _vec3(f"{key}.force", spec.get("force")), _drone(f"{key}.drone", spec.get("drone"), n_drones))
 
 
+def _dropout(key: str, spec, n_drones: int, T: float) -> Dropout:
+    spec = _check_keys(key, spec, {"t", "duration", "drone"})
+    t, dur = _time(key, spec, T)
+    return Dropout(t, dur, _drone(f"{key}.drone", spec.get("drone"), n_drones))
+
+
 def _range(key: str, v) -> tuple[float, float]:
     if not (isinstance(v, (list, tuple)) and len(v) == 2):
         raise DisturbanceError(f"{key} must be [low, high] (got {v!r})")
@@ -170,20 +199,21 @@ def _count(key: str, v) -> int | tuple[int, int]:
     return int(check_value(key, int, v, Range(lo=0), DisturbanceError))
 
 
-def _random(spec: dict, n_drones: int, T: float, seed: int) -> tuple[list[Gust], list[Push]]:
-    """Seeded gusts and pushes: counts fixed or uniform in [low, high], times uniform in [0.1 T, 0.9 T],
-    horizontal directions uniform, pushes on a drone drawn uniformly."""
+def _random(spec: dict, n_drones: int, T: float, seed: int) -> tuple[list[Gust], list[Push], list[Dropout]]:
+    """Seeded gusts, pushes and dropouts: counts fixed or uniform in [low, high], times uniform in
+    [0.1 T, 0.9 T], horizontal directions uniform, pushes and dropouts on a drone drawn uniformly."""
     key = "flight.disturbances.random"
-    _check_keys(key, spec, {"gusts", "pushes", "gust_speed_mps", "gust_duration_s", "push_force_N",
-                            "push_duration_s"})
-    counts = {k: _count(f"{key}.{k}", spec.get(k, 0)) for k in ("gusts", "pushes")}
+    _check_keys(key, spec, {"gusts", "pushes", "dropouts", "gust_speed_mps", "gust_duration_s", "push_force_N",
+                            "push_duration_s", "dropout_duration_s"})
+    counts = {k: _count(f"{key}.{k}", spec.get(k, 0)) for k in ("gusts", "pushes", "dropouts")}
     sp = _range(f"{key}.gust_speed_mps", spec.get("gust_speed_mps", [3.0, 8.0]))
     gd = _range(f"{key}.gust_duration_s", spec.get("gust_duration_s", [1.0, 4.0]))
     pf = _range(f"{key}.push_force_N", spec.get("push_force_N", [5.0, 15.0]))
     pd = _range(f"{key}.push_duration_s", spec.get("push_duration_s", [0.3, 1.0]))
+    dd = _range(f"{key}.dropout_duration_s", spec.get("dropout_duration_s", [2.0, 5.0]))
     rng = np.random.default_rng([seed, 7])
     # a [low, high] count is drawn first; a fixed count draws nothing, so its flights are as before
-    n_g, n_p = (c if isinstance(c, int) else int(rng.integers(c[0], c[1] + 1)) for c in counts.values())
+    n_g, n_p, n_d = (c if isinstance(c, int) else int(rng.integers(c[0], c[1] + 1)) for c in counts.values())
 
     def horizontal(mag):
         ang = rng.uniform(0, 2 * np.pi)
@@ -193,4 +223,7 @@ def _random(spec: dict, n_drones: int, T: float, seed: int) -> tuple[list[Gust],
              for _ in range(n_g)]
     pushes = [Push(float(rng.uniform(0.1 * T, 0.9 * T)), float(rng.uniform(*pd)), horizontal(rng.uniform(*pf)),
                    int(rng.integers(1, n_drones + 1))) for _ in range(n_p)]
-    return gusts, pushes
+    # drawn after the gusts and pushes: a spec without dropouts draws as before
+    drops = [Dropout(float(rng.uniform(0.1 * T, 0.9 * T)), float(rng.uniform(*dd)), int(rng.integers(1, n_drones + 1)))
+             for _ in range(n_d)]
+    return gusts, pushes, drops

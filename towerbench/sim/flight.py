@@ -100,7 +100,7 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
     dt, stride, n = fleet.dt, fleet.stride, fleet.n
     for k in range(n + 1):
         t = k * dt
-        now = [fleet.ref.at(d, t) for d in range(fleet.D)]  # the reference each drone tracks at t
+        now = fleet.tracked(t)  # the reference each drone tracks at t
         if k % stride == 0:
             fleet.record(k // stride, t, now)
         if k == n:
@@ -152,6 +152,23 @@ class _Fleet:
         self.pending: list[Trigger] = []  # replans whose rejoin time has not come yet
         self.f_ext = [np.zeros(3) for _ in range(D)]  # low-passed external force estimate (N)
         self.held = 0
+        self.hold_at: dict[int, dict] = {}  # drones in a link dropout: the reference they hover at
+
+    def tracked(self, t: float) -> list:
+        """The reference each drone tracks at t: its own, or, in a link dropout, the position it held when
+        the link went, at rest (the autopilot hovers there)."""
+        now = []
+        for d in range(self.D):
+            drop = self.cfg.disturbances.dropout(d + 1, t)
+            if drop is None:
+                self.hold_at.pop(d, None)
+                now.append(self.ref.at(d, t))
+                continue
+            if d not in self.hold_at:
+                p = self.ref.at(d, drop.t)["p"]
+                self.hold_at[d] = {"p": p, "v": np.zeros_like(p), "a": np.zeros_like(p), "j": np.zeros_like(p)}
+            now.append(self.hold_at[d])
+        return now
 
     def record(self, i: int, t: float, now: list) -> None:
         """Sample i of the Ts grid: the measured states, the reference, and the rejoins that are due."""
@@ -168,6 +185,8 @@ class _Fleet:
         """The ground station's check every T_e: a drone off its reference by more than eta is replanned."""
         rc = self.cfg.replanner
         for d in range(self.D):
+            if d in self.hold_at:  # no link: the ground station cannot reach the drone
+                continue
             dev = float(np.linalg.norm(self.states[d]["x"] - now[d]["p"][0]))
             hold = rc.hold_force_N
             if dev > rc.eta and hold is not None and np.linalg.norm(self.f_ext[d]) > hold:
@@ -177,7 +196,8 @@ class _Fleet:
                     v0, a0 = self.states[d]["v"], self.a_meas[d]
                 else:  # the measured position with the reference's velocity and acceleration
                     v0, a0 = now[d]["v"][0], now[d]["a"][0]
-                tr = self.replanner.replan(d, t, self.states[d]["x"], v0, a0, dev)
+                i = int(round(t / self.prm.Ts))  # the Ts grid's samples recorded so far: 0..i
+                tr = self.replanner.replan(d, t, self.states[d]["x"], v0, a0, dev, past=self.P[:, : i + 1])
                 self.triggers.append(tr)
                 now[d] = self.ref.at(d, t)  # the new segment (or the plan again) from t on
                 if tr.replanned:
