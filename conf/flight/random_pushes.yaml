@@ -22,3 +22,4 @@ replanner:
   hold_force_N: 3.0   # triggers wait while a push still acts (the controller fights it)
   accept: better      # a checked segment is flown only when predicted to beat the controller's return
   accept_margin_m: 0.02
+  recover: true       # detour to a target the controller's return is predicted to miss

@@ -78,10 +78,47 @@ def test_random_disturbances_follow_the_seed():
     ({"gusts": [{"t": 1.0, "duration": 1.0, "velocity": [1, 0]}]}, "gusts[0].velocity"),
     ({"random": {"gusts": -1}}, "random.gusts"),
     ({"breeze": 1}, "disturbances.breeze"),
+    ({"dropouts": [{"t": 1.0, "duration": 2.0, "drone": 0}]}, "dropouts[0].drone"),
+    ({"dropouts": [{"t": 1.0, "duration": -2.0, "drone": 1}]}, "dropouts[0].duration"),
+    ({"dropouts": [{"t": 1.0, "duration": 2.0, "drone": 1, "force": [1, 0, 0]}]}, "dropouts[0].force"),
+    ({"random": {"dropouts": [1, 2], "dropout_duration_s": [5.0, 3.0]}}, "random.dropout_duration_s"),
 ])
 def test_bad_disturbance_names_the_key(spec, key):
     with pytest.raises(DisturbanceError, match=key.replace("[", r"\[").replace("]", r"\]")):
         Disturbances.from_config(spec, n_drones=2, T=10.0, seed=0)
+
+
+def test_random_dropouts_follow_the_seed_and_leave_the_pushes_alone():
+    pushes = {"pushes": 2, "push_force_N": [12.0, 12.0]}
+    a = Disturbances.from_config({"random": pushes}, n_drones=2, T=60.0, seed=3).to_json()
+    b = Disturbances.from_config({"random": dict(pushes, dropouts=2, dropout_duration_s=[3.0, 6.0])},
+                                 n_drones=2, T=60.0, seed=3).to_json()
+    assert a["pushes"] == b["pushes"] and not a["dropouts"]  # a fixed count draws after the pushes
+    assert len(b["dropouts"]) == 2
+    assert all(6.0 <= d["t"] <= 54.0 and 3.0 <= d["duration"] <= 6.0 and d["drone"] in (1, 2)
+               for d in b["dropouts"])
+    c = Disturbances.from_config({"random": dict(pushes, dropouts=2)}, n_drones=2, T=60.0, seed=4).to_json()
+    assert c["dropouts"] != b["dropouts"]
+
+
+def test_a_dropout_holds_the_drone_where_its_link_went_and_the_replanner_waits(mini):
+    """In a dropout the drone hovers at the reference it had when the link went (no trigger reaches it);
+    once the link is back it is far off its reference and the replanner is triggered."""
+    plan = leg_plan(mini)
+    spec = {"enabled": True, "disturbances": {"dropouts": [{"t": 1.0, "duration": 2.0, "drone": 1}]},
+            "replanner": {"enabled": True}}
+    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    t = res.flown.t
+    held = (t >= 1.0) & (t < 3.0)
+    p_at = Reference(plan).planned(0, [1.0])["p"][0]
+    assert np.allclose(res.reference.p[0, held], p_at)  # the tracked reference is the position held
+    settled = (t >= 2.5) & (t < 3.0)  # it brakes from its speed, then hovers there
+    assert np.linalg.norm(res.flown.p[0, settled] - p_at, axis=1).max() < 0.1
+    assert np.linalg.norm(plan.p[0, held][-1] - p_at) > 2.0  # while the plan moved on
+    assert not [tr for tr in res.triggers if tr.drone == 1 and tr.t < 3.0]
+    assert [tr for tr in res.triggers if tr.drone == 1 and 3.0 <= tr.t <= 3.5]
+    d2 = (t >= 0.5) & (t < 3.0)
+    assert np.allclose(res.reference.p[1, d2], plan.p[1, d2])  # the other drone's link was up
 
 
 @pytest.mark.parametrize("spec, key", [
@@ -320,3 +357,48 @@ def test_the_controllers_return_is_predicted_from_its_gains(mini):
     off = rp._judge(0, 3.0, p3 + np.array([0.0, -1.0, 0.0]), v3)
     s2, r2 = off(seg)
     assert r2 < r + 1e-9  # being 1 m off the plan can only cost robustness until the loop brings it back
+    assert not flat.beyond and not off.beyond
+    # 8 m off, the PD law asks for 6.5 x 8 = 52 m/s^2, past the F450's 24 m/s^2 of thrust: not trusted
+    far = rp._judge(0, 3.0, p3 + np.array([0.0, -8.0, 0.0]), v3)
+    assert far.beyond and far(seg)[1] == -math.inf and far(seg)[0] == pytest.approx(s, abs=1e-6)
+    assert far.missed == {"reach_t1"} and off.missed == set()  # beyond: every target not reached yet
+    # 3 m off it asks for about 20 m/s^2 with gravity: within the F450's thrust, not within 15 m/s^2
+    three = p3 + np.array([0.0, -3.0, 0.0])
+    assert not rp._judge(0, 3.0, three, v3).beyond
+    weak = Replanner(mini, Reference(plan), ReplannerConfig(), gains=([6.5] * 3, [4.0] * 3), thrust_accel=15.0)
+    assert weak._judge(0, 3.0, three, v3).beyond
+
+
+def test_a_missed_target_gets_a_detour_that_visits_it():
+    """The flown past never entered drone 1's target and the controller's return leaves it before the
+    dwell is done: the judge names the target missed, and the flown segment is a detour that holds inside
+    it for the dwell, checked, and predicted better than the return. Without ``recover``, no detour."""
+    from omegaconf import OmegaConf
+
+    from towerbench.scenarios import build_scenario
+
+    cfg = OmegaConf.to_container(OmegaConf.load(ROOT / "tests" / "conf" / "scenario" / "mini_flight.yaml"))
+    cfg.pop("_target_")
+    cfg["params"]["T"] = 21.0  # time to come back home after the detour (2T/3 on the Ts grid)
+    cfg["targets"][0]["window_s"] = [0.0, 10.0]
+    scn = build_scenario(**cfg)
+    plan = leg_plan(scn)  # drone 1 at its target's centre from 4 s to 6 s, home at 10 s
+    gains = ([6.5] * 3, [4.0] * 3)
+    t, p = 6.0, np.array([1.5, 4.0, 2.0])  # 3.5 m short of the centre, at rest, as the plan leaves
+    grid = np.linspace(0.0, scn.params.T, scn.params.n_steps)
+    ref = Reference(plan)
+    past = np.stack([ref.planned(k, grid[grid <= t + 1e-9])["p"] for k in range(2)])
+    past[0] = p  # drone 1 was held away from its target (a link dropout)
+    rp = Replanner(scn, ref, ReplannerConfig(), gains=gains)
+    assert rp._judge(0, t, p, np.zeros(3), past).missed == {"reach_t1"}
+    on_plan = ref.planned(0, [t])
+    assert rp._judge(0, t, on_plan["p"][0], on_plan["v"][0]).missed == set()  # on the plan: nothing missed
+    tr = rp.replan(0, t, p, np.zeros(3), np.zeros(3), 3.5, past=past)
+    assert tr.replanned and tr.detour == "reach_t1", tr
+    assert tr.predicted_segment_m > 0 > tr.predicted_return_m
+    seg = ref.active(0, t + 1e-6)
+    inside = scn.route(1)[0].region.contains(seg.sample(np.arange(seg.t0, seg.t1, scn.params.Ts))["p"])
+    assert inside.sum() * scn.params.Ts >= scn.params.dwell_s  # it holds inside the target for the dwell
+    assert rp.check(0, seg) and seg.t1 <= 21.0
+    off = Replanner(scn, Reference(plan), ReplannerConfig(recover=False), gains=gains)
+    assert off.replan(0, t, p, np.zeros(3), np.zeros(3), 3.5, past=past).detour == ""

@@ -98,6 +98,12 @@ class ReplannerConfig:
     # "always" flies every checked segment (Sec. IV-B)
     accept: Literal["always", "better"] = "better"
     accept_margin_m: float = option(0.02, ge=0)
+    # beyond the paper (accept="better" only): when the controller's return is predicted to miss a target
+    # of this drone whose window is still open (its reach sub-formula <= 0 on the flown past and the
+    # predicted future), a detour is tried first: to the target's centre, held there for the dwell plus
+    # recover_hold_s, then back to a topic waypoint of the plan; flown when predicted better, as any segment
+    recover: bool = True
+    recover_hold_s: float = option(0.5, ge=0)
 
     def __post_init__(self):
         check_instance(self, "flight.replanner", ReplannerError)
@@ -137,29 +143,37 @@ class Trigger:
     # controller's return to the plan (the smallest of the sub-formulas they change; NaN when not scored)
     predicted_segment_m: float = math.nan
     predicted_return_m: float = math.nan
+    detour: str = ""  # the target a flown segment detours to (recover), else empty
 
     def to_json(self) -> dict:
         return asdict(self)
 
 
 class Replanner:
-    def __init__(self, scn: Scenario, ref: Reference, cfg: ReplannerConfig, gains=None):
+    def __init__(self, scn: Scenario, ref: Reference, cfg: ReplannerConfig, gains=None,
+                 thrust_accel: float | None = None):
         """``gains``: the position controller's (kp, kd) per axis, for the prediction of its return to the
-        plan (``accept="better"``); None takes RotorPy's SE3 controller on the F450 the flights use."""
+        plan (``accept="better"``); None takes RotorPy's SE3 controller on the F450 the flights use.
+        ``thrust_accel``: the vehicle's largest thrust over its mass (m/s^2); a predicted return whose PD
+        law asks for more (with gravity) is one the vehicle cannot fly, and is not trusted. None: the F450's."""
         self.scn, self.ref, self.cfg = scn, ref, cfg
         self.plan = ref.plan
         self._nlps: dict[int, dict] = {}
         self.prepare_s = 0.0
         # the margin the replanner aims for: no more than the plan's own exact robustness
         self.r_cap = float(scn.mission.robustness(Signal(ref.plan.p, scn.params.Ts)))
+        from towerbench.sim.vehicle import F450
+
         if gains is None:
             from rotorpy.controllers.quadrotor_control import SE3Control
 
-            from towerbench.sim.vehicle import F450
-
             ctl = SE3Control(F450)
             gains = (ctl.kp_pos, ctl.kd_pos)
+        if thrust_accel is None:
+            thrust_accel = 4 * F450["k_eta"] * F450["rotor_speed_max"] ** 2 / F450["mass"]
+        self.thrust_accel = float(thrust_accel)
         kp, kd = (np.broadcast_to(np.asarray(g, float), (3,)) for g in gains)
+        self._kp, self._kd = kp, kd
         Ts = scn.params.Ts
         # one Ts step of the closed-loop error e'' = -kd e' - kp e, per axis: (3, 2, 2)
         self._return_step = np.stack([expm(np.array([[0.0, 1.0], [-kp[j], -kd[j]]]) * Ts) for j in range(3)])
@@ -249,118 +263,180 @@ class Replanner:
 
     # one trigger ---------------------------------------------------------------------------
     def replan(self, drone: int, t: float, p: np.ndarray, v: np.ndarray, a: np.ndarray,
-               deviation: float) -> Trigger:
-        """Replan drone ``drone`` (0-based) from its measured state at ``t``; lay the segment on the reference."""
+               deviation: float, past: np.ndarray | None = None) -> Trigger:
+        """Replan drone ``drone`` (0-based) from its measured state at ``t``; lay the segment on the reference.
+
+        ``past``: the flown positions of every drone on the Ts grid up to t, (D, i + 1, 3); the predictions
+        of ``accept="better"`` take the flown past from it (without it, the references' past)."""
         t_start = time.perf_counter()
         prm, cfg = self.scn.params, self.cfg
         # the measured state may be outside the bounds (the drone was pushed); the reference
         # starts from it clipped to the bounds, and the controller absorbs the difference
         v0 = np.clip(v, -0.999 * prm.v_max, 0.999 * prm.v_max)
         a0 = np.clip(a, -0.999 * prm.a_max, 0.999 * prm.a_max)
-        solve_ms, tried, status = 0.0, 0, "no topic waypoint ahead"
-        judge = None  # accept="better": made at the first checked segment (the solves come first in the budget)
+        clock = {"solve_ms": 0.0, "tried": 0, "status": "no topic waypoint ahead"}
+        judge = self._judge(drone, t, p, v, past) if cfg.accept == "better" else None
         best = (math.nan, math.nan)
-        for tr in self.rejoin_times(t):
-            if 1e3 * (time.perf_counter() - t_start) >= cfg.budget_ms:
-                status = f"budget of {cfg.budget_ms:g} ms spent"
+        t_budget = time.perf_counter()  # the budget is the candidates'; the prediction comes before them
+
+        def spent() -> bool:
+            if 1e3 * (time.perf_counter() - t_budget) >= cfg.budget_ms:
+                clock["status"] = f"budget of {cfg.budget_ms:g} ms spent"
+                return True
+            return False
+
+        def candidates():
+            # first the detours to targets the controller's return would miss (they need the prediction)
+            if judge is not None and cfg.recover:
+                for name, legs in self._detours(drone, t, p, v0, a0, judge.missed):
+                    yield name, legs
+            for tr in self.rejoin_times(t):
+                yield "", [(tr, self.ref.planned(drone, [tr]))]
+
+        for name, legs in candidates():
+            if spent():
                 break
-            tried += 1
-            W = tr - t
-            n_seg = self.n_segments(W)
-            nlp = self._nlp(n_seg)
-            K, M, nb = nlp["K"], nlp["M"], nlp["nb"]
-            h = W / n_seg
-            goal = self.ref.planned(drone, [tr])
-            knot_t = t + h * np.arange(K)
-            # initial guess: the single fixed-end primitive from the measured state to the waypoint
-            prim = Primitive.between(p, v0, a0, W, goal["p"][0], goal["v"][0], goal["a"][0])
-            s0 = prim.sample((knot_t - t)[:, None])  # (K, 3) each
-            scale = (1.0, h, h * h)  # normalised knots: p, h v, h^2 a
-            x0 = np.concatenate([np.concatenate([s0["p"][:, j], h * s0["v"][:, j], h * h * s0["a"][:, j]])
-                                 for j in range(3)])
-            lbx, ubx = np.full(3 * nb, -np.inf), np.full(3 * nb, np.inf)
-            ends = ((p, goal["p"][0]), (v0, goal["v"][0]), (a0, goal["a"][0]))
-            for j in range(3):
-                for comp, (first, last) in enumerate(ends):
-                    i0, i1 = j * nb + comp * K, j * nb + comp * K + K - 1
-                    lbx[i0] = ubx[i0] = x0[i0] = scale[comp] * first[j]
-                    lbx[i1] = ubx[i1] = x0[i1] = scale[comp] * last[j]
-            r_cap = max(cfg.margin_m, self.r_cap)
-            x0 = np.append(x0, cfg.margin_m)
-            lbx, ubx = np.append(lbx, cfg.margin_m), np.append(ubx, r_cap)
-            hull = np.where(nlp["kinds"] == "v", prm.v_max * h, prm.a_max * h * h)
-            sep = (prm.delta_min + cfg.margin_m) ** 2
-            lbg = np.concatenate([np.tile(-hull, 3), np.zeros(nlp["n_ws"] + nlp["n_obs"]), np.full(nlp["n_sep"], sep)])
-            ubg = np.concatenate([np.tile(hull, 3), np.full(nlp["n_ws"] + nlp["n_obs"] + nlp["n_sep"], np.inf)])
-            times = t + h * nlp["s"]
-            others = [self.ref.at(k, times)["p"] for k in range(self.scn.n_drones) if k != drone]
-            dt_s = W / (M - 1)
-            par = np.concatenate([*(o.T.reshape(-1) for o in others), self.ref.planned(drone, times)["p"].T.reshape(-1),
-                                  [h**-5, cfg.track_weight * dt_s, cfg.robustness_weight * W]])
-            t1 = time.perf_counter()
-            sol = nlp["solver"](x0=x0, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg, p=par)
-            solve_ms += 1e3 * (time.perf_counter() - t1)
-            status = str(nlp["solver"].stats().get("return_status", "unknown"))
-            xs = np.asarray(sol["x"]).ravel()[:-1]
-            if not np.all(np.isfinite(xs)):
+            clock["tried"] += 1
+            segm = self._chain(drone, t, p, v0, a0, legs, clock)
+            if segm is None or not self.check(drone, segm):
                 continue
-            knots = xs.reshape(3, 3, K) / np.array(scale)[None, :, None]  # (axis, comp, knot), back to p, v, a
-            segm = Segment(knot_t, knots)
-            if not self.check(drone, segm):
-                continue
-            if cfg.accept == "better":
-                judge = judge or self._judge(drone, t, p, v)
+            if judge is not None:
                 seg_m, ret_m = judge(segm)
                 if not best[0] >= seg_m:  # the best segment so far (NaN: the first)
                     best = (seg_m, ret_m)
                 if not seg_m > ret_m + cfg.accept_margin_m:
-                    status = f"{status}; the controller's return predicted as good ({ret_m:+.3f} m against {seg_m:+.3f} m)"
+                    clock["status"] = (f"{clock['status']}; the controller's return predicted as good "
+                                       f"({ret_m:+.3f} m against {seg_m:+.3f} m)")
                     continue
             self.ref.add(drone, segm)
-            return Trigger(drone + 1, t, deviation, tr, True, "replanned",
-                           1e3 * (time.perf_counter() - t_start), solve_ms, tried, status,
-                           predicted_segment_m=best[0], predicted_return_m=best[1])
+            return Trigger(drone + 1, t, deviation, legs[-1][0], True, "replanned",
+                           1e3 * (time.perf_counter() - t_start), clock["solve_ms"], clock["tried"], clock["status"],
+                           predicted_segment_m=best[0], predicted_return_m=best[1], detour=name)
         # no checked (or no better) reconnection: the original plan, which satisfied the mission, is the
         # reference again, and the controller pulls the drone back to it
         self.ref.add(drone, Segment.back_to_plan(t))
         return Trigger(drone + 1, t, deviation, math.nan, False, "back_to_plan",
-                       1e3 * (time.perf_counter() - t_start), solve_ms, tried, status,
+                       1e3 * (time.perf_counter() - t_start), clock["solve_ms"], clock["tried"], clock["status"],
                        predicted_segment_m=best[0], predicted_return_m=best[1])
 
-    def _judge(self, drone: int, t: float, p: np.ndarray, v: np.ndarray):
-        """fn(segment) -> (its score, the controller's return's score) for a trigger of ``drone`` at ``t``.
+    def _chain(self, drone: int, t: float, p, v, a, legs, clock: dict) -> Segment | None:
+        """One segment from the state (p, v, a) at t through ``legs``: [(time, goal state {p, v, a} (1, 3) each)].
+        A goal equal to the one before it (the same position, at rest) is held in place; every other leg is
+        one solve of the window's NLP. None when a solve gives no finite knots."""
+        ts, ks = [np.array([t])], [np.stack([p, v, a], axis=1)[:, :, None]]  # (3 axes, 3 comps, 1)
+        t0, s0 = t, (p, v, a)
+        for t1, goal in legs:
+            g = (goal["p"][0], goal["v"][0], goal["a"][0])
+            if all(np.array_equal(x, y) for x, y in zip(s0, g)):  # hover: a knot per knot_dt keeps it a chain
+                n = max(1, math.ceil((t1 - t0) / self.cfg.knot_dt - 1e-9))
+                kt = np.linspace(t0, t1, n + 1)[1:]
+                kn = np.repeat(np.stack(g, axis=1)[:, :, None], kt.size, axis=2)
+            else:
+                leg = self._leg(drone, t0, s0, t1, g, clock)
+                if leg is None:
+                    return None
+                kt, kn = leg.knot_t[1:], leg.knots[:, :, 1:]
+            ts.append(kt), ks.append(kn)
+            t0, s0 = t1, g
+        return Segment(np.concatenate(ts), np.concatenate(ks, axis=2))
 
-        Every drone is at its current reference on the Ts grid; from t on, ``drone`` either flies the
-        segment (then the plan) or returns to the plan as its PD position loop would from the measured
-        deviation and velocity. Each future's score is the least exact robustness among the named
-        sub-formulas (and the mission) whose values the two futures do not share.
-        """
-        grid, mission = self.t_grid, self.scn.mission
+    def _leg(self, drone: int, t: float, start, tr: float, goal, clock: dict) -> Segment | None:
+        """The window NLP from the state ``start`` (p, v, a) at t to ``goal`` (p, v, a) at tr, tracking the plan."""
+        prm, cfg = self.scn.params, self.cfg
+        p, v0, a0 = start
+        W = tr - t
+        n_seg = self.n_segments(W)
+        nlp = self._nlp(n_seg)
+        K, M, nb = nlp["K"], nlp["M"], nlp["nb"]
+        h = W / n_seg
+        knot_t = t + h * np.arange(K)
+        # initial guess: the single fixed-end primitive from the measured state to the waypoint
+        prim = Primitive.between(p, v0, a0, W, *goal)
+        s0 = prim.sample((knot_t - t)[:, None])  # (K, 3) each
+        scale = (1.0, h, h * h)  # normalised knots: p, h v, h^2 a
+        x0 = np.concatenate([np.concatenate([s0["p"][:, j], h * s0["v"][:, j], h * h * s0["a"][:, j]])
+                             for j in range(3)])
+        lbx, ubx = np.full(3 * nb, -np.inf), np.full(3 * nb, np.inf)
+        ends = ((p, goal[0]), (v0, goal[1]), (a0, goal[2]))
+        for j in range(3):
+            for comp, (first, last) in enumerate(ends):
+                i0, i1 = j * nb + comp * K, j * nb + comp * K + K - 1
+                lbx[i0] = ubx[i0] = x0[i0] = scale[comp] * first[j]
+                lbx[i1] = ubx[i1] = x0[i1] = scale[comp] * last[j]
+        r_cap = max(cfg.margin_m, self.r_cap)
+        x0 = np.append(x0, cfg.margin_m)
+        lbx, ubx = np.append(lbx, cfg.margin_m), np.append(ubx, r_cap)
+        hull = np.where(nlp["kinds"] == "v", prm.v_max * h, prm.a_max * h * h)
+        sep = (prm.delta_min + cfg.margin_m) ** 2
+        lbg = np.concatenate([np.tile(-hull, 3), np.zeros(nlp["n_ws"] + nlp["n_obs"]), np.full(nlp["n_sep"], sep)])
+        ubg = np.concatenate([np.tile(hull, 3), np.full(nlp["n_ws"] + nlp["n_obs"] + nlp["n_sep"], np.inf)])
+        times = t + h * nlp["s"]
+        others = [self.ref.at(k, times)["p"] for k in range(self.scn.n_drones) if k != drone]
+        dt_s = W / (M - 1)
+        # the plan is tracked where the drone rejoins it; a detour's legs track their own straight primitive
+        rejoin = np.allclose(goal[0], self.ref.planned(drone, [tr])["p"][0])
+        track = self.ref.planned(drone, times)["p"] if rejoin else prim.sample((times - t)[:, None])["p"]
+        par = np.concatenate([*(o.T.reshape(-1) for o in others), track.T.reshape(-1),
+                              [h**-5, cfg.track_weight * dt_s, cfg.robustness_weight * W]])
+        t1 = time.perf_counter()
+        sol = nlp["solver"](x0=x0, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg, p=par)
+        clock["solve_ms"] += 1e3 * (time.perf_counter() - t1)
+        clock["status"] = str(nlp["solver"].stats().get("return_status", "unknown"))
+        xs = np.asarray(sol["x"]).ravel()[:-1]
+        if not np.all(np.isfinite(xs)):
+            return None
+        knots = xs.reshape(3, 3, K) / np.array(scale)[None, :, None]  # (axis, comp, knot), back to p, v, a
+        return Segment(knot_t, knots)
+
+    def _detours(self, drone: int, t: float, p, v, a, missed: set):
+        """(target name, legs) for each target of ``drone`` in ``missed`` whose window is still open: to the
+        target's centre at rest, held for the dwell plus ``recover_hold_s``, back to each of the plan's
+        topic waypoints that ``rejoin_times`` gives from there; arriving as early as the speed limit
+        allows, or half as fast again."""
+        prm, cfg = self.scn.params, self.cfg
+        longest = cfg.min_lead_s + (1 + cfg.lookahead) * cfg.T_g  # the windows the prepared NLPs cover
+        rest = np.zeros((1, 3))
+        for tg in self.scn.route(drone + 1):
+            name = f"reach_{tg.region.name}"
+            lo, hi = tg.window_s
+            if name not in missed:
+                continue
+            centre = np.asarray(tg.region.center, float)
+            dist = float(np.linalg.norm(centre - p))
+            fast = max(cfg.min_lead_s, 2.0 * dist / prm.v_max + np.linalg.norm(v) / prm.a_max)
+            for w in (fast, 1.5 * fast):
+                arrive = max(lo, cfg.T_e * math.ceil((t + w) / cfg.T_e - 1e-9))
+                leave = arrive + prm.dwell_s + cfg.recover_hold_s
+                if arrive - t > longest or arrive + prm.dwell_s > hi + 1e-9:
+                    continue
+                at = {"p": centre[None, :], "v": rest, "a": rest}
+                for tr in self.rejoin_times(leave):
+                    yield name, [(arrive, at), (leave, at), (tr, self.ref.planned(drone, [tr]))]
+
+    def _judge(self, drone: int, t: float, p: np.ndarray, v: np.ndarray, past: np.ndarray | None = None) -> "_Judge":
+        """The predictions of a trigger of ``drone`` at ``t`` (``_Judge``): the flown past (``past``, every
+        drone's positions on the Ts grid up to t; the references' where not given), then every other
+        drone at its current reference, and ``drone`` either on a segment (then the plan) or returning to
+        the plan as its PD position loop would from the measured deviation and velocity."""
+        grid = self.t_grid
         base = np.stack([self.ref.at(k, grid)["p"] for k in range(self.scn.n_drones)])
+        if past is not None:
+            base[:, : past.shape[1]] = past
         after = grid >= t - 1e-9
         plan = self.ref.planned(drone, grid[after])
         now = self.ref.planned(drone, [t])
         err = np.stack([p - now["p"][0], v - now["v"][0]], axis=1)  # (3 axes, e and e')
-        e = np.empty((int(after.sum()), 3))
+        e, de = np.empty((int(after.sum()), 3)), np.empty((int(after.sum()), 3))
         for k in range(e.shape[0]):
-            e[k] = err[:, 0]
+            e[k], de[k] = err[:, 0], err[:, 1]
             err = np.einsum("jab,jb->ja", self._return_step, err)
         ret = base.copy()
         ret[drone, after] = plan["p"] + e
-        r_ret = mission.named_robustness(Signal(ret, self.scn.params.Ts))
-
-        def fn(seg: Segment) -> tuple[float, float]:
-            fly = base.copy()
-            on = after & (grid <= seg.t1)
-            fly[drone, after] = plan["p"]
-            fly[drone, on] = seg.sample(grid[on])["p"]
-            r_seg = mission.named_robustness(Signal(fly, self.scn.params.Ts))
-            moved = [n for n in r_seg if abs(r_seg[n] - r_ret[n]) > 1e-9]
-            if not moved:
-                return r_ret["mission"], r_ret["mission"]
-            return min(r_seg[n] for n in moved), min(r_ret[n] for n in moved)
-
-        return fn
+        # the thrust the PD law asks for on the way back (its acceleration plus gravity): past the vehicle's
+        # largest, the linear prediction does not hold (the drone saturates, tilts over, may flip)
+        need = plan["a"] - self._kp * e - self._kd * de + np.array([0.0, 0.0, 9.81])
+        beyond = float(np.linalg.norm(need, axis=1).max(initial=0.0)) > self.thrust_accel
+        return _Judge(self.scn, drone, base, after, plan["p"], ret, beyond)
 
     def check(self, drone: int, seg: Segment) -> bool:
         """Exact checks of a replanned segment: bounds (extrema), obstacles, workspace, separation (Ts grid)."""
@@ -383,3 +459,46 @@ class Replanner:
             if k != drone and np.any(np.linalg.norm(P - self.ref.at(k, times)["p"], axis=1) < prm.delta_min):
                 return False
         return True
+
+
+class _Judge:
+    """A trigger's two futures scored by the mission's exact robustness on the Ts grid.
+
+    Called with a segment: (its score, the controller's return's score), each the least exact
+    robustness among the named sub-formulas (and the mission) whose values the two futures do not
+    share. A return the vehicle cannot fly (``beyond``) scores -inf, and the segment the whole
+    mission's robustness. ``missed``: the drone's reach sub-formulas that the return is predicted to
+    leave <= 0 (for a return beyond the vehicle, those still <= 0 if the drone stayed where it is).
+    """
+
+    def __init__(self, scn: Scenario, drone: int, base: np.ndarray, after: np.ndarray, plan_p: np.ndarray,
+                 ret: np.ndarray, beyond: bool = False):
+        self.scn, self.drone, self.base, self.after, self.plan_p = scn, drone, base, after, plan_p
+        self.grid = np.linspace(0.0, scn.params.T, scn.params.n_steps)
+        self.r_ret = scn.mission.named_robustness(Signal(ret, scn.params.Ts))
+        self.beyond = beyond  # the return asks for more thrust than the vehicle has: it scores -inf
+        mine = {f"reach_{tg.region.name}" for tg in scn.route(drone + 1)}
+        r = self.r_ret
+        if beyond:  # no prediction of the return to go by: every target the flown past has not reached yet
+            hover = base.copy()
+            hover[drone, after] = ret[drone, after][0]
+            r = scn.mission.named_robustness(Signal(hover, scn.params.Ts))
+        self.missed = {n for n in mine if n in r and r[n] <= 0}
+
+    def __call__(self, seg: Segment) -> tuple[float, float]:
+        grid, after, r_ret = self.grid, self.after, self.r_ret
+        if self.beyond:
+            fly = self.base.copy()
+            on = after & (grid <= seg.t1)
+            fly[self.drone, after] = self.plan_p
+            fly[self.drone, on] = seg.sample(grid[on])["p"]
+            return float(self.scn.mission.robustness(Signal(fly, self.scn.params.Ts))), -math.inf
+        fly = self.base.copy()
+        on = after & (grid <= seg.t1)
+        fly[self.drone, after] = self.plan_p
+        fly[self.drone, on] = seg.sample(grid[on])["p"]
+        r_seg = self.scn.mission.named_robustness(Signal(fly, self.scn.params.Ts))
+        moved = [n for n in r_seg if abs(r_seg[n] - r_ret[n]) > 1e-9]
+        if not moved:
+            return r_ret["mission"], r_ret["mission"]
+        return min(r_seg[n] for n in moved), min(r_ret[n] for n in moved)
