@@ -67,12 +67,19 @@ def test_seeded_pairs_give_shares_a_paired_interval_and_a_verdict():
     main = pd.DataFrame([{"scenario": "x", "method": "stl", "seed": 0, "status": "solved", "success": True,
                           "runtime_s": 1.0, "robustness": 1.0, "trajectory_sha256": "t"}])
     text = compute(main, pd.DataFrame(rows))
-    line = next(x for x in text.splitlines() if x.startswith("| power_tower_2d4t | stl | accept=always, no hold | 4 |"))
+    line = next(x for x in text.splitlines()
+                if x.startswith("| power_tower_2d4t | stl | random_pushes | accept=always, no hold | 4 |"))
     cells = [c.strip() for c in line.strip("|").split("|")]
-    assert cells[4:6] == ["4/4", "3/4"]  # satisfied on, off
-    assert cells[8].startswith("+0.025 [")  # median of (0, 0.05, 0.3, 0): 0.025
-    assert cells[9] == "2 / 2 / 0" and cells[10] == "1 / 0" and cells[11] == "8"
-    assert "It recovered 1 of the 1 flights the controller alone failed, as the paper claims." in text
+    assert cells[5:7] == ["4/4", "3/4"]  # satisfied on, off
+    assert cells[9].startswith("+0.025 [")  # median of (0, 0.05, 0.3, 0): 0.025
+    assert cells[10] == "2 / 2 / 0" and cells[11] == "1 / 0" and cells[12] == "8"
+    assert ("It recovered 1 of the 1 flights the controller alone failed and raised the flown robustness in 1 of "
+            "them (median difference +0.300 m there), as the paper claims.") in text
+    # another disturbance family is a pair of its own, never mixed with the pushes' seeds
+    drops = [dict(r, flight="random_dropouts", flown_success=True) for r in rows]
+    text2 = compute(main, pd.DataFrame(rows + drops))
+    assert "| power_tower_2d4t | stl | random_dropouts | accept=always, no hold | 4 | 4/4 | 4/4 |" in text2
+    assert "with link dropouts (`flight=random_dropouts`)" in text2 and "never failed on these link dropouts" in text2
     # the same pairs where the replanner made things worse: said plainly, among the disagreements
     worse = [dict(r, flown_robustness=r["flown_robustness"] - 0.3, flown_success=r["flown_robustness"] > 0.3)
              if r["p_flight_replanner_enabled"] else r for r in rows]

@@ -297,20 +297,24 @@ def _seeded(df: pd.DataFrame, disagree: list[str], agree: list[str]) -> list[str
     fl = df[df["flight_status"] == "flown"] if "flight_status" in df else df.iloc[0:0]
     out = ["## Seeded disturbances: the replanner on and off (`make disturbance-seeds`)", ""]
     out += _provenance(df)
-    out += ["Each seed draws one or two 12 N pushes of 1 s (`flight=random_pushes`) and a seeded plan, and is flown "
-            "twice, with the replanner on and off. A flight satisfies the mission when its flown path's exact "
+    out += ["Each seed draws its disturbances and a seeded plan, and is flown twice, with the replanner on and off: "
+            "one or two 12 N pushes of 1 s (`flight=random_pushes`), or one or two link dropouts of 3-6 s in which "
+            "the drone hovers where its link went and no reference reaches it (`flight=random_dropouts`). A flight "
+            "satisfies the mission when its flown path's exact "
             "robustness is > 0, it is collision-free, in the workspace and separated (`flown_success`). The "
             "difference is on minus off, per seed; its median has a seeded bootstrap 95 % interval (10,000 "
             f"resamples); pairs within {SAME_M:g} m are the same.", ""]
     rows = []
     on_col = fl["p_flight_replanner_enabled"].astype(str).str.lower() if "p_flight_replanner_enabled" in fl else None
-    for (scn, meth), g in (fl.groupby(["scenario", "method"], sort=True) if on_col is not None else []):
+    by = ["scenario", "method", "flight"] if "flight" in fl else ["scenario", "method"]
+    for key, g in (fl.groupby(by, sort=True) if on_col is not None else []):
+        scn, meth, flight = (*key, "") if len(key) == 2 else key
         off_all = g[on_col[g.index] == "false"].set_index("seed")
         arms = g[on_col[g.index] == "true"]
         for who, on_all in arms.groupby(_replanner_kind(arms), sort=True):
-            rows += _pair(scn, meth, who, on_all.set_index("seed"), off_all, disagree, agree)
+            rows += _pair(scn, meth, who, on_all.set_index("seed"), off_all, disagree, agree, flight)
     if rows:
-        out += _table(["scenario", "method", "replanner", "seeds", "satisfied (on)", "satisfied (off)",
+        out += _table(["scenario", "method", "flight", "replanner", "seeds", "satisfied (on)", "satisfied (off)",
                        "flown robustness (on)", "flown robustness (off)", "median difference [95 % CI]",
                        "better / same / worse", "recovered / lost", "triggers", "replanned",
                        "slowest trigger (ms)"], rows) + [""]
@@ -327,7 +331,7 @@ def _replanner_kind(rows: pd.DataFrame) -> pd.Series:
 
 
 def _pair(scn: str, meth: str, who: str, on: pd.DataFrame, off: pd.DataFrame, disagree: list[str],
-          agree: list[str]) -> list[list[str]]:
+          agree: list[str], flight: str = "") -> list[list[str]]:
     """One table row (and one sentence) for the flights of one replanner against the same seeds flown without."""
     seeds = sorted(set(on.index) & set(off.index))
     if not seeds:
@@ -340,7 +344,7 @@ def _pair(scn: str, meth: str, who: str, on: pd.DataFrame, off: pd.DataFrame, di
     better, worse = int((d > SAME_M).sum()), int((d < -SAME_M).sum())
     rescued = int((ok_on & ~ok_off).sum())
     lost = int((~ok_on & ok_off).sum())
-    row = [scn, meth, who, str(len(seeds)), f"{int(ok_on.sum())}/{len(seeds)}", f"{int(ok_off.sum())}/{len(seeds)}",
+    row = [scn, meth, flight, who, str(len(seeds)), f"{int(ok_on.sum())}/{len(seeds)}", f"{int(ok_off.sum())}/{len(seeds)}",
            _f(float(r_on.median()), "{:+.3f}"), _f(float(r_off.median()), "{:+.3f}"),
            f"{np.median(d):+.3f} [{lo:+.3f}, {hi:+.3f}]", f"{better} / {len(seeds) - better - worse} / {worse}",
            f"{rescued} / {lost}", _f(float(numeric(on, "n_triggers").sum()), "{:.0f}"),
@@ -348,19 +352,23 @@ def _pair(scn: str, meth: str, who: str, on: pd.DataFrame, off: pd.DataFrame, di
            _f(float(numeric(on, "replan_latency_max_ms").max()), "{:.0f}")]
     failed_off = int((~ok_off).sum())
     holds = ok_on.sum() >= ok_off.sum() and np.median(d) >= 0
-    what = (f"On {scn} / {meth} with the replanner {who}, over {len(seeds)} seeded flights, {int(ok_on.sum())} "
+    kind = {"random_pushes": "pushes", "random_dropouts": "link dropouts"}.get(flight, "disturbances")
+    what = (f"On {scn} / {meth} with {kind} (`flight={flight}`) and the replanner {who}, over {len(seeds)} "
+            f"seeded flights, {int(ok_on.sum())} "
             f"satisfy the mission with the replanner on and {int(ok_off.sum())} with it off; the median paired "
             f"difference of flown robustness is {np.median(d):+.3f} m (95 % CI [{lo:+.3f}, {hi:+.3f}]), {better} "
             f"better, {worse} worse")
     if failed_off == 0:
         (agree if lost == 0 and worse == 0 else disagree).append(
-            f"{what}. The controller alone never failed on these pushes, so the paper's claim that replanning "
+            f"{what}. The controller alone never failed on these {kind}, so the paper's claim that replanning "
             f"recovers the mission is not tested here; the replanner " +
             ("did no harm." if lost == 0 and worse == 0 else
              f"lost {lost} flight(s) and made {worse} worse." if lost else f"made {worse} flight(s) worse."))
     elif holds and rescued > 0:
-        agree.append(f"{what}. It recovered {rescued} of the {failed_off} flights the controller alone failed, as "
-                     f"the paper claims.")
+        d_fail = d[(~ok_off).to_numpy(bool)]
+        agree.append(f"{what}. It recovered {rescued} of the {failed_off} flights the controller alone failed and "
+                     f"raised the flown robustness in {int((d_fail > SAME_M).sum())} of them (median difference "
+                     f"{np.median(d_fail):+.3f} m there), as the paper claims.")
     else:
         disagree.append(f"{what}. It recovered {rescued} of the {failed_off} flights the controller alone failed "
                         f"and lost {lost}: the paper's claim that replanning recovers the mission does not hold.")
