@@ -22,7 +22,7 @@ for e in $EXPERIMENTS; do
   in_tree -m towerbench "experiment=$e" "runs_dir=$scratch/runs" hydra/launcher=joblib "hydra.launcher.n_jobs=$JOBS"
 done
 in_tree -m towerbench.collect "$scratch/runs" --out "$scratch"
-in_tree -m towerbench.check_runs "$scratch/runs.csv" --clean-at "$sha" --expect ${EXPECT:-150}
+in_tree -m towerbench.check_runs "$scratch/runs.csv" --clean-at "$sha" --expect ${EXPECT:-130}
 publish_runs "$OUT"
 in_tree -m towerbench.collect "$OUT/runs" --out "$OUT" --force
 in_tree -m towerbench.claims "$ROOT/results" --readme "$ROOT/README.md"

@@ -21,11 +21,11 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      scenario: power_tower_2d4t
-      method: rrtstar
-      flight: random_pushes
+      scenario: power_tower_4d8t
+      method: stl
+      flight: random_dropouts
       flight.replanner.enabled: true,false
-      seed: range(0,10)
+      seed: range(0,5)
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -112,8 +112,8 @@ hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
     task:
-    - experiment=disturbance_seeds_rrtstar
-    - runs_dir=/tmp/towerbench-seeds-7hg2jo/runs
+    - experiment=dropout_seeds_4d8t
+    - runs_dir=/tmp/towerbench-seeds-CrsBdy/runs
   job:
     name: __main__
     chdir: false
@@ -139,12 +139,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-seeds-7hg2jo/tree
+    cwd: /tmp/towerbench-seeds-CrsBdy/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-seeds-7hg2jo/tree/conf
+    - path: /tmp/towerbench-seeds-CrsBdy/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -152,7 +152,7 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      experiment: disturbance_seeds_rrtstar
+      experiment: dropout_seeds_4d8t
       flight: none
       method: stl
       scenario: power_tower_2d4t
@@ -351,17 +351,21 @@ method:
   lazy_rounds: 5
   polish: true
   trust_m: 0.5
+  trust_moves: 4
+  trust_gain_m: 0.005
   exact_margin_m: 0.4
   mu_strategy: adaptive
   warm_duals: true
   warm_mu_init: 0.0001
   exact_tol: 1.0e-06
+  restarts: 2
+  restart_below: 0.95
   anytime: true
 flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-seeds-7hg2jo/runs
+runs_dir: /tmp/towerbench-seeds-CrsBdy/runs
 force: false
 harness:
   isolate: true
