@@ -288,7 +288,7 @@ class Replanner:
         def candidates():
             # first the detours to targets the controller's return would miss (they need the prediction)
             if judge is not None and cfg.recover:
-                for name, legs in self._detours(drone, t, p, v0, a0, judge.missed):
+                for name, legs in self._detours(drone, t, p, v0, judge.missed):
                     yield name, legs
             for tr in self.rejoin_times(t):
                 yield "", [(tr, self.ref.planned(drone, [tr]))]
@@ -320,19 +320,20 @@ class Replanner:
                        predicted_segment_m=best[0], predicted_return_m=best[1])
 
     def _chain(self, drone: int, t: float, p, v, a, legs, clock: dict) -> Segment | None:
-        """One segment from the state (p, v, a) at t through ``legs``: [(time, goal state {p, v, a} (1, 3) each)].
-        A goal equal to the one before it (the same position, at rest) is held in place; every other leg is
-        one solve of the window's NLP. None when a solve gives no finite knots."""
+        """One segment from the state (p, v, a) at t through ``legs``: [(time, goal state {p, v, a} (1, 3) each)],
+        the last goal a waypoint of the plan. A goal equal to the one before it (the same position, at rest) is
+        held in place; every other leg is one solve of the window's NLP, the last one tracking the plan. None
+        when a solve gives no finite knots."""
         ts, ks = [np.array([t])], [np.stack([p, v, a], axis=1)[:, :, None]]  # (3 axes, 3 comps, 1)
         t0, s0 = t, (p, v, a)
-        for t1, goal in legs:
+        for k, (t1, goal) in enumerate(legs):
             g = (goal["p"][0], goal["v"][0], goal["a"][0])
             if all(np.array_equal(x, y) for x, y in zip(s0, g)):  # hover: a knot per knot_dt keeps it a chain
                 n = max(1, math.ceil((t1 - t0) / self.cfg.knot_dt - 1e-9))
                 kt = np.linspace(t0, t1, n + 1)[1:]
                 kn = np.repeat(np.stack(g, axis=1)[:, :, None], kt.size, axis=2)
             else:
-                leg = self._leg(drone, t0, s0, t1, g, clock)
+                leg = self._leg(drone, t0, s0, t1, g, clock, track_plan=k == len(legs) - 1)
                 if leg is None:
                     return None
                 kt, kn = leg.knot_t[1:], leg.knots[:, :, 1:]
@@ -340,8 +341,10 @@ class Replanner:
             t0, s0 = t1, g
         return Segment(np.concatenate(ts), np.concatenate(ks, axis=2))
 
-    def _leg(self, drone: int, t: float, start, tr: float, goal, clock: dict) -> Segment | None:
-        """The window NLP from the state ``start`` (p, v, a) at t to ``goal`` (p, v, a) at tr, tracking the plan."""
+    def _leg(self, drone: int, t: float, start, tr: float, goal, clock: dict,
+             track_plan: bool = True) -> Segment | None:
+        """The window NLP from the state ``start`` (p, v, a) at t to ``goal`` (p, v, a) at tr, tracking the plan
+        (``track_plan``: the leg that rejoins it) or else its own straight primitive (a detour's)."""
         prm, cfg = self.scn.params, self.cfg
         p, v0, a0 = start
         W = tr - t
@@ -373,9 +376,7 @@ class Replanner:
         times = t + h * nlp["s"]
         others = [self.ref.at(k, times)["p"] for k in range(self.scn.n_drones) if k != drone]
         dt_s = W / (M - 1)
-        # the plan is tracked where the drone rejoins it; a detour's legs track their own straight primitive
-        rejoin = np.allclose(goal[0], self.ref.planned(drone, [tr])["p"][0])
-        track = self.ref.planned(drone, times)["p"] if rejoin else prim.sample((times - t)[:, None])["p"]
+        track = self.ref.planned(drone, times)["p"] if track_plan else prim.sample((times - t)[:, None])["p"]
         par = np.concatenate([*(o.T.reshape(-1) for o in others), track.T.reshape(-1),
                               [h**-5, cfg.track_weight * dt_s, cfg.robustness_weight * W]])
         t1 = time.perf_counter()
@@ -388,7 +389,7 @@ class Replanner:
         knots = xs.reshape(3, 3, K) / np.array(scale)[None, :, None]  # (axis, comp, knot), back to p, v, a
         return Segment(knot_t, knots)
 
-    def _detours(self, drone: int, t: float, p, v, a, missed: set):
+    def _detours(self, drone: int, t: float, p, v, missed: set):
         """(target name, legs) for each target of ``drone`` in ``missed`` whose window is still open: to the
         target's centre at rest, held for the dwell plus ``recover_hold_s``, back to each of the plan's
         topic waypoints that ``rejoin_times`` gives from there; arriving as early as the speed limit
@@ -436,7 +437,7 @@ class Replanner:
         # largest, the linear prediction does not hold (the drone saturates, tilts over, may flip)
         need = plan["a"] - self._kp * e - self._kd * de + np.array([0.0, 0.0, 9.81])
         beyond = float(np.linalg.norm(need, axis=1).max(initial=0.0)) > self.thrust_accel
-        return _Judge(self.scn, drone, base, after, plan["p"], ret, beyond)
+        return _Judge(self.scn, grid, drone, base, after, plan["p"], ret, beyond)
 
     def check(self, drone: int, seg: Segment) -> bool:
         """Exact checks of a replanned segment: bounds (extrema), obstacles, workspace, separation (Ts grid)."""
@@ -471,32 +472,26 @@ class _Judge:
     leave <= 0 (for a return beyond the vehicle, those still <= 0 if the drone stayed where it is).
     """
 
-    def __init__(self, scn: Scenario, drone: int, base: np.ndarray, after: np.ndarray, plan_p: np.ndarray,
-                 ret: np.ndarray, beyond: bool = False):
-        self.scn, self.drone, self.base, self.after, self.plan_p = scn, drone, base, after, plan_p
-        self.grid = np.linspace(0.0, scn.params.T, scn.params.n_steps)
-        self.r_ret = scn.mission.named_robustness(Signal(ret, scn.params.Ts))
+    def __init__(self, scn: Scenario, grid: np.ndarray, drone: int, base: np.ndarray, after: np.ndarray,
+                 plan_p: np.ndarray, ret: np.ndarray, beyond: bool = False):
+        self.scn, self.grid, self.drone, self.base, self.after, self.plan_p = scn, grid, drone, base, after, plan_p
         self.beyond = beyond  # the return asks for more thrust than the vehicle has: it scores -inf
         mine = {f"reach_{tg.region.name}" for tg in scn.route(drone + 1)}
-        r = self.r_ret
         if beyond:  # no prediction of the return to go by: every target the flown past has not reached yet
             hover = base.copy()
-            hover[drone, after] = ret[drone, after][0]
-            r = scn.mission.named_robustness(Signal(hover, scn.params.Ts))
-        self.missed = {n for n in mine if n in r and r[n] <= 0}
+            hover[drone, after] = ret[drone, after][0]  # the drone staying where it is now
+            ret = hover
+        self.r_ret = scn.mission.named_robustness(Signal(ret, scn.params.Ts))  # unscored when beyond
+        self.missed = {n for n in mine if n in self.r_ret and self.r_ret[n] <= 0}
 
     def __call__(self, seg: Segment) -> tuple[float, float]:
         grid, after, r_ret = self.grid, self.after, self.r_ret
-        if self.beyond:
-            fly = self.base.copy()
-            on = after & (grid <= seg.t1)
-            fly[self.drone, after] = self.plan_p
-            fly[self.drone, on] = seg.sample(grid[on])["p"]
-            return float(self.scn.mission.robustness(Signal(fly, self.scn.params.Ts))), -math.inf
         fly = self.base.copy()
         on = after & (grid <= seg.t1)
         fly[self.drone, after] = self.plan_p
         fly[self.drone, on] = seg.sample(grid[on])["p"]
+        if self.beyond:
+            return float(self.scn.mission.robustness(Signal(fly, self.scn.params.Ts))), -math.inf
         r_seg = self.scn.mission.named_robustness(Signal(fly, self.scn.params.Ts))
         moved = [n for n in r_seg if abs(r_seg[n] - r_ret[n]) > 1e-9]
         if not moved:
