@@ -24,7 +24,7 @@ from omegaconf import DictConfig, OmegaConf  # noqa: E402
 
 from towerbench.harness import limits, slurm  # noqa: E402
 from towerbench.harness.config import CONF_DIR, ConfigError, check_top, config_hash, harness_of, run_dir_of  # noqa: E402
-from towerbench.harness.isolate import Stopped, _stop, check_stopped  # noqa: E402
+from towerbench.harness.isolate import Stopped, _stop, check_stopped, stop_requested  # noqa: E402
 from towerbench.harness.run import cached_row, error_row, run  # noqa: E402
 from towerbench.harness.rows import summary  # noqa: E402
 from towerbench.scenarios import ScenarioError  # noqa: E402
@@ -59,6 +59,7 @@ def app(cfg: DictConfig) -> dict:
         check_stopped()
         out = run(cfg, overrides=overrides, timeout_why=timeout_why)
     except (ScenarioError, ConfigError, ValueError, OverflowError, RecursionError) as e:
+        check_stopped()  # a stop signal that landed inside a library's code can surface as any error: no row
         msg = str(e) if not isinstance(e, RecursionError) else "the config nests too deeply"
         if multirun:
             _, where = error_row(cfg, msg, overrides)
@@ -67,6 +68,7 @@ def app(cfg: DictConfig) -> dict:
         print(f"towerbench: error: {msg}", file=sys.stderr)
         sys.exit(2)
     except OSError as e:  # a full disk, a vanished directory: what was on disk is whole, this run is not written
+        check_stopped()
         print(f"towerbench: error: the run could not be written ({e}); runs already on disk are unchanged",
               file=sys.stderr)
         if multirun:
@@ -132,16 +134,25 @@ def main() -> None:
         sys.exit(2)
     try:
         app()
-    except (HydraException, OmegaConfBaseException) as e:
-        print(f"towerbench: error: {cli.explain(e, args)}", file=sys.stderr)
-        sys.exit(2)
-    except KeyboardInterrupt:
-        print("towerbench: interrupted; finished runs are kept, re-run to resume", file=sys.stderr)
-        sys.exit(130)
     except Stopped:
-        print("towerbench: stopped by a signal; nothing of the unfinished run was written, finished runs are kept",
-              file=sys.stderr)
+        _say_stopped()
         raise
+    except BaseException as e:
+        if stop_requested():  # the stop signal was raised inside Hydra's or OmegaConf's code and came out as another error
+            _say_stopped()
+            raise Stopped(stop_requested()) from None
+        if isinstance(e, (HydraException, OmegaConfBaseException)):
+            print(f"towerbench: error: {cli.explain(e, args)}", file=sys.stderr)
+            sys.exit(2)
+        if isinstance(e, KeyboardInterrupt):
+            print("towerbench: interrupted; finished runs are kept, re-run to resume", file=sys.stderr)
+            sys.exit(130)
+        raise
+
+
+def _say_stopped() -> None:
+    print("towerbench: stopped by a signal; nothing of the unfinished run was written, finished runs are kept",
+          file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -67,3 +67,46 @@ def test_sigterm_is_honoured_at_any_stage(tmp_path, delay_s):
     assert proc.returncode in (-signal.SIGTERM, 128 + signal.SIGTERM)
     assert not list(tmp_path.rglob("result.json"))
     assert not [p for p in tmp_path.glob(".staging/*") if p.is_dir()]
+
+
+def test_a_stop_that_surfaces_as_another_error_still_exits_as_stopped(tmp_path, monkeypatch):
+    """SIGTERM inside OmegaConf's flag handling once came out as an AttributeError from a finally (exit 2 or 1)."""
+    import os
+
+    import towerbench.__main__ as entry
+    from towerbench.harness import isolate
+
+    def app():
+        try:
+            os.kill(os.getpid(), signal.SIGTERM)  # the handler main installed raises Stopped here
+        finally:
+            raise AttributeError("'NoneType' object has no attribute '_invalidate_flags_cache'")
+
+    monkeypatch.setattr(entry, "app", app)
+    monkeypatch.setattr(sys, "argv", ["towerbench", f"runs_dir={tmp_path}"])
+    monkeypatch.setattr(isolate, "_REQUESTED", [])
+    before = signal.getsignal(signal.SIGTERM)
+    try:
+        with pytest.raises(isolate.Stopped) as stopped:
+            entry.main()
+    finally:
+        signal.signal(signal.SIGTERM, before)
+    assert stopped.value.code == 128 + signal.SIGTERM
+
+
+def test_an_error_without_a_stop_is_not_called_one(tmp_path, monkeypatch):
+    import towerbench.__main__ as entry
+    from towerbench.harness import isolate
+
+    def app():
+        raise AttributeError("a real bug")
+
+    monkeypatch.setattr(entry, "app", app)
+    monkeypatch.setattr(sys, "argv", ["towerbench", f"runs_dir={tmp_path}"])
+    monkeypatch.setattr(isolate, "_REQUESTED", [])
+    before = signal.getsignal(signal.SIGTERM)
+    try:
+        with pytest.raises(AttributeError, match="a real bug"):
+            entry.main()
+    finally:
+        signal.signal(signal.SIGTERM, before)

@@ -66,6 +66,11 @@ def _stop(signum, frame):
     raise Stopped(128 + signum)
 
 
+def stop_requested() -> int | None:
+    """The exit code of the first stop signal received, or None."""
+    return _REQUESTED[0] if _REQUESTED else None
+
+
 def check_stopped() -> None:
     """Raise ``Stopped`` if a stop signal arrived (and its first raise was lost)."""
     if _REQUESTED:
