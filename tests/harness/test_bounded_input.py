@@ -69,12 +69,27 @@ def test_sigterm_is_honoured_at_any_stage(tmp_path, delay_s):
     assert not [p for p in tmp_path.glob(".staging/*") if p.is_dir()]
 
 
+
+def _main_with(app, tmp_path, monkeypatch):
+    """towerbench's main() around ``app`` in place of the Hydra app; the SIGTERM handler it installs is undone."""
+    import towerbench.__main__ as entry
+    from towerbench.harness import isolate
+
+    monkeypatch.setattr(entry, "app", app)
+    monkeypatch.setattr(sys, "argv", ["towerbench", f"runs_dir={tmp_path}"])
+    monkeypatch.setattr(isolate, "_REQUESTED", [])
+    before = signal.getsignal(signal.SIGTERM)
+    try:
+        entry.main()
+    finally:
+        signal.signal(signal.SIGTERM, before)
+
+
 def test_a_stop_that_surfaces_as_another_error_still_exits_as_stopped(tmp_path, monkeypatch):
     """SIGTERM inside OmegaConf's flag handling once came out as an AttributeError from a finally (exit 2 or 1)."""
     import os
 
-    import towerbench.__main__ as entry
-    from towerbench.harness import isolate
+    from towerbench.harness.isolate import Stopped
 
     def app():
         try:
@@ -82,31 +97,14 @@ def test_a_stop_that_surfaces_as_another_error_still_exits_as_stopped(tmp_path, 
         finally:
             raise AttributeError("'NoneType' object has no attribute '_invalidate_flags_cache'")
 
-    monkeypatch.setattr(entry, "app", app)
-    monkeypatch.setattr(sys, "argv", ["towerbench", f"runs_dir={tmp_path}"])
-    monkeypatch.setattr(isolate, "_REQUESTED", [])
-    before = signal.getsignal(signal.SIGTERM)
-    try:
-        with pytest.raises(isolate.Stopped) as stopped:
-            entry.main()
-    finally:
-        signal.signal(signal.SIGTERM, before)
+    with pytest.raises(Stopped) as stopped:
+        _main_with(app, tmp_path, monkeypatch)
     assert stopped.value.code == 128 + signal.SIGTERM
 
 
 def test_an_error_without_a_stop_is_not_called_one(tmp_path, monkeypatch):
-    import towerbench.__main__ as entry
-    from towerbench.harness import isolate
-
     def app():
         raise AttributeError("a real bug")
 
-    monkeypatch.setattr(entry, "app", app)
-    monkeypatch.setattr(sys, "argv", ["towerbench", f"runs_dir={tmp_path}"])
-    monkeypatch.setattr(isolate, "_REQUESTED", [])
-    before = signal.getsignal(signal.SIGTERM)
-    try:
-        with pytest.raises(AttributeError, match="a real bug"):
-            entry.main()
-    finally:
-        signal.signal(signal.SIGTERM, before)
+    with pytest.raises(AttributeError, match="a real bug"):
+        _main_with(app, tmp_path, monkeypatch)
