@@ -80,7 +80,7 @@ paper: $(STAMP)
 	scripts/make_ladder.sh
 
 # the seeded-disturbance pairs (replanner on and off, same pushes) at one clean commit, into
-# results/disturbance_seeds (scripts/make_disturbance_seeds.sh; 130 runs: about 2 h on one core, JOBS=2 takes about an hour)
+# results/disturbance_seeds (scripts/make_disturbance_seeds.sh; 160 runs: about 3 h on one core, JOBS=2 about 90 min)
 disturbance-seeds: $(STAMP)
 	scripts/make_disturbance_seeds.sh
 

@@ -3,7 +3,9 @@
 # its autopilot hovers at the reference position it had when the link went, and the replanner
 # cannot reach it; when the link is back, the plan has moved on. The controller alone then chases
 # the reference in a straight line; the replanner plans a reconnection that keeps out of the
-# obstacles (and detours to a target missed meanwhile). experiment=dropout_seeds flies each seed
+# obstacles (and detours to a target missed meanwhile). A linked drone whose reference would come
+# within delta_min of a silent drone's hover point in the next 3 s stops and holds clear of it, and
+# goes on once its plan is clear (yield_to_silent). experiment=dropout_seeds flies each seed
 # with the replanner on and off.
 name: random_dropouts
 enabled: true
@@ -25,3 +27,5 @@ replanner:
   accept: better
   accept_margin_m: 0.02
   recover: true
+  yield_to_silent: true
+  yield_horizon_s: 3.0

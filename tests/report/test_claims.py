@@ -75,6 +75,13 @@ def test_seeded_pairs_give_shares_a_paired_interval_and_a_verdict():
     assert cells[10] == "2 / 2 / 0" and cells[11] == "1 / 0" and cells[12] == "8"
     assert ("It recovered 1 of the 1 flights the controller alone failed and raised the flown robustness in 1 of "
             "them (median difference +0.300 m there), as the paper claims.") in text
+    # recovered two, lost one the controller alone kept: the sentence says both
+    mixed = [row(s, False, r > 0, r) for s, r in ((0, 0.5), (1, -0.1), (2, -0.2), (3, 0.6))]
+    mixed += [row(s, True, r > 0, r, 2) for s, r in ((0, 0.5), (1, 0.3), (2, 0.1), (3, -0.05))]
+    text3 = compute(main, pd.DataFrame(mixed))
+    assert ("It recovered 2 of the 2 flights the controller alone failed and raised the flown robustness in 2 of "
+            "them (median difference +0.350 m there), as the paper claims; it lost 1 flight(s) the controller "
+            "alone kept.") in text3
     # another disturbance family is a pair of its own, never mixed with the pushes' seeds
     drops = [dict(r, flight="random_dropouts", flown_success=True) for r in rows]
     text2 = compute(main, pd.DataFrame(rows + drops))

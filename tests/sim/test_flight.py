@@ -203,11 +203,15 @@ def test_replanner_triggers_replans_within_bounds_and_rejoins(mini):
 def test_unreachable_waypoint_sends_the_drone_back_to_the_plan(mini):
     plan = leg_plan(mini)
     ref = Reference(plan)
-    rp = Replanner(mini, ref, ReplannerConfig(min_lead_s=0.5, lookahead=0, T_g=1.0))
+    rp = Replanner(mini, ref, ReplannerConfig(min_lead_s=0.5, lookahead=0, T_g=1.0, accept="always"))
     far = np.array([9.0, 1.0, 5.0])  # 8 m from the plan with one second to get back: beyond v_max
     tr = rp.replan(0, 3.0, far, np.zeros(3), np.zeros(3), 8.0)
     assert not tr.replanned and tr.action == "back_to_plan" and math.isnan(tr.rejoin_t)
     assert ref.active(0, 3.5) is None
+    # predicted (accept=better): the controller's return from 8 m asks more thrust than the vehicle has, so the
+    # drone stops and holds instead (tried again at the next check)
+    held = Replanner(mini, Reference(plan), ReplannerConfig(min_lead_s=0.5, lookahead=0, T_g=1.0))
+    assert held.replan(0, 3.0, far, np.zeros(3), np.zeros(3), 8.0).action == "hold"
 
 
 def _app(*args):
@@ -250,7 +254,7 @@ def test_a_trigger_stops_trying_when_its_budget_is_spent(mini):
     ref = Reference(plan)
     rp = Replanner(mini, ref, ReplannerConfig(min_lead_s=0.5, lookahead=3, T_g=1.0, budget_ms=1.0))
     tr = rp.replan(0, 3.0, np.array([9.0, 1.0, 5.0]), np.zeros(3), np.zeros(3), 8.0)
-    assert tr.action == "back_to_plan" and tr.tried == 1 and "budget" in tr.solver_status
+    assert tr.action == "hold" and tr.tried == 1 and "budget" in tr.solver_status  # the 8 m return is beyond it
 
 
 def test_collect_summarizes_flown_runs_apart():
@@ -402,3 +406,91 @@ def test_a_missed_target_gets_a_detour_that_visits_it():
     assert rp.check(0, seg) and seg.t1 <= 21.0
     off = Replanner(scn, Reference(plan), ReplannerConfig(recover=False), gains=gains)
     assert off.replan(0, t, p, np.zeros(3), np.zeros(3), 3.5, past=past).detour == ""
+
+
+def crossing_plan(scn) -> Trajectory:
+    """Drone 1 as leg_plan; drone 2 from (8.5, 2, 1.5) at rest until 2 s, to (4, 2, 1.5) by 6 s, back by 10 s:
+    it comes to 2.5 m of where drone 1's reference is at 1 s."""
+    base = leg_plan(scn)
+    t = base.t
+    pts = np.array([[8.5, 2.0, 1.5], [8.5, 2.0, 1.5], [4.0, 2.0, 1.5], [4.0, 2.0, 1.5], [8.5, 2.0, 1.5]]).T
+    zero = np.zeros_like(pts)
+    s = sample_piecewise(np.array([0.0, 2.0, 6.0, 7.0, 10.0]), pts, zero, zero, t)
+    p, v, a = base.p.copy(), base.v.copy(), base.a.copy()
+    p[1], v[1], a[1] = s["p"].T, s["v"].T, s["a"].T
+    return Trajectory(t, p, v, a)
+
+
+def test_a_linked_drone_gives_way_to_a_silent_one(mini):
+    """Drone 1's link is down and it hovers where its reference was; drone 2's reference would come within
+    delta_min + margin of that point in the next yield_horizon_s: a conflict, which the plan itself does not
+    have and which is gone with no silent drone. Giving way stops drone 2 at rest clear of the point, checked."""
+    plan = crossing_plan(mini)
+    ref = Reference(plan)
+    rp = Replanner(mini, ref, ReplannerConfig(), gains=([6.5] * 3, [4.0] * 3))
+    hover = ref.planned(0, [1.0])["p"][0]
+    t = 3.0
+    assert not rp.conflict(1, t)  # nobody silent
+    rp.silent = {0: hover}
+    assert rp.conflict(1, t) and rp.conflict(1, t, planned=True)
+    assert not rp.conflict(1, 0.5)  # drone 2 is still at rest, 4 s away from the point
+    now = ref.at(1, [t])
+    tr = rp.give_way(1, t, now["p"][0], now["v"][0], now["a"][0], 0.0)
+    assert tr.action == "give_way" and not tr.replanned, tr
+    seg = ref.active(1, t + 1e-6)
+    assert rp.check(1, seg) and math.isclose(seg.t1, min(mini.params.T, t + rp.longest()))
+    s = seg.sample(np.arange(seg.t0, seg.t1, mini.params.Ts))
+    assert np.linalg.norm(s["p"] - hover, axis=1).min() >= mini.params.delta_min
+    assert np.abs(s["v"][-1]).max() < 1e-9 and np.abs(s["v"][0] - now["v"][0]).max() < 1e-9  # from its state to rest
+    assert not rp.conflict(1, t + 1.0)  # its reference now holds clear of the point
+
+
+@pytest.mark.parametrize("give_way", [True, False])
+def test_a_flight_keeps_its_separation_from_a_silent_drone_only_by_giving_way(mini, give_way):
+    plan = crossing_plan(mini)
+    spec = {"enabled": True, "disturbances": {"dropouts": [{"t": 1.0, "duration": 6.0, "drone": 1}]},
+            "replanner": {"enabled": True, "yield_to_silent": give_way}}
+    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    sep = np.linalg.norm(res.flown.p[0] - res.flown.p[1], axis=1)
+    ways = [tr for tr in res.triggers if tr.action == "give_way"]
+    if give_way:
+        assert sep.min() >= mini.params.delta_min and ways and all(tr.drone == 2 and tr.t < 7.0 for tr in ways)
+        after = [tr for tr in res.triggers if tr.drone == 2 and tr.t >= 7.0]
+        assert after and after[0].deviation_m > 0.5  # on again once the link is back: drone 2 is off its plan
+    else:
+        assert sep.min() < mini.params.delta_min and not ways
+
+
+def test_a_return_beyond_the_vehicle_with_nothing_checked_stops_and_holds(mini):
+    """Drone 1 is 5 m off its plan at rest: the PD return asks more thrust than the F450 has. With no budget for
+    a candidate, it stops where it is (a checked segment to rest) instead of that chase; with a budget, a
+    checked reconnection is flown; the paper's replanner (accept=always, no prediction) goes back to the plan."""
+    plan = leg_plan(mini)
+    t, p, rest = 5.0, np.array([1.5, 2.5, 2.0]), np.zeros(3)
+    assert np.linalg.norm(p - Reference(plan).planned(0, [t])["p"][0]) > 4.9
+    gains = ([6.5] * 3, [4.0] * 3)
+    ref = Reference(plan)
+    rp = Replanner(mini, ref, ReplannerConfig(budget_ms=1e-3), gains=gains)
+    assert rp._judge(0, t, p, rest).beyond
+    tr = rp.replan(0, t, p, rest, rest, 5.0)
+    assert tr.action == "hold" and not tr.replanned and tr.tried == 0, tr
+    seg = ref.active(0, t + 1e-6)
+    s = seg.sample(np.arange(seg.t0, seg.t1, mini.params.Ts))
+    assert rp.check(0, seg) and np.linalg.norm(s["p"] - p, axis=1).max() < 1e-6 and np.abs(s["v"]).max() < 1e-9
+    assert Replanner(mini, Reference(plan), ReplannerConfig(), gains=gains).replan(0, t, p, rest, rest, 5.0).replanned
+    paper = Replanner(mini, Reference(plan), ReplannerConfig(budget_ms=1e-3, accept="always"), gains=gains)
+    assert paper.replan(0, t, p, rest, rest, 5.0).action == "back_to_plan"
+
+
+def test_a_held_drone_is_tried_again_at_the_next_check(mini):
+    """Drone 1's link is down from 1 s to 4 s; back, it is over 5 m off a plan that reached its target. With no
+    budget it holds, and every check tries it again (one trigger per check) until the plan comes back near."""
+    spec = {"enabled": True, "disturbances": {"dropouts": [{"t": 1.0, "duration": 3.0, "drone": 1}]},
+            "replanner": {"enabled": True, "budget_ms": 1e-3}}
+    res = fly(mini, leg_plan(mini), FlightConfig.from_config(spec, mini, 0))
+    mine = [tr for tr in res.triggers if tr.drone == 1]
+    assert [tr.t for tr in mine[:3]] == [4.0, 4.25, 4.5] and all(tr.action == "hold" for tr in mine[:3]), mine[:3]
+    t = res.flown.t
+    held = (t >= 4.0) & (t <= 4.75)
+    at_4 = res.flown.p[0, np.argmin(np.abs(t - 4.0))]
+    assert np.linalg.norm(res.flown.p[0, held] - at_4, axis=1).max() < 0.2  # it stayed, where the chase would go

@@ -368,7 +368,8 @@ def _pair(scn: str, meth: str, who: str, on: pd.DataFrame, off: pd.DataFrame, di
         d_fail = d[(~ok_off).to_numpy(bool)]
         agree.append(f"{what}. It recovered {rescued} of the {failed_off} flights the controller alone failed and "
                      f"raised the flown robustness in {int((d_fail > SAME_M).sum())} of them (median difference "
-                     f"{np.median(d_fail):+.3f} m there), as the paper claims.")
+                     f"{np.median(d_fail):+.3f} m there), as the paper claims" +
+                     (f"; it lost {lost} flight(s) the controller alone kept." if lost else "."))
     else:
         disagree.append(f"{what}. It recovered {rescued} of the {failed_off} flights the controller alone failed "
                         f"and lost {lost}: the paper's claim that replanning recovers the mission does not hold.")

@@ -23,7 +23,7 @@ from towerbench.contract import Trajectory
 from towerbench.options import check_fields, option
 from towerbench.scenarios import Scenario
 from towerbench.sim.disturbance import DisturbanceError, Disturbances
-from towerbench.sim.reference import Reference, flat_output
+from towerbench.sim.reference import Reference, Segment, flat_output
 from towerbench.sim.replanner import Replanner, ReplannerConfig, ReplannerError, Trigger
 from towerbench.sim.vehicle import F450, hover_rotor_speed
 
@@ -153,6 +153,9 @@ class _Fleet:
         self.f_ext = [np.zeros(3) for _ in range(D)]  # low-passed external force estimate (N)
         self.held = 0
         self.hold_at: dict[int, dict] = {}  # drones in a link dropout: the reference they hover at
+        # drones the replanner stopped: "give_way" (holding clear of a silent drone, on again once their plan
+        # is clear) or "hold" (their return to the plan was beyond the vehicle: tried again at the next check)
+        self.stopped: dict[int, str] = {}
 
     def tracked(self, t: float) -> list:
         """The reference each drone tracks at t: its own, or, in a link dropout, the position it held when
@@ -184,9 +187,26 @@ class _Fleet:
     def check(self, t: float, now: list) -> None:
         """The ground station's check every T_e: a drone off its reference by more than eta is replanned."""
         rc = self.cfg.replanner
+        self.replanner.silent = {k: h["p"][0] for k, h in self.hold_at.items()} if rc.yield_to_silent else {}
         for d in range(self.D):
             if d in self.hold_at:  # no link: the ground station cannot reach the drone
                 continue
+            why = self.stopped.get(d)
+            if why is not None and (why == "hold" or self.ref.active(d, t) is None
+                                    or not self.replanner.conflict(d, t, planned=True)):
+                del self.stopped[d]  # on again, from where it is: the deviation from the plan triggers a replan
+                self.ref.add(d, Segment.back_to_plan(t))
+                now[d] = self.ref.at(d, t)
+            if d not in self.stopped and self.replanner.conflict(d, t):
+                s = self.states[d]
+                tr = self.replanner.give_way(d, t, s["x"], s["v"], self.a_meas[d],
+                                             float(np.linalg.norm(s["x"] - now[d]["p"][0])))
+                self.triggers.append(tr)
+                if tr.action == "give_way":
+                    self.stopped[d] = "give_way"
+                    self.pending = [p for p in self.pending if p.drone != tr.drone]  # superseded
+                    now[d] = self.ref.at(d, t)
+                    continue
             dev = float(np.linalg.norm(self.states[d]["x"] - now[d]["p"][0]))
             hold = rc.hold_force_N
             if dev > rc.eta and hold is not None and np.linalg.norm(self.f_ext[d]) > hold:
@@ -199,6 +219,9 @@ class _Fleet:
                 i = int(round(t / self.prm.Ts))  # the Ts grid's samples recorded so far: 0..i
                 tr = self.replanner.replan(d, t, self.states[d]["x"], v0, a0, dev, past=self.P[:, : i + 1])
                 self.triggers.append(tr)
+                self.stopped.pop(d, None)  # a reconnection (or the plan) replaces a hold
+                if tr.action == "hold":
+                    self.stopped[d] = "hold"
                 now[d] = self.ref.at(d, t)  # the new segment (or the plan again) from t on
                 if tr.replanned:
                     self.pending = [p for p in self.pending if p.drone != tr.drone]  # superseded

@@ -30,6 +30,12 @@ velocity). Only the sub-formulas the two futures change are compared, the smalle
 the segment must win by ``accept_margin_m``. ``accept="always"`` is Sec. IV-B: every checked
 segment is flown. Triggers are also held while a push still acts (``hold_force_N``, default 3 N),
 so the replanner plans once the controller has stopped fighting it.
+
+Beyond the paper, for link dropouts (``yield_to_silent``): a drone whose link is down hovers where
+its reference was, out of the ground station's reach. Every prediction of the replanner takes it
+there, and a linked drone whose reference would come within delta_min + margin of it in the next
+``yield_horizon_s`` gives way: it stops and holds, until its plan is clear of the silent drone, then
+reconnects to the plan like after any trigger.
 """
 
 from __future__ import annotations
@@ -104,6 +110,13 @@ class ReplannerConfig:
     # recover_hold_s, then back to a topic waypoint of the plan; flown when predicted better, as any segment
     recover: bool = True
     recover_hold_s: float = option(0.5, ge=0)
+    # beyond the paper: a drone whose link is down hovers where its reference was when the link went, and
+    # the ground station cannot reach it. A linked drone whose reference comes within delta_min + margin_m
+    # of that point in the next yield_horizon_s stops (a checked segment to rest) and holds there; it
+    # goes on (a reconnection to the plan, as after any trigger) once its plan is clear of every silent
+    # drone for yield_horizon_s. False: linked drones fly on as if every drone followed the plan
+    yield_to_silent: bool = True
+    yield_horizon_s: float = option(3.0, gt=0)
 
     def __post_init__(self):
         check_instance(self, "flight.replanner", ReplannerError)
@@ -132,7 +145,10 @@ class Trigger:
     deviation_m: float  # |p_measured - p_reference| at t
     rejoin_t: float  # time of the topic waypoint rejoined (NaN when no replan was accepted)
     replanned: bool  # a checked segment was handed to the drone
-    action: str  # "replanned", "back_to_plan" (no feasible reconnection: track the original plan again)
+    # "replanned", "back_to_plan" (no feasible reconnection: track the original plan again), "hold" (nothing
+    # checked and the return beyond the vehicle: stopped, tried again at the next check), "give_way" (stopped
+    # and holding clear of a silent drone), "no_way" (a give-way with no checked stop: flies on)
+    action: str
     latency_ms: float  # wall time from the trigger to the decision (solve and exact checks)
     solve_ms: float  # time inside IPOPT (sum over the tried waypoints)
     tried: int  # topic waypoints tried
@@ -160,6 +176,10 @@ class Replanner:
         self.plan = ref.plan
         self._nlps: dict[int, dict] = {}
         self.prepare_s = 0.0
+        # the drones whose link is down (0-based) and the point each hovers at, as the ground station knows
+        # them at the current check (set by the flight): every prediction of another drone's future takes
+        # a silent drone there for the longest window, in place of its reference
+        self.silent: dict[int, np.ndarray] = {}
         # the margin the replanner aims for: no more than the plan's own exact robustness
         self.r_cap = float(scn.mission.robustness(Signal(ref.plan.p, scn.params.Ts)))
         from towerbench.sim.vehicle import F450
@@ -194,11 +214,14 @@ class Replanner:
         need = window / self.cfg.knot_dt - 1e-9
         return next((n for n in SEGMENT_LADDER if n >= need), math.ceil(need))
 
+    def longest(self) -> float:
+        """The longest window a trigger plans (s): to the last topic waypoint it may try."""
+        return self.cfg.min_lead_s + (1 + self.cfg.lookahead) * self.cfg.T_g
+
     def prepare(self) -> None:
         """Build the NLP of every chain length a trigger can need (before the flight)."""
         t0 = time.perf_counter()
-        hi = self.cfg.min_lead_s + (1 + self.cfg.lookahead) * self.cfg.T_g
-        for n in sorted({self.n_segments(k * self.cfg.T_e) for k in range(1, self._steps(hi) + 1)}):
+        for n in sorted({self.n_segments(k * self.cfg.T_e) for k in range(1, self._steps(self.longest()) + 1)}):
             self._nlp(n)
         self.prepare_s = time.perf_counter() - t0
 
@@ -312,6 +335,15 @@ class Replanner:
             return Trigger(drone + 1, t, deviation, legs[-1][0], True, "replanned",
                            1e3 * (time.perf_counter() - t_start), clock["solve_ms"], clock["tried"], clock["status"],
                            predicted_segment_m=best[0], predicted_return_m=best[1], detour=name)
+        if judge is not None and judge.beyond and math.isnan(best[0]):
+            # nothing checked, and the controller's return asks more thrust than the vehicle has: rather
+            # than that chase (which tilts the drone over), it stops and holds, and the next check tries again
+            stop = self._stop(drone, t, p, v0, a0, t + cfg.T_e, clock)
+            if stop is not None:
+                self.ref.add(drone, stop)
+                return Trigger(drone + 1, t, deviation, math.nan, False, "hold",
+                               1e3 * (time.perf_counter() - t_start), clock["solve_ms"], clock["tried"],
+                               f"{clock['status']}; the return is beyond the vehicle: stopped")
         # no checked (or no better) reconnection: the original plan, which satisfied the mission, is the
         # reference again, and the controller pulls the drone back to it
         self.ref.add(drone, Segment.back_to_plan(t))
@@ -319,11 +351,11 @@ class Replanner:
                        1e3 * (time.perf_counter() - t_start), clock["solve_ms"], clock["tried"], clock["status"],
                        predicted_segment_m=best[0], predicted_return_m=best[1])
 
-    def _chain(self, drone: int, t: float, p, v, a, legs, clock: dict) -> Segment | None:
+    def _chain(self, drone: int, t: float, p, v, a, legs, clock: dict, rejoin: bool = True) -> Segment | None:
         """One segment from the state (p, v, a) at t through ``legs``: [(time, goal state {p, v, a} (1, 3) each)],
-        the last goal a waypoint of the plan. A goal equal to the one before it (the same position, at rest) is
-        held in place; every other leg is one solve of the window's NLP, the last one tracking the plan. None
-        when a solve gives no finite knots."""
+        the last goal a waypoint of the plan (``rejoin``; else every leg tracks its own straight primitive). A
+        goal equal to the one before it (the same position, at rest) is held in place; every other leg is one
+        solve of the window's NLP, the last one tracking the plan. None when a solve gives no finite knots."""
         ts, ks = [np.array([t])], [np.stack([p, v, a], axis=1)[:, :, None]]  # (3 axes, 3 comps, 1)
         t0, s0 = t, (p, v, a)
         for k, (t1, goal) in enumerate(legs):
@@ -333,7 +365,7 @@ class Replanner:
                 kt = np.linspace(t0, t1, n + 1)[1:]
                 kn = np.repeat(np.stack(g, axis=1)[:, :, None], kt.size, axis=2)
             else:
-                leg = self._leg(drone, t0, s0, t1, g, clock, track_plan=k == len(legs) - 1)
+                leg = self._leg(drone, t0, s0, t1, g, clock, track_plan=rejoin and k == len(legs) - 1)
                 if leg is None:
                     return None
                 kt, kn = leg.knot_t[1:], leg.knots[:, :, 1:]
@@ -374,7 +406,7 @@ class Replanner:
         lbg = np.concatenate([np.tile(-hull, 3), np.zeros(nlp["n_ws"] + nlp["n_obs"]), np.full(nlp["n_sep"], sep)])
         ubg = np.concatenate([np.tile(hull, 3), np.full(nlp["n_ws"] + nlp["n_obs"] + nlp["n_sep"], np.inf)])
         times = t + h * nlp["s"]
-        others = [self.ref.at(k, times)["p"] for k in range(self.scn.n_drones) if k != drone]
+        others = [self._other(k, times) for k in range(self.scn.n_drones) if k != drone]
         dt_s = W / (M - 1)
         track = self.ref.planned(drone, times)["p"] if track_plan else prim.sample((times - t)[:, None])["p"]
         par = np.concatenate([*(o.T.reshape(-1) for o in others), track.T.reshape(-1),
@@ -395,7 +427,7 @@ class Replanner:
         topic waypoints that ``rejoin_times`` gives from there; arriving as early as the speed limit
         allows, or half as fast again."""
         prm, cfg = self.scn.params, self.cfg
-        longest = cfg.min_lead_s + (1 + cfg.lookahead) * cfg.T_g  # the windows the prepared NLPs cover
+        longest = self.longest()  # the windows the prepared NLPs cover
         rest = np.zeros((1, 3))
         for tg in self.scn.route(drone + 1):
             name = f"reach_{tg.region.name}"
@@ -424,6 +456,9 @@ class Replanner:
         if past is not None:
             base[:, : past.shape[1]] = past
         after = grid >= t - 1e-9
+        for k, h in self.silent.items():  # a silent drone hovers, for the windows planned now
+            if k != drone:
+                base[k, after & (grid <= t + self.longest() + 1e-9)] = h
         plan = self.ref.planned(drone, grid[after])
         now = self.ref.planned(drone, [t])
         err = np.stack([p - now["p"][0], v - now["v"][0]], axis=1)  # (3 axes, e and e')
@@ -438,6 +473,60 @@ class Replanner:
         need = plan["a"] - self._kp * e - self._kd * de + np.array([0.0, 0.0, 9.81])
         beyond = float(np.linalg.norm(need, axis=1).max(initial=0.0)) > self.thrust_accel
         return _Judge(self.scn, grid, drone, base, after, plan["p"], ret, beyond)
+
+    def _other(self, k: int, times: np.ndarray) -> np.ndarray:
+        """Drone k's positions at ``times`` (inside one window) as the ground station predicts them: its reference,
+        or, while its link is down, the point it hovers at."""
+        if k in self.silent:
+            return np.repeat(self.silent[k][None, :], np.size(times), axis=0)
+        return self.ref.at(k, times)["p"]
+
+    # silent drones ---------------------------------------------------------------------------
+    def conflict(self, drone: int, t: float, planned: bool = False) -> bool:
+        """Whether drone ``drone``'s reference (``planned``: its original plan) comes within delta_min + margin_m
+        of a silent drone's hover point in the next ``yield_horizon_s``, on the Ts grid."""
+        others = [h for k, h in self.silent.items() if k != drone]
+        if not others:
+            return False
+        prm = self.scn.params
+        times = np.arange(t, min(t + self.cfg.yield_horizon_s, prm.T) + 1e-9, prm.Ts)
+        q = (self.ref.planned if planned else self.ref.at)(drone, times)["p"]
+        lim = prm.delta_min + self.cfg.margin_m
+        return any(float(np.linalg.norm(q - h, axis=1).min()) < lim for h in others)
+
+    def give_way(self, drone: int, t: float, p: np.ndarray, v: np.ndarray, a: np.ndarray,
+                 deviation: float) -> Trigger:
+        """Drone ``drone`` (0-based) gives way to a silent drone: from its measured state at t to rest, along its
+        heading (as far as a constant deceleration takes it), then held there to the end of the longest window.
+        Laid on its reference when the exact checks pass (the silent drones at their hover points); not judged
+        against the controller's return, which is the flight into the silent drone."""
+        t_start = time.perf_counter()
+        prm = self.scn.params
+        v0 = np.clip(v, -0.999 * prm.v_max, 0.999 * prm.v_max)
+        a0 = np.clip(a, -0.999 * prm.a_max, 0.999 * prm.a_max)
+        clock = {"solve_ms": 0.0, "tried": 1, "status": ""}
+        segm = self._stop(drone, t, p, v0, a0, t + self.longest(), clock)
+        ok = segm is not None
+        if ok:
+            self.ref.add(drone, segm)
+        else:
+            clock["status"] = f"{clock['status'] or 'no time left'}; no checked stop: flies on"
+        return Trigger(drone + 1, t, deviation, math.nan, False, "give_way" if ok else "no_way",
+                       1e3 * (time.perf_counter() - t_start), clock["solve_ms"], 1, clock["status"])
+
+    def _stop(self, drone: int, t: float, p, v, a, until: float, clock: dict) -> Segment | None:
+        """From the state (p, v, a) at t to rest, along its heading as far as a constant deceleration takes it
+        (at least min_lead_s, on the T_e grid), held there to ``until`` (at most the mission's end; at least the
+        stop's end). None when it fails the exact checks or no time is left."""
+        prm, cfg = self.scn.params, self.cfg
+        w = cfg.T_e * math.ceil(max(cfg.min_lead_s, 2.0 * float(np.linalg.norm(v)) / prm.a_max) / cfg.T_e - 1e-9)
+        if t + w > prm.T - 1e-9:
+            return None
+        rest = np.zeros((1, 3))
+        at = {"p": (p + 0.5 * w * v)[None, :], "v": rest, "a": rest}
+        legs = [(t + w, at)] + ([(min(prm.T, until), at)] if until > t + w + 1e-9 else [])
+        segm = self._chain(drone, t, p, v, a, legs, clock, rejoin=False)
+        return segm if segm is not None and self.check(drone, segm) else None
 
     def check(self, drone: int, seg: Segment) -> bool:
         """Exact checks of a replanned segment: bounds (extrema), obstacles, workspace, separation (Ts grid)."""
@@ -457,7 +546,7 @@ class Replanner:
             if np.any(np.max(P @ o.A.T - o.b[None, :], axis=1) <= 0):
                 return False
         for k in range(self.scn.n_drones):
-            if k != drone and np.any(np.linalg.norm(P - self.ref.at(k, times)["p"], axis=1) < prm.delta_min):
+            if k != drone and np.any(np.linalg.norm(P - self._other(k, times), axis=1) < prm.delta_min):
                 return False
         return True
 
