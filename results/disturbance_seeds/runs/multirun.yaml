@@ -25,7 +25,7 @@ hydra:
       method: stl
       flight: random_dropouts
       flight.replanner.enabled: true,false
-      seed: range(0,5)
+      seed: range(0,10)
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -113,7 +113,7 @@ hydra:
     - hydra.launcher.n_jobs=2
     task:
     - experiment=dropout_seeds_4d8t
-    - runs_dir=/tmp/towerbench-seeds-CrsBdy/runs
+    - runs_dir=/tmp/towerbench-seeds-4fBHta/runs
   job:
     name: __main__
     chdir: false
@@ -139,12 +139,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-seeds-CrsBdy/tree
+    cwd: /tmp/towerbench-seeds-4fBHta/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-seeds-CrsBdy/tree/conf
+    - path: /tmp/towerbench-seeds-4fBHta/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -365,7 +365,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-seeds-CrsBdy/runs
+runs_dir: /tmp/towerbench-seeds-4fBHta/runs
 force: false
 harness:
   isolate: true
