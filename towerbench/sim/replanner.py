@@ -292,11 +292,8 @@ class Replanner:
         ``past``: the flown positions of every drone on the Ts grid up to t, (D, i + 1, 3); the predictions
         of ``accept="better"`` take the flown past from it (without it, the references' past)."""
         t_start = time.perf_counter()
-        prm, cfg = self.scn.params, self.cfg
-        # the measured state may be outside the bounds (the drone was pushed); the reference
-        # starts from it clipped to the bounds, and the controller absorbs the difference
-        v0 = np.clip(v, -0.999 * prm.v_max, 0.999 * prm.v_max)
-        a0 = np.clip(a, -0.999 * prm.a_max, 0.999 * prm.a_max)
+        cfg = self.cfg
+        v0, a0 = self._within_bounds(v, a)
         clock = {"solve_ms": 0.0, "tried": 0, "status": "no topic waypoint ahead"}
         judge = self._judge(drone, t, p, v, past) if cfg.accept == "better" else None
         best = (math.nan, math.nan)
@@ -501,9 +498,7 @@ class Replanner:
         Laid on its reference when the exact checks pass (the silent drones at their hover points); not judged
         against the controller's return, which is the flight into the silent drone."""
         t_start = time.perf_counter()
-        prm = self.scn.params
-        v0 = np.clip(v, -0.999 * prm.v_max, 0.999 * prm.v_max)
-        a0 = np.clip(a, -0.999 * prm.a_max, 0.999 * prm.a_max)
+        v0, a0 = self._within_bounds(v, a)
         clock = {"solve_ms": 0.0, "tried": 1, "status": ""}
         segm = self._stop(drone, t, p, v0, a0, t + self.longest(), clock)
         ok = segm is not None
@@ -512,7 +507,13 @@ class Replanner:
         else:
             clock["status"] = f"{clock['status'] or 'no time left'}; no checked stop: flies on"
         return Trigger(drone + 1, t, deviation, math.nan, False, "give_way" if ok else "no_way",
-                       1e3 * (time.perf_counter() - t_start), clock["solve_ms"], 1, clock["status"])
+                       1e3 * (time.perf_counter() - t_start), clock["solve_ms"], clock["tried"], clock["status"])
+
+    def _within_bounds(self, v: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """A measured velocity and acceleration clipped inside the bounds: the measured state may be outside them
+        (the drone was pushed); a segment starts from it clipped, and the controller absorbs the difference."""
+        prm = self.scn.params
+        return (np.clip(v, -0.999 * prm.v_max, 0.999 * prm.v_max), np.clip(a, -0.999 * prm.a_max, 0.999 * prm.a_max))
 
     def _stop(self, drone: int, t: float, p, v, a, until: float, clock: dict) -> Segment | None:
         """From the state (p, v, a) at t to rest, along its heading as far as a constant deceleration takes it
