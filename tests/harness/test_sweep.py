@@ -29,19 +29,24 @@ def _rows(runs):
     return pd.read_csv(runs / "tables" / "runs.csv")
 
 
+# the smoke sweep's methods and seeds on the tests' small scene (the sweep itself is make smoke's, in CI)
+MINI = (f"hydra.searchpath=[file://{ROOT / 'tests' / 'conf'}]", "scenario=mini_flight")
+
+
 def test_joblib_sweep_then_cached_then_changed(tmp_path):
     runs = tmp_path / "runs"
-    first = _app("experiment=smoke", f"runs_dir={runs}", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2")
+    first = _app("experiment=smoke", *MINI, f"runs_dir={runs}", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2")
     assert first.returncode == 0, first.stderr
     assert "6 runs: 0 cached, 6 to run" in first.stdout
     assert "sweep finished: 6 runs:" in first.stdout
     df = _rows(runs)
     stl = df[df.method != "rrtstar"]
     assert len(df) == 6 and sorted(stl["seed"]) == [0, 0, 1, 1] and set(stl["status"]) == {"solved"} and stl["success"].all()
-    again = _app("experiment=smoke", f"runs_dir={runs}", "hydra/launcher=joblib")
+    assert set(df["scenario"]) == {"mini_flight"}
+    again = _app("experiment=smoke", *MINI, f"runs_dir={runs}", "hydra/launcher=joblib")
     assert "6 runs: 6 cached, 0 to run" in again.stdout, again.stdout
     assert "SUCCESS" not in again.stdout  # nothing planned
-    changed = _app("experiment=smoke", f"runs_dir={runs}", "method=stl", "seed=0", "method.reg_weight=2e-4")
+    changed = _app("experiment=smoke", *MINI, f"runs_dir={runs}", "method=stl", "seed=0", "method.reg_weight=2e-4")
     assert "1 runs: 0 cached, 1 to run" in changed.stdout, changed.stdout
     df2 = _rows(runs)
     assert len(df2) == 7  # the changed run has a directory of its own; the others are kept

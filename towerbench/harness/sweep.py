@@ -51,10 +51,12 @@ def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
     from towerbench.harness.run import cached_row
     from towerbench.harness.config import config_hash, harness_of, run_dir_of
 
+    # the configs the command line added (hydra.searchpath: a planner or scenario of one's own) compose here too
+    search = [o for o in config.hydra.overrides.hydra if o.split("=", 1)[0].lstrip("+~") == "hydra.searchpath"]
     cached = 0
     for job in jobs:
         try:
-            cfg = compose(config_name="config", overrides=job)
+            cfg = compose(config_name="config", overrides=[*job, *search])
             chash = config_hash(cfg)
             if not cfg.get("force") and cached_row(run_dir_of(cfg, chash), chash, harness_of(cfg).timeout_s):
                 cached += 1
