@@ -21,7 +21,7 @@ def _readme_examples() -> list[str]:
     return blocks
 
 
-def test_the_readme_example_runs_and_saves_the_run_the_cli_would_make(tmp_path):
+def test_the_readme_examples_run_and_save_the_run_the_cli_would_make(tmp_path):
     proc = subprocess.run([sys.executable, "-c", _readme_examples()[0]], cwd=tmp_path, capture_output=True, text=True,
                           timeout=600)
     assert proc.returncode == 0, proc.stderr
@@ -41,6 +41,13 @@ def test_the_readme_example_runs_and_saves_the_run_the_cli_would_make(tmp_path):
     collect = subprocess.run([sys.executable, "-m", "towerbench.collect", str(tmp_path / "runs"), "--out",
                               str(tmp_path / "tables")], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert collect.returncode == 0 and "skip" not in collect.stderr.lower(), collect.stderr
+    # the second example (a mission scored, a saved run loaded) runs beside the first one's runs, as a reader would
+    proc = subprocess.run([sys.executable, "-c", _readme_examples()[1]], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    assert "Scenario('power_tower_2d4t_short': 2 drones, 4 targets, 6 obstacles" in proc.stdout
+    assert "Score(robustness=+" in proc.stdout and "satisfied=True" in proc.stdout
+    assert "power_tower_2d4t_short" in proc.stdout.splitlines()[-1] or "solved" in proc.stdout
 
 
 def test_bad_choices_are_the_clis_errors():
@@ -52,16 +59,6 @@ def test_bad_choices_are_the_clis_errors():
         tb.plan("no_such_tower")
     with pytest.raises(ValueError, match="seed must be an integer"):
         tb.plan("power_tower_2d4t_short", seed=-1)
-
-
-def test_the_readme_mission_score_and_load_example_runs(tmp_path):
-    first, second = _readme_examples()
-    assert subprocess.run([sys.executable, "-c", first], cwd=tmp_path, capture_output=True, timeout=600).returncode == 0
-    proc = subprocess.run([sys.executable, "-c", second], cwd=tmp_path, capture_output=True, text=True, timeout=600)
-    assert proc.returncode == 0, proc.stderr
-    assert "Scenario('power_tower_2d4t_short': 2 drones, 4 targets, 6 obstacles" in proc.stdout
-    assert "Score(robustness=+" in proc.stdout and "satisfied=True" in proc.stdout
-    assert "power_tower_2d4t_short" in proc.stdout.splitlines()[-1] or "solved" in proc.stdout
 
 
 def test_a_mission_of_your_own_is_planned_and_named_in_the_row():

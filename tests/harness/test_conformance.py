@@ -11,6 +11,9 @@ from conftest import ROOT
 
 EXAMPLE = ROOT / "examples" / "waypoints"
 TEST_CONF = ROOT / "tests" / "conf"
+# the built-in methods and the broken ones are checked on the tests' small scene (2 drones, one target each, T = 12 s):
+# the contract is the same on every scene, the plans are cheaper; the example planner keeps check_method's default
+MINI = [f"hydra.searchpath=[file://{TEST_CONF}]", "scenario=mini_flight"]
 
 
 def _check(*args, pythonpath=()):
@@ -35,7 +38,7 @@ CHECKS = ("the config builds and validate accepts it", "validate refuses an unkn
 @pytest.mark.parametrize("args", [["method=stl"], ["method=stl_energy"], ["method=rrtstar", "method.motion_checks_per_leg=300"],
                                   ["method=stl_milp", "method.time_limit_s=15"]], ids=lambda a: a[0])
 def test_every_built_in_method_keeps_the_contract(args):
-    proc = _check(*args)
+    proc = _check(*MINI, *args)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     seen = _lines(proc)
     assert set(seen) == set(CHECKS), seen
@@ -54,13 +57,13 @@ def test_the_example_planner_outside_the_package_keeps_the_contract():
 @pytest.mark.parametrize("method, failing", [("off_grid", "plan returns a PlanResult on the Ts grid"),
                                              ("unseeded", "the same seed gives the same trajectory")])
 def test_a_method_that_breaks_the_contract_is_told_which_check_failed(method, failing):
-    proc = _check(f"hydra.searchpath=[file://{TEST_CONF}]", f"method={method}", pythonpath=[ROOT / "tests"])
+    proc = _check(*MINI, f"method={method}", pythonpath=[ROOT / "tests"])
     assert proc.returncode == 1, proc.stdout + proc.stderr
     seen = _lines(proc)
     assert [k for k, v in seen.items() if v == "FAIL"] == [failing], proc.stdout
     assert proc.stdout.strip().endswith("1 checks failed")
     if method == "off_grid":
-        assert "p has shape (2, 720, 3), not (2, 721, 3)" in proc.stdout
+        assert "p has shape (2, 240, 3), not (2, 241, 3)" in proc.stdout
 
 
 def test_a_config_that_does_not_build_is_the_first_and_only_check():

@@ -136,10 +136,10 @@ def test_bad_fleet_sizes_through_the_cli(tmp_path, override, message):
 @pytest.mark.parametrize("sig, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code):
     runs = tmp_path / "runs"
-    # the second job naps 20 s before it plans (tests/bad_methods.py), so the signal lands mid-plan
-    # however fast the first one is (stl on the short scenario takes about a second)
+    # the second job naps 8 s before it plans (tests/bad_methods.py), so the signal, 2 s after the first job's
+    # row, lands mid-run however fast the first one is (stl on the short scenario takes about a second)
     cmd = [sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF), "experiment=smoke",
-           "method=stl,slow_hover", "seed=0", f"runs_dir={runs}"]
+           "method=stl,napping_hover", "seed=0", f"runs_dir={runs}"]
     # SIGINT as a terminal gives it: a shell without job control starts background jobs with SIGINT
     # ignored, and Python then keeps ignoring it (so the test does not depend on how it is launched)
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV,
@@ -156,7 +156,7 @@ def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code)
     assert proc.returncode == code, (out, err)
     assert [p for p in runs.rglob("*.tmp")] == []
     assert list((runs / ".staging").iterdir()) == []  # the interrupted run's stage went with it
-    assert not (runs / "power_tower_2d4t_short" / "slow_hover").exists()  # nothing half-written in place
+    assert not (runs / "power_tower_2d4t_short" / "napping_hover").exists()  # nothing half-written in place
     json.loads(first.read_text())  # whole, parseable
     again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600, env=ENV)
     assert "2 runs: 1 cached, 1 to run" in again.stdout, again.stdout
