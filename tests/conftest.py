@@ -48,3 +48,38 @@ def find_run(runs, scenario: str, method: str, seed: int = 0, overrides: str = "
             if json.loads(p.read_text()).get("overrides", "") == overrides]
     assert len(hits) == 1, f"{len(hits)} runs of {scenario}/{method}/seed{seed} with overrides {overrides!r}: {hits}"
     return hits[0]
+
+
+def main_in_process(capfd, monkeypatch, *args):
+    """(exit code, stdout, stderr) of ``towerbench ARGS``, called as towerbench.__main__.main() in this process.
+
+    The same entry point, parsing, checks, messages and exit code as a fresh ``python -m towerbench`` (which costs
+    about 2 s of start-up and imports a call); the SIGTERM handler, stop record, YAML limits' exit code,
+    HYDRA_FULL_ERROR and logging set-up (Hydra's job_logging) it leaves are undone."""
+    import logging
+    import signal
+    import sys
+
+    import towerbench.__main__ as entry
+    from towerbench.harness import isolate, limits
+
+    monkeypatch.setattr(limits, "_EXIT", limits._EXIT)  # main makes a refused YAML file end the process (exit 2)
+    monkeypatch.setattr(sys, "argv", ["towerbench", *args])
+    if "HYDRA_FULL_ERROR" not in os.environ:  # main sets it; the test's later subprocesses get what they had
+        monkeypatch.delenv("HYDRA_FULL_ERROR", raising=False)
+    monkeypatch.setattr(isolate, "_REQUESTED", [])
+    monkeypatch.chdir(ROOT)
+    before = signal.getsignal(signal.SIGTERM)
+    root = logging.getLogger()
+    handlers, level = list(root.handlers), root.level
+    capfd.readouterr()
+    try:
+        entry.main()
+        code = 0
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else 1
+    finally:
+        signal.signal(signal.SIGTERM, before)
+        root.handlers[:], root.level = handlers, level
+    out, err = capfd.readouterr()
+    return code, out, err

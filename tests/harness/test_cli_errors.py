@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, main_in_process
 
 
 def _app(*args, cwd=ROOT):
@@ -66,13 +66,28 @@ def _files(root):
     ("+scenario.mission.reach_tr1='" + "(" * 3000 + "in(tr1)" + ")" * 3000 + "'",
      "scenario.mission.reach_tr1: 1:101: formula nested deeper than 100 levels"),
 ])
-def test_bad_value_is_rejected_and_nothing_is_lost(earlier_run, override, message):
+def test_bad_value_is_rejected_and_nothing_is_lost(earlier_run, override, message, capfd, monkeypatch):
     runs, before = earlier_run
-    proc = _app(*override.split(" "), f"runs_dir={runs}")
-    assert proc.returncode == 2, (proc.stdout, proc.stderr)
-    assert message in proc.stderr
-    assert proc.stderr.strip().count("\n") == 0  # one line
+    args = (*override.split(" "), f"runs_dir={runs}")
+    if override in THROUGH_A_PROCESS:
+        proc = _app(*args)
+        code, out, err = proc.returncode, proc.stdout, proc.stderr
+    else:
+        code, out, err = main_in_process(capfd, monkeypatch, *args)
+    assert code == 2, (out, err)
+    assert message in err
+    assert err.strip().count("\n") == 0  # one line
     assert _files(runs) == before  # nothing written anywhere, earlier results untouched
+
+
+# these go through a fresh `python -m towerbench` as a user types them (the exit status is the process's);
+# the other cases call the same entry point, towerbench.__main__.main, in the test's process (a process's start
+# and imports cost about 2 s each, the validation a tenth of that): the same parsing, checks, message and exit code
+THROUGH_A_PROCESS = {"scenario.params.Ts=-0.1", "method.knot_dt=0.7", "seed=abc", "method.linear_solver=bogus",
+                     "flight=nominal flight.rate_hz=20000", "scenario.obstacles.0.prism.sides=100000",
+                     "+scenario.mission.reach_tr1='" + "(" * 3000 + "in(tr1)" + ")" * 3000 + "'"}
+
+
 
 
 def test_unknown_scenario_is_a_hydra_error(tmp_path):

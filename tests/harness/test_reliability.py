@@ -9,7 +9,7 @@ import time
 
 import pytest
 
-from conftest import ROOT, find_run
+from conftest import main_in_process, ROOT, find_run
 
 TEST_CONF = ROOT / "tests" / "conf"
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
@@ -18,6 +18,16 @@ ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
 def _app(*args, timeout=600, env=None):
     return subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF), *args], cwd=ROOT,
                           capture_output=True, text=True, timeout=timeout, env={**ENV, **(env or {})})
+
+
+def _cli(fresh: bool, capfd, monkeypatch, *args):
+    """(exit code, stdout, stderr) of ``towerbench ARGS``: as a fresh process, or through the same entry point in
+    this one (tests/conftest.py: main_in_process), which costs a tenth as much."""
+    if not fresh:
+        return main_in_process(capfd, monkeypatch, *args)
+    proc = subprocess.run([sys.executable, "-m", "towerbench", *args], cwd=ROOT, capture_output=True, text=True,
+                          timeout=120, env=ENV)
+    return proc.returncode, proc.stdout, proc.stderr
 
 
 def _row(runs, scenario, method):
@@ -89,10 +99,12 @@ def test_a_mission_that_cannot_be_met_is_never_a_success(tmp_path):
     ("+scenario.mission.home_d1='F[24,35.01](in(home1))'", "interval [24, 35.01] is off the Ts = 0.05 s grid"),
     ("+scenario.mission.home_d1=''", "scenario.mission.home_d1: 1:1: empty mission"),
 ])
-def test_bad_geometry_and_mission_through_the_cli(tmp_path, override, message):
-    proc = _app("scenario=power_tower_2d4t_short", override, f"runs_dir={tmp_path}")
-    assert proc.returncode == 2, proc.stdout + proc.stderr
-    assert message in proc.stderr
+def test_bad_geometry_and_mission_through_the_cli(tmp_path, override, message, capfd, monkeypatch):
+    fresh = override.startswith(("scenario.obstacles.0.prism", "+scenario.mission.home_d1='F[36"))  # two of them
+    code, out, err = _cli(fresh, capfd, monkeypatch, "--config-dir", str(TEST_CONF), "scenario=power_tower_2d4t_short",
+                          override, f"runs_dir={tmp_path}")
+    assert code == 2, out + err
+    assert message in err
     assert not any(p.is_file() for p in tmp_path.rglob("*"))
 
 
@@ -105,7 +117,7 @@ def test_bad_geometry_and_mission_through_the_cli(tmp_path, override, message):
     ("{A: [[1,0,0],[-1,0,0],[0,1,0],[0,-1,0],[0,0,1],[0,0,-1]], b: [1,-2,1,1,1,1]}", "region 'pole' is empty"),
     ("{A: [[1,0,0],[-1,0,0],[0,1,0],[0,-1,0],[0,0,1],[0,0,-1]], b: [1,1,.nan,1,1,1]}", "region 'pole': A and b must be finite"),
 ])
-def test_bad_polytopes_in_a_scenario_file(tmp_path, spec, message):
+def test_bad_polytopes_in_a_scenario_file(tmp_path, spec, message, capfd, monkeypatch):
     conf = tmp_path / "conf" / "scenario"
     conf.mkdir(parents=True)
     body = spec if spec.startswith("vertices") else spec.strip("{}")
@@ -113,10 +125,10 @@ def test_bad_polytopes_in_a_scenario_file(tmp_path, spec, message):
         "defaults:\n  - power_tower_2d4t_short\n  - _self_\nname: bad\nobstacles:\n"
         "  - {name: tower, prism: {center: [7.0, 9.0], apothem: 3.0, sides: 8, z: [0.0, 20.0]}}\n"
         f"  - {{name: pole, {body}}}\n")
-    proc = subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(tmp_path / "conf"), "scenario=bad",
-                           f"runs_dir={tmp_path / 'runs'}"], cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 2, proc.stdout + proc.stderr
-    assert message in proc.stderr
+    code, out, err = _cli(spec.startswith("vertices"), capfd, monkeypatch, "--config-dir", str(tmp_path / "conf"),
+                          "scenario=bad", f"runs_dir={tmp_path / 'runs'}")  # one case as a fresh process
+    assert code == 2, out + err
+    assert message in err
     assert not (tmp_path / "runs").exists() or not any(p.is_file() for p in (tmp_path / "runs").rglob("*"))
 
 
@@ -126,10 +138,11 @@ def test_bad_polytopes_in_a_scenario_file(tmp_path, spec, message):
     ("scenario.n_targets=1", "scenario.n_targets = 1 is fewer than n_drones = 2"),
     ("scenario.n_drones=2.0", "scenario.n_drones must be an integer >= 1 (got 2.0)"),
 ])
-def test_bad_fleet_sizes_through_the_cli(tmp_path, override, message):
-    proc = _app("scenario=tower_family", override, f"runs_dir={tmp_path}")
-    assert proc.returncode == 2, proc.stdout + proc.stderr
-    assert message in proc.stderr
+def test_bad_fleet_sizes_through_the_cli(tmp_path, override, message, capfd, monkeypatch):
+    code, out, err = _cli(override == "scenario.n_drones=0", capfd, monkeypatch, "--config-dir", str(TEST_CONF),
+                          "scenario=tower_family", override, f"runs_dir={tmp_path}")  # one case as a fresh process
+    assert code == 2, out + err
+    assert message in err
 
 
 @pytest.mark.slow

@@ -31,7 +31,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 from towerbench.contract import ANYTIME_FIELDS
 from towerbench.harness.io import _clean, atomic_write_bytes, atomic_write_json
@@ -450,6 +449,8 @@ class RunData:
 
 
 def _states(path: Path, name: str, columns: list[str], n_drones: int) -> tuple[np.ndarray, dict]:
+    import pandas as pd  # here, not at the top: every run's parent and child import this module, few read a run back
+
     try:
         df = pd.read_csv(path / name)
     except (OSError, ValueError) as e:
