@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, main_in_process
 from towerbench.harness import cli
 
 
@@ -52,11 +52,16 @@ def test_version_names_towerbench_and_its_solvers():
                                          "_target_, check_dt_s,"),
     (["scenario.params.TT=3"], "towerbench: error: scenario.params.TT: no such key under scenario.params"),
 ])
-def test_a_misspelt_name_is_one_line_with_the_nearest_names_and_exit_2(tmp_path, args, line):
-    proc = _app(*args, f"runs_dir={tmp_path / 'runs'}")
-    assert proc.returncode == 2, proc.stderr
-    assert proc.stderr.strip().startswith(line), proc.stderr
-    assert len(proc.stderr.strip().splitlines()) == 1 and "Traceback" not in proc.stderr
+def test_a_misspelt_name_is_one_line_with_the_nearest_names_and_exit_2(tmp_path, args, line, capfd, monkeypatch):
+    args = (*args, f"runs_dir={tmp_path / 'runs'}")
+    if args[0] == "method=stll":  # as a fresh process; the others through the same entry point in this one
+        proc = _app(*args)
+        code, err = proc.returncode, proc.stderr
+    else:
+        code, _, err = main_in_process(capfd, monkeypatch, *args)
+    assert code == 2, err
+    assert err.strip().startswith(line), err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
     assert not (tmp_path / "runs").exists()
 
 
