@@ -21,3 +21,4 @@ rest_at_end: true
 threads: 1
 heuristic_effort: 0.5  # HiGHS mip_heuristic_effort
 mip_seed: true        # the run's seed is HiGHS's random_seed
+carry_incumbent: false  # each lazy round starts from the last one's binaries (a partial MIP start)

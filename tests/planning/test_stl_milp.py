@@ -93,6 +93,45 @@ def test_a_milp_plan_is_optimal_sound_and_passes_the_harness():
     assert res.metrics["within_bounds"] and res.metrics["min_separation_m"] >= 3.0
 
 
+def _mini():
+    from omegaconf import OmegaConf
+
+    from towerbench.scenarios import build_scenario
+
+    cfg = OmegaConf.to_container(OmegaConf.load(ROOT / "tests" / "conf" / "scenario" / "mini_flight.yaml"))
+    cfg.pop("_target_")
+    return build_scenario(**cfg)
+
+
+def test_a_lazy_round_starts_from_the_last_rounds_binaries():
+    """carry_incumbent: every round's model names each binary by what it chooses (a disjunction's rank, an atom's
+    key), never by its column, so the last round's binaries are the next round's partial MIP start."""
+    import highspy
+
+    from towerbench.stl import Signal
+
+    scn = _mini()
+    enc = _Encoder(scn, STLMILPPlanner())
+    enc.model(highspy)
+    first = list(enc.bin_keys)
+    enc.model(highspy)
+    assert enc.bin_keys == first  # the same rows: the same names in the same order
+    enc.active.update((key, seg) for key in enc._atoms for seg in range(enc.K - 1))
+    enc.model(highspy)
+    grown = enc.bin_keys
+    assert len(grown) > len(first) and len(set(grown)) == len(grown)
+    assert [k for k in grown if k in set(first)] == first  # every binary of before, in its order, among new ones
+    res = STLMILPPlanner(carry_incumbent=True).plan(scn, seed=0)
+    rounds = res.info["rounds"]
+    assert len(rounds) >= 2 and rounds[0]["carried_binaries"] == 0
+    assert all(r["carried_binaries"] == p["binaries"] for p, r in zip(rounds, rounds[1:]))
+    assert res.solver_status == "Optimal" and rounds[-1]["added"] == 0
+    exact = scn.mission.robustness(Signal(res.trajectory.p, scn.params.Ts))
+    assert exact >= res.info["solver_robustness"] - 1e-6  # sound, as without the start
+    plain = STLMILPPlanner().plan(scn, seed=0)  # the same problem's optimum, within HiGHS's relative gap
+    assert res.info["solver_robustness"] == pytest.approx(plain.info["solver_robustness"], rel=2e-3)
+
+
 @pytest.mark.slow
 def test_a_time_limit_is_a_timeout_row_with_highs_words(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t", "method=stl_milp",

@@ -106,6 +106,10 @@ class STLMILPPlanner:
     threads: int = option(1, ge=1)
     heuristic_effort: float = option(0.5, ge=0, le=1)  # HiGHS's mip_heuristic_effort (its default is 0.05): incumbents matter most here
     mip_seed: bool = True  # the run's seed is HiGHS's random_seed (branching ties); otherwise it is 0
+    # each lazy round after the first starts from the last one's solution: its binaries as a partial MIP start, which
+    # HiGHS completes (the new rows' binaries and every continuous value) by a sub-MIP, so a round does not search
+    # from nothing for what the last one found (off by default until the committed rows are made again with it)
+    carry_incumbent: bool = False
 
     def __post_init__(self):
         check_instance(self, "method")
@@ -149,6 +153,7 @@ class _Rounds:
         self.cfg, self.enc, self.highspy, self.seed = cfg, enc, highspy, seed
         self.build_s, self.solve_s, self.rounds = build_s, 0.0, []
         self.raw, self.x, self.info, self.status = "not solved", None, {}, Status.ERROR
+        self.last: dict | None = None  # the last round's binaries by key, for carry_incumbent
 
     def solve(self, rnd: int) -> dict:
         cfg, enc = self.cfg, self.enc
@@ -161,6 +166,13 @@ class _Rounds:
         h.setOptionValue("random_seed", int(self.seed % 2147483647) if cfg.mip_seed else 0)
         h.setOptionValue("output_flag", False)
         h.setOptionValue("mip_heuristic_effort", float(cfg.heuristic_effort))
+        carried = 0
+        if cfg.carry_incumbent and self.last is not None:
+            idx = [enc.n_cont + i for i, key in enumerate(enc.bin_keys) if key in self.last]
+            if idx:
+                h.setSolution(len(idx), np.asarray(idx, np.int32),
+                              np.asarray([self.last[enc.bin_keys[c - enc.n_cont]] for c in idx], float))
+                carried = len(idx)
         self.build_s += time.perf_counter() - t1
         report_progress(f"HiGHS, lazy round {rnd + 1}: {h.getNumRow()} rows, {h.getNumCol()} columns, "
                         f"{max(1.0, left):.0f} s left")
@@ -177,12 +189,14 @@ class _Rounds:
                             "objective": float(hinfo.objective_function_value) if has_sol else None,
                             "mip_nodes": int(hinfo.mip_node_count)}
         self.rounds.append({"round": rnd + 1, "status": raw, "binaries": enc.n_bin, "rows": enc.n_rows,
-                            "columns": enc.n_cols, "solve_s": round(time.perf_counter() - t2, 3), **info})
+                            "columns": enc.n_cols, "solve_s": round(time.perf_counter() - t2, 3), **info,
+                            **({"carried_binaries": carried} if cfg.carry_incumbent else {})})
         if not has_sol:
             self.status = Status.TIMEOUT if raw in _TIME else (Status.INFEASIBLE if raw == "Infeasible" else Status.ERROR)
             self.x = None
             return {"ok": False}
         self.x = np.asarray(h.getSolution().col_value)
+        self.last = {key: float(round(v)) for key, v in zip(enc.bin_keys, self.x[enc.n_cont:])}
         report_anytime(robustness=float(self.x[enc.rho]), bound=self._bound(hinfo.mip_dual_bound),
                        phase=f"lazy round {rnd + 1}: {raw}")
         if raw in _SOLVED:  # rows are only added: this optimum bounds every later round's
@@ -391,6 +405,8 @@ class _Encoder(Visitor):
         self.rows = _Rows()
         self.n_bin = 0
         self.n_cols = self.n_cont
+        self.bin_keys: list = []  # per binary column (from n_cont on), a key that names it in every round's model
+        self._n_disj = 0
         self._atoms: dict = {}
         self._shared: dict = {}
         self._emitted: set = set()
@@ -425,10 +441,11 @@ class _Encoder(Visitor):
         h.passModel(lp)
         return h
 
-    def _binary(self) -> int:
+    def _binary(self, key) -> int:
         c = self.n_cols
         self.n_cols += 1
         self.n_bin += 1
+        self.bin_keys.append(key)
         return c
 
     def _bound(self, node, k: int, expr: dict, const: float) -> None:
@@ -473,7 +490,10 @@ class _Encoder(Visitor):
         if len(items) == 1:
             self._bound(items[0][0], items[0][1], expr, const)
             return
-        betas = [self._binary() for _ in items]
+        # the traversal makes the same disjunctions in the same order each round (lazy atoms make none): their
+        # binaries are named by their rank
+        betas = [self._binary(("or", self._n_disj + i)) for i in range(len(items))]
+        self._n_disj += len(items)
         self.rows.add({b: 1.0 for b in betas}, 1.0, np.inf)
         for (c, kk), b in zip(items, betas):
             M = self._big_m(self._lower(c))
@@ -529,7 +549,7 @@ class _Encoder(Visitor):
     def _betas(self, key, n: int) -> list[int]:
         """The n binaries of one disjunction, at least one of them 1 (made once per key and model)."""
         if key not in self._shared:
-            betas = [self._binary() for _ in range(n)]
+            betas = [self._binary(("atom", key, i)) for i in range(n)]
             self.rows.add({bb: 1.0 for bb in betas}, 1.0, np.inf)
             self._shared[key] = betas
         return self._shared[key]
