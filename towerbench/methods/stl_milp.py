@@ -108,7 +108,8 @@ class STLMILPPlanner:
     mip_seed: bool = True  # the run's seed is HiGHS's random_seed (branching ties); otherwise it is 0
     # each lazy round after the first starts from the last one's solution: its binaries as a partial MIP start, which
     # HiGHS completes (the new rows' binaries and every continuous value) by a sub-MIP, so a round does not search
-    # from nothing for what the last one found (off by default until the committed rows are made again with it)
+    # from nothing for what the last one found. Off by default: the committed rows were made without it, and on
+    # 4d8t HiGHS's completion of the start overruns time_limit_s (README, "The exact mixed-integer planner")
     carry_incumbent: bool = False
 
     def __post_init__(self):
@@ -170,6 +171,10 @@ class _Rounds:
         if cfg.carry_incumbent and self.last is not None:
             idx = [enc.n_cont + i for i, key in enumerate(enc.bin_keys) if key in self.last]
             if idx:
+                # HiGHS completes the start by a sub-MIP of up to mip_max_start_nodes nodes (500 by default), which
+                # ran past the time limit on 4d8t (killed 460 s into a 300 s budget); 20 nodes still overran there
+                # (350 s and more): one reason the option is off by default
+                h.setOptionValue("mip_max_start_nodes", 20)
                 h.setSolution(len(idx), np.asarray(idx, np.int32),
                               np.asarray([self.last[enc.bin_keys[c - enc.n_cont]] for c in idx], float))
                 carried = len(idx)
