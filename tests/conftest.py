@@ -9,6 +9,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 ROOT = Path(__file__).resolve().parents[1]
 CONF = ROOT / "conf"
+TEST_CONF = ROOT / "tests" / "conf"  # the tests' own configs: scenario mini_flight, the broken methods
 
 
 def box(lo, hi):
@@ -16,21 +17,21 @@ def box(lo, hi):
     return np.vstack([np.eye(3), -np.eye(3)]), np.concatenate([np.asarray(hi, float), -np.asarray(lo, float)])
 
 
-def scenario_cfg(name: str) -> dict:
-    """A scenario config as plain values, with Hydra-style defaults (one level) merged."""
-    raw = OmegaConf.load(CONF / "scenario" / f"{name}.yaml")
+def scenario_cfg(name: str, conf: Path = CONF) -> dict:
+    """A scenario config of ``conf`` as plain values, with Hydra-style defaults (one level) merged."""
+    raw = OmegaConf.load(conf / "scenario" / f"{name}.yaml")
     base = OmegaConf.create()
     for d in raw.get("defaults", []):
         if d != "_self_":
-            base = OmegaConf.merge(base, OmegaConf.create(scenario_cfg(d)))
+            base = OmegaConf.merge(base, OmegaConf.create(scenario_cfg(d, conf)))
     raw.pop("defaults", None)
     return OmegaConf.to_container(OmegaConf.merge(base, raw), resolve=True)
 
 
-def load_scenario(name: str):
+def load_scenario(name: str, conf: Path = CONF):
     from towerbench.scenarios import build_scenario
 
-    cfg = scenario_cfg(name)
+    cfg = scenario_cfg(name, conf)
     cfg.pop("_target_", None)
     return build_scenario(**cfg)
 
@@ -83,3 +84,16 @@ def main_in_process(capfd, monkeypatch, *args):
         root.handlers[:], root.level = handlers, level
     out, err = capfd.readouterr()
     return code, out, err
+
+
+def towerbench_cli(fresh: bool, capfd, monkeypatch, *args, env=None, timeout: float = 300):
+    """(exit code, stdout, stderr) of ``towerbench ARGS``: as a fresh ``python -m towerbench`` (run in ROOT, with
+    ``env`` when given, killed past ``timeout``), or through the same entry point in this process (``main_in_process``)."""
+    import subprocess
+    import sys
+
+    if not fresh:
+        return main_in_process(capfd, monkeypatch, *args)
+    proc = subprocess.run([sys.executable, "-m", "towerbench", *map(str, args)], cwd=ROOT, capture_output=True,
+                          text=True, timeout=timeout, env=env)
+    return proc.returncode, proc.stdout, proc.stderr

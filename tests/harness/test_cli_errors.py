@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, main_in_process
+from conftest import ROOT, towerbench_cli
 
 
 def _app(*args, cwd=ROOT):
@@ -68,12 +68,8 @@ def _files(root):
 ])
 def test_bad_value_is_rejected_and_nothing_is_lost(earlier_run, override, message, capfd, monkeypatch):
     runs, before = earlier_run
-    args = (*override.split(" "), f"runs_dir={runs}")
-    if override in THROUGH_A_PROCESS:
-        proc = _app(*args)
-        code, out, err = proc.returncode, proc.stdout, proc.stderr
-    else:
-        code, out, err = main_in_process(capfd, monkeypatch, *args)
+    code, out, err = towerbench_cli(override in THROUGH_A_PROCESS, capfd, monkeypatch, *override.split(" "),
+                                    f"runs_dir={runs}")
     assert code == 2, (out, err)
     assert message in err
     assert err.strip().count("\n") == 0  # one line
@@ -86,8 +82,6 @@ def test_bad_value_is_rejected_and_nothing_is_lost(earlier_run, override, messag
 THROUGH_A_PROCESS = {"scenario.params.Ts=-0.1", "method.knot_dt=0.7", "seed=abc", "method.linear_solver=bogus",
                      "flight=nominal flight.rate_hz=20000", "scenario.obstacles.0.prism.sides=100000",
                      "+scenario.mission.reach_tr1='" + "(" * 3000 + "in(tr1)" + ")" * 3000 + "'"}
-
-
 
 
 def test_unknown_scenario_is_a_hydra_error(tmp_path):

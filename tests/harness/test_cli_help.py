@@ -5,7 +5,7 @@ import sys
 
 import pytest
 
-from conftest import ROOT, main_in_process
+from conftest import ROOT, towerbench_cli
 from towerbench.harness import cli
 
 
@@ -53,12 +53,8 @@ def test_version_names_towerbench_and_its_solvers():
     (["scenario.params.TT=3"], "towerbench: error: scenario.params.TT: no such key under scenario.params"),
 ])
 def test_a_misspelt_name_is_one_line_with_the_nearest_names_and_exit_2(tmp_path, args, line, capfd, monkeypatch):
-    args = (*args, f"runs_dir={tmp_path / 'runs'}")
-    if args[0] == "method=stll":  # as a fresh process; the others through the same entry point in this one
-        proc = _app(*args)
-        code, err = proc.returncode, proc.stderr
-    else:
-        code, _, err = main_in_process(capfd, monkeypatch, *args)
+    # one case as a fresh process; the others through the same entry point in this one
+    code, _, err = towerbench_cli(args[0] == "method=stll", capfd, monkeypatch, *args, f"runs_dir={tmp_path / 'runs'}")
     assert code == 2, err
     assert err.strip().startswith(line), err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err

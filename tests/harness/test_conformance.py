@@ -7,10 +7,9 @@ import sys
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, TEST_CONF
 
 EXAMPLE = ROOT / "examples" / "waypoints"
-TEST_CONF = ROOT / "tests" / "conf"
 # the built-in methods and the broken ones are checked on the tests' small scene (2 drones, one target each, T = 12 s):
 # the contract is the same on every scene, the plans are cheaper; the example planner keeps check_method's default
 MINI = [f"hydra.searchpath=[file://{TEST_CONF}]", "scenario=mini_flight"]

@@ -10,7 +10,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from conftest import ROOT, main_in_process
+from conftest import ROOT, towerbench_cli
 
 SHORT = "scenario=power_tower_2d4t_short"
 RUN = next((ROOT / "results" / "runs" / "power_tower_2d4t" / "stl").glob("seed0-*"))
@@ -28,11 +28,9 @@ def _py(*args, cwd=ROOT):
     ("method.mu_strategy=fast", "method.mu_strategy must be 'adaptive' or 'monotone' (got 'fast')"),
 ])
 def test_ipopt_options_are_refused_before_anything_runs(tmp_path, override, message, capfd, monkeypatch):
-    if override == "method.mumps_pivot_order=9":  # as a fresh process; the others through main() in this one
-        proc = _py("towerbench", SHORT, override, f"runs_dir={tmp_path}")
-        code, err = proc.returncode, proc.stderr
-    else:
-        code, _, err = main_in_process(capfd, monkeypatch, SHORT, override, f"runs_dir={tmp_path}")
+    # one case as a fresh process; the others through main() in this one
+    code, _, err = towerbench_cli(override == "method.mumps_pivot_order=9", capfd, monkeypatch, SHORT, override,
+                                  f"runs_dir={tmp_path}")
     assert code == 2 and err.strip() == f"towerbench: error: {message}"
     assert not list(tmp_path.rglob("result.json"))
 

@@ -9,9 +9,8 @@ import time
 
 import pytest
 
-from conftest import main_in_process, ROOT, find_run
+from conftest import ROOT, TEST_CONF, find_run, towerbench_cli
 
-TEST_CONF = ROOT / "tests" / "conf"
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
 
 
@@ -21,13 +20,7 @@ def _app(*args, timeout=600, env=None):
 
 
 def _cli(fresh: bool, capfd, monkeypatch, *args):
-    """(exit code, stdout, stderr) of ``towerbench ARGS``: as a fresh process, or through the same entry point in
-    this one (tests/conftest.py: main_in_process), which costs a tenth as much."""
-    if not fresh:
-        return main_in_process(capfd, monkeypatch, *args)
-    proc = subprocess.run([sys.executable, "-m", "towerbench", *args], cwd=ROOT, capture_output=True, text=True,
-                          timeout=120, env=ENV)
-    return proc.returncode, proc.stdout, proc.stderr
+    return towerbench_cli(fresh, capfd, monkeypatch, *args, env=ENV, timeout=120)
 
 
 def _row(runs, scenario, method):

@@ -12,9 +12,8 @@ import time
 import pandas as pd
 import pytest
 
-from conftest import ROOT, find_run
+from conftest import ROOT, TEST_CONF, find_run
 
-TEST_CONF = ROOT / "tests" / "conf"
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
 SHORT = "scenario=power_tower_2d4t_short"
 CACHED = "cached (same config"

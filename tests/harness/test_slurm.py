@@ -16,11 +16,10 @@ import time
 
 import pytest
 
-from conftest import ROOT, find_run
+from conftest import ROOT, TEST_CONF, find_run
 
 pytestmark = pytest.mark.slurm
 
-TEST_CONF = ROOT / "tests" / "conf"
 SHORT = "scenario=power_tower_2d4t_short"
 
 

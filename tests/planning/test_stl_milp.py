@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, TEST_CONF, load_scenario
 from towerbench.methods.stl_milp import STLMILPPlanner, _Encoder
 
 MAST_ONLY = {"obstacles": [{"name": "mast", "box": {"lo": [3.0, 3.5, 0.0], "hi": [4.0, 4.5, 12.0]}}]}
@@ -93,16 +93,6 @@ def test_a_milp_plan_is_optimal_sound_and_passes_the_harness():
     assert res.metrics["within_bounds"] and res.metrics["min_separation_m"] >= 3.0
 
 
-def _mini():
-    from omegaconf import OmegaConf
-
-    from towerbench.scenarios import build_scenario
-
-    cfg = OmegaConf.to_container(OmegaConf.load(ROOT / "tests" / "conf" / "scenario" / "mini_flight.yaml"))
-    cfg.pop("_target_")
-    return build_scenario(**cfg)
-
-
 def test_a_lazy_round_starts_from_the_last_rounds_binaries():
     """carry_incumbent: every round's model names each binary by what it chooses (a disjunction's rank, an atom's
     key), never by its column, so the last round's binaries are the next round's partial MIP start."""
@@ -110,7 +100,7 @@ def test_a_lazy_round_starts_from_the_last_rounds_binaries():
 
     from towerbench.stl import Signal
 
-    scn = _mini()
+    scn = load_scenario("mini_flight", TEST_CONF)
     enc = _Encoder(scn, STLMILPPlanner())
     enc.model(highspy)
     first = list(enc.bin_keys)

@@ -8,9 +8,8 @@ import sys
 import pytest
 
 from browser import RECORDER, chromium
-from conftest import ROOT
+from conftest import ROOT, TEST_CONF
 
-TEST_CONF = ROOT / "tests" / "conf"
 
 
 def _run(*args, cwd=ROOT, env=None):

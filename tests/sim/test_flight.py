@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import ROOT, find_run
+from conftest import ROOT, TEST_CONF, find_run, load_scenario, scenario_cfg
 from towerbench.dynamics import sample_piecewise
 from towerbench.contract import Trajectory
 from towerbench.metrics.energy import QuadrotorEnergyModel
@@ -22,13 +22,7 @@ from towerbench.sim.vehicle import hover_rotor_speed
 
 @pytest.fixture(scope="module")
 def mini():
-    from omegaconf import OmegaConf
-
-    from towerbench.scenarios import build_scenario
-
-    cfg = OmegaConf.to_container(OmegaConf.load(ROOT / "tests" / "conf" / "scenario" / "mini_flight.yaml"))
-    cfg.pop("_target_")
-    return build_scenario(**cfg)
+    return load_scenario("mini_flight", TEST_CONF)
 
 
 def leg_plan(scn, stops_t=(0.0, 4.0, 6.0, 10.0, 12.0)) -> Trajectory:
@@ -377,11 +371,9 @@ def test_a_missed_target_gets_a_detour_that_visits_it():
     """The flown past never entered drone 1's target and the controller's return leaves it before the
     dwell is done: the judge names the target missed, and the flown segment is a detour that holds inside
     it for the dwell, checked, and predicted better than the return. Without ``recover``, no detour."""
-    from omegaconf import OmegaConf
-
     from towerbench.scenarios import build_scenario
 
-    cfg = OmegaConf.to_container(OmegaConf.load(ROOT / "tests" / "conf" / "scenario" / "mini_flight.yaml"))
+    cfg = scenario_cfg("mini_flight", TEST_CONF)
     cfg.pop("_target_")
     cfg["params"]["T"] = 21.0  # time to come back home after the detour (2T/3 on the Ts grid)
     cfg["targets"][0]["window_s"] = [0.0, 10.0]

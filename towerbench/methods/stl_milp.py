@@ -169,15 +169,15 @@ class _Rounds:
         h.setOptionValue("mip_heuristic_effort", float(cfg.heuristic_effort))
         carried = 0
         if cfg.carry_incumbent and self.last is not None:
-            idx = [enc.n_cont + i for i, key in enumerate(enc.bin_keys) if key in self.last]
-            if idx:
+            start = [(enc.n_cont + i, self.last[key]) for i, key in enumerate(enc.bin_keys) if key in self.last]
+            if start:
                 # HiGHS completes the start by a sub-MIP of up to mip_max_start_nodes nodes (500 by default), which
                 # ran past the time limit on 4d8t (killed 460 s into a 300 s budget); 20 nodes still overran there
                 # (350 s and more): one reason the option is off by default
                 h.setOptionValue("mip_max_start_nodes", 20)
-                h.setSolution(len(idx), np.asarray(idx, np.int32),
-                              np.asarray([self.last[enc.bin_keys[c - enc.n_cont]] for c in idx], float))
-                carried = len(idx)
+                cols, vals = zip(*start)
+                h.setSolution(len(start), np.asarray(cols, np.int32), np.asarray(vals, float))
+                carried = len(start)
         self.build_s += time.perf_counter() - t1
         report_progress(f"HiGHS, lazy round {rnd + 1}: {h.getNumRow()} rows, {h.getNumCol()} columns, "
                         f"{max(1.0, left):.0f} s left")
