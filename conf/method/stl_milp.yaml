@@ -21,4 +21,6 @@ rest_at_end: true
 threads: 1
 heuristic_effort: 0.5  # HiGHS mip_heuristic_effort
 mip_seed: true        # the run's seed is HiGHS's random_seed
-carry_incumbent: false  # each lazy round starts from the last one's binaries (a partial MIP start)
+carry_incumbent: true   # each lazy round starts from the last one's solution, repaired into a complete start
+carry_time_s: 20.0    # the time the completion of a carried start may take (then the LP repair)
+stl_start: true       # the stl plan (same seed, within time_limit_s) moved onto this chain is a start of every round

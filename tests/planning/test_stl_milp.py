@@ -111,15 +111,90 @@ def test_a_lazy_round_starts_from_the_last_rounds_binaries():
     grown = enc.bin_keys
     assert len(grown) > len(first) and len(set(grown)) == len(grown)
     assert [k for k in grown if k in set(first)] == first  # every binary of before, in its order, among new ones
-    res = STLMILPPlanner(carry_incumbent=True).plan(scn, seed=0)
+    res = STLMILPPlanner(carry_incumbent=True, stl_start=False).plan(scn, seed=0)
     rounds = res.info["rounds"]
     assert len(rounds) >= 2 and rounds[0]["carried_binaries"] == 0
     assert all(r["carried_binaries"] == p["binaries"] for p, r in zip(rounds, rounds[1:]))
     assert res.solver_status == "Optimal" and rounds[-1]["added"] == 0
     exact = scn.mission.robustness(Signal(res.trajectory.p, scn.params.Ts))
     assert exact >= res.info["solver_robustness"] - 1e-6  # sound, as without the start
-    plain = STLMILPPlanner().plan(scn, seed=0)  # the same problem's optimum, within HiGHS's relative gap
+    plain = STLMILPPlanner(carry_incumbent=False, stl_start=False).plan(scn, seed=0)  # the same optimum, within the gap
     assert res.info["solver_robustness"] == pytest.approx(plain.info["solver_robustness"], rel=2e-3)
+
+
+def test_the_repaired_start_meets_every_row_of_the_grown_model():
+    """carry_incumbent: the start a round gets is complete and feasible for that round's model (every row and
+    column bound, every binary 0 or 1), its rho is what its binaries' rows allow, and the round ends no worse."""
+    import highspy
+
+    scn = load_scenario("mini_flight", TEST_CONF)
+    enc = _Encoder(scn, STLMILPPlanner())
+    h = enc.model(highspy)
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("threads", 1)  # as the planner's: the process's thread pool keeps its first size
+    h.run()
+    x = np.asarray(h.getSolution().col_value)
+    last = {key: float(round(v)) for key, v in zip(enc.bin_keys, x[enc.n_cont:])}
+    before = set(enc.active)
+    assert enc.add_violated(x) > 0  # the first round leaves rows out that its solution comes near
+    CP = enc.control_points(x)  # x itself, with the best face of each new atom, keeps this rho: the LP's floor
+    keep = min([float(x[enc.rho])] + [float(enc._hull_values(enc._atoms[a], CP)[seg])
+                                      for a, seg in enc.active - before])
+    enc.model(highspy)
+    start = enc.repaired_start(highspy, last, x, 60.0)
+    assert start is not None and start.size == enc.n_cols
+    A, lo_r, hi_r, _ = enc._arrays
+    ax = A @ start
+    assert np.all(ax >= lo_r - 1e-6) and np.all(ax <= hi_r + 1e-6)
+    lp = enc._lp(highspy)
+    assert np.all(start >= np.asarray(lp.col_lower_) - 1e-9) and np.all(start <= np.asarray(lp.col_upper_) + 1e-9)
+    assert set(np.unique(start[enc.n_cont:])) <= {0.0, 1.0}
+    assert all(start[enc.n_cont + i] == v for i, k in enumerate(enc.bin_keys) if k in last for v in [last[k]])
+    assert keep - 1e-6 <= start[enc.rho] <= x[enc.rho] + 1e-6  # more rows: rho can only go down
+    res = STLMILPPlanner(carry_incumbent=True, stl_start=False).plan(scn, seed=0)
+    later = res.info["rounds"][1:]
+    assert later and all(r["start_robustness"] is not None and r["objective"] >= r["start_robustness"] - 1e-6
+                         for r in later)
+
+
+def test_a_chain_is_read_off_a_trajectory_and_moved_onto_the_motion_model():
+    """stl_start's parts: the knot states read off a trajectory are the chain that made it; a chain that meets
+    the motion model is its own projection; one that does not (twice as fast) is moved until it does."""
+    import highspy
+
+    scn = load_scenario("mini_flight", TEST_CONF)
+    enc = _Encoder(scn, STLMILPPlanner())
+    h = enc.model(highspy)
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("threads", 1)
+    h.run()
+    x = np.asarray(h.getSolution().col_value)[:enc.n_cont]
+    knots = slice(enc.x0, enc.x0 + enc.n_knots)
+    np.testing.assert_allclose(enc.knots_of(enc.trajectory(x))[knots], x[knots], atol=1e-9)
+    np.testing.assert_allclose(enc.project(highspy, x, 30.0)[knots], x[knots], atol=1e-6)
+    fast = x.copy()
+    fast[knots] *= 2.0  # velocities and accelerations doubled (and positions outside the start's)
+    F = enc.fixed.matrix(enc.n_cont)
+    assert np.any(F @ fast > np.asarray(enc.fixed.hi) + 1e-6) or np.any(F @ fast < np.asarray(enc.fixed.lo) - 1e-6)
+    moved = enc.project(highspy, fast, 30.0)
+    assert moved is not None
+    ax = F @ moved
+    assert np.all(ax <= np.asarray(enc.fixed.hi) + 1e-6) and np.all(ax >= np.asarray(enc.fixed.lo) - 1e-6)
+    assert np.all(moved >= enc.col_lo - 1e-9) and np.all(moved <= enc.col_hi + 1e-9)
+
+
+def test_the_stl_plan_starts_every_round_and_the_optimum_is_the_same():
+    """stl_start: the stl plan, moved onto the MILP's chain and completed with its best binaries, is a start
+    HiGHS takes in every round (no round ends below its start), and the optimum is the one found without it."""
+    scn = load_scenario("mini_flight", TEST_CONF)
+    res = STLMILPPlanner(stl_start=True, carry_incumbent=False).plan(scn, seed=0)
+    info = res.info
+    assert info["stl_start"]["status"] == "solved" and info["stl_start"]["moved_m"] < 1.0
+    assert all(r["start_robustness"] is not None and r["objective"] >= r["start_robustness"] - 1e-6
+               for r in info["rounds"])
+    assert res.solver_status == "Optimal" and info["plan_from"] in ("HiGHS", "stl start")
+    plain = STLMILPPlanner(stl_start=False, carry_incumbent=False).plan(scn, seed=0)
+    assert info["solver_robustness"] == pytest.approx(plain.info["solver_robustness"], rel=2e-3)
 
 
 @pytest.mark.slow

@@ -33,6 +33,20 @@ shrinks to it, and the big-M values with it); the rounds stop when the solution 
 left-out row, and then it is the full problem's solution. HiGHS's status, MIP gap and dual bound
 of the last round are reported verbatim; the harness judges the plan with the exact robustness
 like any other.
+
+Starts (each round is a fresh MILP, which HiGHS would otherwise search from nothing):
+
+* ``carry_incumbent``: the last round's binaries, fixed, and a MIP over the new rows' binaries and
+  the continuous columns (``carry_time_s``); failing that, an LP repair (the new binaries chosen
+  where the last solution is furthest inside, every binary fixed, rho maximised);
+* ``stl_start``: the ``stl`` plan (the same seed, inside the time budget) read off at the knot
+  times, moved by an LP to the nearest chain that meets this motion model, and completed in each
+  round by a MIP over the binaries with the chain fixed. The lazy rows that bind near it are in
+  from the first round.
+
+HiGHS gets the more robust of the starts. A plan cut short by the time limit is the more robust,
+over every row (the left-out lazy ones included, ``_Encoder.full_rho``), of HiGHS's incumbent and
+the completed stl chain; the run's info says which (``plan_from``).
 """
 
 from __future__ import annotations
@@ -106,11 +120,16 @@ class STLMILPPlanner:
     threads: int = option(1, ge=1)
     heuristic_effort: float = option(0.5, ge=0, le=1)  # HiGHS's mip_heuristic_effort (its default is 0.05): incumbents matter most here
     mip_seed: bool = True  # the run's seed is HiGHS's random_seed (branching ties); otherwise it is 0
-    # each lazy round after the first starts from the last one's solution: its binaries as a partial MIP start, which
-    # HiGHS completes (the new rows' binaries and every continuous value) by a sub-MIP, so a round does not search
-    # from nothing for what the last one found. Off by default: the committed rows were made without it, and on
-    # 4d8t HiGHS's completion of the start overruns time_limit_s (README, "The exact mixed-integer planner")
-    carry_incumbent: bool = False
+    # each lazy round after the first starts from the last one's solution, repaired into a complete start
+    # (_Encoder.repaired_start: its binaries kept, the new rows' chosen where it is furthest inside, an LP over the
+    # continuous columns), so a round does not search from nothing for what the last one found
+    carry_incumbent: bool = True
+    # the stl planner's plan (at the run's seed, within time_limit_s) as a start: its knot states at this chain's
+    # knot times, moved by an LP to the nearest chain that meets this motion model, with the binaries that suit it
+    # best. Every round starts from it when it is the better start, and a plan that ends at the time limit is the
+    # best of it and the incumbent by their robustness over every row (lazy ones included)
+    stl_start: bool = True
+    carry_time_s: float = option(20.0, gt=0)  # carry_incumbent: the time the completion of a carried start may take
 
     def __post_init__(self):
         check_instance(self, "method")
@@ -132,17 +151,19 @@ class STLMILPPlanner:
         t0 = time.perf_counter()
         enc = _Encoder(scenario, self)
         run = _Rounds(self, enc, highspy, seed, build_s=time.perf_counter() - t0)
+        if self.stl_start:
+            run.start_from_stl(scenario)
         out = solve_lazily(self.lazy_rounds, run.solve, run.usable, run.grow)
         raw, info = run.raw, run.info
         if out.exhausted and enc.violated_count(run.x):
             raw += f"; lazy rows still violated after {self.lazy_rounds} rounds"
-        x = run.x
+        x, rho, source = run.final()
         traj = enc.trajectory(x) if x is not None else None
-        rho = float(x[enc.rho]) if x is not None else None
-        msg = (f"HiGHS: {raw}; MILP robustness {rho:+.4f}, gap {info.get('mip_gap')}, dual bound "
+        msg = (f"HiGHS: {raw}; MILP robustness {rho:+.4f} ({source}), gap {info.get('mip_gap')}, dual bound "
                f"{info.get('mip_dual_bound'):.4f}" if x is not None else f"HiGHS: {raw}")
         return PlanResult(run.status, traj, raw, sum(r.get("mip_nodes", 0) for r in run.rounds), run.solve_s,
-                          run.build_s, msg, {"rounds": run.rounds, "solver_robustness": rho, **info,
+                          run.build_s, msg, {"rounds": run.rounds, "solver_robustness": rho, "plan_from": source,
+                                             **info, **({"stl_start": run.stl_info} if self.stl_start else {}),
                                              "binaries": enc.n_bin, "lazy_rounds": len(run.rounds)},
                           claimed_robustness=rho, gap=info.get("mip_gap"))
 
@@ -155,30 +176,69 @@ class _Rounds:
         self.build_s, self.solve_s, self.rounds = build_s, 0.0, []
         self.raw, self.x, self.info, self.status = "not solved", None, {}, Status.ERROR
         self.last: dict | None = None  # the last round's binaries by key, for carry_incumbent
+        self.anchor: np.ndarray | None = None  # stl_start: a knot chain (continuous columns) meeting the motion model
+        self.anchor_x: np.ndarray | None = None  # and its completion in the latest round's model
+        self.stl_info: dict = {}
+
+    def start_from_stl(self, scenario: Scenario) -> None:
+        """stl_start: plan with stl (within the time budget, counted in it) and keep its chain, moved onto this
+        one's knots and motion model, as ``anchor``."""
+        from towerbench.methods.stl_planner import STLPlanner
+
+        t = time.perf_counter()
+        budget = max(1.0, self.cfg.time_limit_s - self.solve_s)
+        res = STLPlanner(anytime=False, max_wall_time_s=budget).plan(scenario, seed=self.seed)
+        info = {"status": res.status.value, "time_s": round(time.perf_counter() - t, 3)}
+        if res.trajectory is not None:
+            self.anchor = self.enc.project(self.highspy, self.enc.knots_of(res.trajectory),
+                                           max(1.0, budget - (time.perf_counter() - t)))
+            info["moved_m"] = (None if self.anchor is None else
+                               round(float(np.abs(self.anchor - self.enc.knots_of(res.trajectory))[
+                                   self.enc.x0:self.enc.x0 + self.enc.n_knots].max()), 4))
+        if self.anchor is not None:  # the lazy rows that bind near it are in from the first round: those within
+            # lazy_margin_m of its robustness without them (the lazy rows, the infinity norm above all, may give it
+            # less, and rows within the margin of that would leave out the ones a plan this good needs)
+            self.enc._encode()
+            x = self.enc.completed(self.highspy, self.anchor, max(1.0, budget - (time.perf_counter() - t)))
+            if x is not None:
+                info["lazy_rows_in"] = self.enc.add_violated(x)
+        self.solve_s += time.perf_counter() - t
+        self.stl_info = info
 
     def solve(self, rnd: int) -> dict:
         cfg, enc = self.cfg, self.enc
         t1 = time.perf_counter()
         h = enc.model(self.highspy)
-        left = cfg.time_limit_s - self.solve_s
-        h.setOptionValue("time_limit", float(max(1.0, left)))
         h.setOptionValue("mip_rel_gap", float(cfg.mip_rel_gap))
         h.setOptionValue("threads", int(cfg.threads))
         h.setOptionValue("random_seed", int(self.seed % 2147483647) if cfg.mip_seed else 0)
         h.setOptionValue("output_flag", False)
         h.setOptionValue("mip_heuristic_effort", float(cfg.heuristic_effort))
-        carried = 0
-        if cfg.carry_incumbent and self.last is not None:
-            start = [(enc.n_cont + i, self.last[key]) for i, key in enumerate(enc.bin_keys) if key in self.last]
-            if start:
-                # HiGHS completes the start by a sub-MIP of up to mip_max_start_nodes nodes (500 by default), which
-                # ran past the time limit on 4d8t (killed 460 s into a 300 s budget); 20 nodes still overran there
-                # (350 s and more): one reason the option is off by default
-                h.setOptionValue("mip_max_start_nodes", 20)
-                cols, vals = zip(*start)
-                h.setSolution(len(start), np.asarray(cols, np.int32), np.asarray(vals, float))
-                carried = len(start)
         self.build_s += time.perf_counter() - t1
+        carried, repair, starts = 0, None, []
+        t_rep = time.perf_counter()  # the starts' LPs and MIPs are solving time, within the budget
+        if cfg.carry_incumbent and self.last is not None:
+            left = max(1.0, cfg.time_limit_s - self.solve_s)
+            start = enc.repaired_start(self.highspy, self.last, self.x, left)
+            left = max(1.0, cfg.time_limit_s - self.solve_s - (time.perf_counter() - t_rep))
+            better = enc.carried_start(self.highspy, self.last, min(left, cfg.carry_time_s), start)
+            start = better if better is not None else start
+            if start is not None:
+                starts.append((float(start[enc.rho]), "carried", start))
+                carried = len(self.last)
+        if self.anchor is not None:
+            left = max(1.0, cfg.time_limit_s - self.solve_s - (time.perf_counter() - t_rep))
+            self.anchor_x = enc.completed(self.highspy, self.anchor, left)
+            if self.anchor_x is not None:
+                starts.append((float(self.anchor_x[enc.rho]), "stl", self.anchor_x))
+        self.solve_s += time.perf_counter() - t_rep
+        if starts:
+            repair, origin, start = max(starts, key=lambda c: c[0])
+            # a complete start (every column): HiGHS takes it as the incumbent as it is, with no sub-MIP
+            h.setSolution(start.size, np.arange(start.size, dtype=np.int32), start)
+            report_anytime(robustness=repair, bound=self._bound(np.inf), phase=f"lazy round {rnd + 1} start ({origin})")
+        left = cfg.time_limit_s - self.solve_s
+        h.setOptionValue("time_limit", float(max(1.0, left)))
         report_progress(f"HiGHS, lazy round {rnd + 1}: {h.getNumRow()} rows, {h.getNumCol()} columns, "
                         f"{max(1.0, left):.0f} s left")
         t2 = time.perf_counter()
@@ -195,12 +255,13 @@ class _Rounds:
                             "mip_nodes": int(hinfo.mip_node_count)}
         self.rounds.append({"round": rnd + 1, "status": raw, "binaries": enc.n_bin, "rows": enc.n_rows,
                             "columns": enc.n_cols, "solve_s": round(time.perf_counter() - t2, 3), **info,
-                            **({"carried_binaries": carried} if cfg.carry_incumbent else {})})
+                            **({"carried_binaries": carried} if cfg.carry_incumbent else {}),
+                            **({"start_robustness": repair} if cfg.carry_incumbent or cfg.stl_start else {})})
         if not has_sol:
             self.status = Status.TIMEOUT if raw in _TIME else (Status.INFEASIBLE if raw == "Infeasible" else Status.ERROR)
             self.x = None
             return {"ok": False}
-        self.x = np.asarray(h.getSolution().col_value)
+        self.x = np.asarray(h.getSolution().col_value)[:enc.n_cols]
         self.last = {key: float(round(v)) for key, v in zip(enc.bin_keys, self.x[enc.n_cont:])}
         report_anytime(robustness=float(self.x[enc.rho]), bound=self._bound(hinfo.mip_dual_bound),
                        phase=f"lazy round {rnd + 1}: {raw}")
@@ -209,9 +270,25 @@ class _Rounds:
         self.status = Status.SOLVED if raw in _SOLVED else (Status.TIMEOUT if raw in _TIME else Status.ERROR)
         return {"ok": True}
 
+    def final(self) -> tuple[np.ndarray | None, float | None, str]:
+        """The plan to return, its robustness in the MILP's terms over every row, and where it comes from.
+
+        The last round's solution, unless stl_start's chain, completed in the same round's model, is more robust
+        over every row (the lazy ones left out included): then that chain (a plan cut short by the time limit)."""
+        enc, cands = self.enc, []
+        if self.x is not None:
+            cands.append((enc.full_rho(self.x), "HiGHS", self.x))
+        if self.anchor_x is not None:
+            cands.append((enc.full_rho(self.anchor_x), "stl start", self.anchor_x))
+        if not cands:
+            return None, None, "none"
+        rho, source, x = max(cands, key=lambda c: c[0])  # a tie keeps HiGHS's
+        return x, rho, source
+
     def _bound(self, dual_bound: float) -> float | None:
-        """HiGHS's dual bound of the objective, which bounds rho only when rho is the whole objective."""
-        return float(dual_bound) if self.cfg.reg_weight == 0 else None
+        """HiGHS's dual bound of the objective, which bounds rho only when rho is the whole objective, or rho's
+        upper bound in the model if lower (a start, or an incumbent found before HiGHS has a dual bound)."""
+        return float(min(dual_bound, self.enc.rho_hi)) if self.cfg.reg_weight == 0 else None
 
     def _incumbent(self, e) -> None:
         """HiGHS found a better incumbent: its rho and the dual bound (within this lazy round's rows)."""
@@ -407,12 +484,20 @@ class _Encoder(Visitor):
     # -- the mission ------------------------------------------------------------------------
     def model(self, highspy):
         """The MILP with the rows that are active now, as a highspy.Highs."""
+        self._encode()
+        h = highspy.Highs()
+        h.passModel(self._lp(highspy))
+        return h
+
+    def _encode(self) -> None:
+        """The rows of the mission that are active now, and the model's arrays (``self._arrays``)."""
         self.rows = _Rows()
         self.n_bin = 0
         self.n_cols = self.n_cont
         self.bin_keys: list = []  # per binary column (from n_cont on), a key that names it in every round's model
         self._n_disj = 0
         self._atoms: dict = {}
+        self._atom_segs: dict = {}  # per lazy atom, the segments on which the mission asks for it
         self._shared: dict = {}
         self._emitted: set = set()
         self._bound(self.formula, 0, {self.rho: 1.0}, 0.0)
@@ -421,18 +506,22 @@ class _Encoder(Visitor):
         lo_r = np.concatenate([self.fixed.lo, self.rows.lo]) if self.rows.lo else np.asarray(self.fixed.lo, float)
         hi_r = np.concatenate([self.fixed.hi, self.rows.hi]) if self.rows.hi else np.asarray(self.fixed.hi, float)
         self.n_rows = A.shape[0]
-        inf = highspy.kHighsInf
-        clo = np.concatenate([self.col_lo, np.zeros(self.n_bin)])
-        chi = np.concatenate([self.col_hi, np.ones(self.n_bin)])
         cost = np.zeros(self.n_cols)
         cost[self.rho] = 1.0
         if self.cfg.reg_weight > 0:
             cost[self.slack0:self.n_cont] = -self.cfg.reg_weight * self.cfg.knot_dt
+        self._arrays = A, lo_r, hi_r, cost
+
+    def _lp(self, highspy, fixed: np.ndarray | None = None):
+        """The model of the last ``_encode`` as a HighsLp; with ``fixed`` (a value per binary), the LP in which
+        every binary is fixed at its value and no column is integer."""
+        A, lo_r, hi_r, cost = self._arrays
+        inf = highspy.kHighsInf
+        clo = np.concatenate([self.col_lo, np.zeros(self.n_bin)])
+        chi = np.concatenate([self.col_hi, np.ones(self.n_bin)])
         lp = highspy.HighsLp()
         lp.num_col_, lp.num_row_ = int(self.n_cols), int(self.n_rows)
         lp.col_cost_ = cost
-        lp.col_lower_ = np.where(np.isinf(clo), -inf, clo)
-        lp.col_upper_ = np.where(np.isinf(chi), inf, chi)
         lp.row_lower_ = np.where(np.isinf(lo_r), -inf, lo_r)
         lp.row_upper_ = np.where(np.isinf(hi_r), inf, hi_r)
         lp.sense_ = highspy.ObjSense.kMaximize
@@ -441,10 +530,142 @@ class _Encoder(Visitor):
         lp.a_matrix_.index_ = A.indices.astype(np.int32)
         lp.a_matrix_.value_ = A.data
         lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = int(self.n_cols), int(self.n_rows)
-        lp.integrality_ = [highspy.HighsVarType.kContinuous] * self.n_cont + [highspy.HighsVarType.kInteger] * self.n_bin
-        h = highspy.Highs()
+        if fixed is not None:
+            clo[self.n_cont:] = chi[self.n_cont:] = fixed
+        lp.col_lower_ = np.where(np.isinf(clo), -inf, clo)
+        lp.col_upper_ = np.where(np.isinf(chi), inf, chi)
+        kind = highspy.HighsVarType.kContinuous if fixed is not None else highspy.HighsVarType.kInteger
+        lp.integrality_ = [highspy.HighsVarType.kContinuous] * self.n_cont + [kind] * self.n_bin
+        return lp
+
+    def carried_start(self, highspy, last: dict, time_limit: float, start: np.ndarray | None = None
+                      ) -> np.ndarray | None:
+        """A complete start for this round with the last round's binaries ``last`` fixed: the best solution a MIP
+        over the new binaries and the continuous columns finds within ``time_limit``, from ``start`` (a solution
+        with those binaries, such as the repaired one) if given; None if it found none."""
+        fix = {self.n_cont + i: last[key] for i, key in enumerate(self.bin_keys) if key in last}
+        return self._restricted(highspy, fix, time_limit, start)
+
+    def repaired_start(self, highspy, last: dict, x: np.ndarray, time_limit: float) -> np.ndarray | None:
+        """A complete start for this round from the last round's solution ``x`` and binaries ``last``.
+
+        The binaries of the last round keep their values; each new one (an atom on a segment that entered in
+        this round) takes the face, or the axis and sign, on which ``x`` is furthest inside, on the hull of the
+        segment. With every binary fixed, an LP over the continuous columns maximises rho: the trajectory is
+        moved to meet the new rows as well as it can with those choices, and rho may go down (to -rho_floor)
+        but the LP stays feasible, as ``x`` itself meets every row of those choices at some rho. None if the LP
+        did not give an optimum within ``time_limit``."""
+        CP = self.control_points(x)
+        vals = np.empty(self.n_bin)
+        for i, key in enumerate(self.bin_keys):
+            vals[i] = last[key] if key in last else self._choice(key, CP)
+        h = self._highs(highspy, time_limit)
+        h.passModel(self._lp(highspy, fixed=vals))
+        h.run()
+        if h.modelStatusToString(h.getModelStatus()) not in _SOLVED:
+            return None
+        out = np.asarray(h.getSolution().col_value, float)
+        out[self.n_cont:] = vals
+        return out
+
+    def knots_of(self, traj: Trajectory) -> np.ndarray:
+        """The continuous columns (rho 0) of ``traj``'s positions, velocities and accelerations at the knot times."""
+        x = np.zeros(self.n_cont)
+        idx = np.round(self.knot_t / self.Ts).astype(int)
+        for d in range(self.D):
+            for axis in range(3):
+                for what, arr in enumerate((traj.p, traj.v, traj.a)):
+                    c = self.col(d, axis, what, 0)
+                    x[c:c + self.K] = arr[d, idx, axis]
+        return x
+
+    def project(self, highspy, xk: np.ndarray, time_limit: float) -> np.ndarray | None:
+        """The knot chain nearest to ``xk`` (the sum of |x - xk| over every knot state) that meets the motion
+        model's rows and bounds; None if the LP gave no optimum within ``time_limit``."""
+        n, m = self.n_cont, self.n_knots
+        F = self.fixed.matrix(n)
+        E = scipy.sparse.csr_matrix((np.ones(m), (np.arange(m), np.arange(self.x0, self.x0 + m))), shape=(m, n))
+        S = scipy.sparse.identity(m, format="csr")
+        A = scipy.sparse.vstack([scipy.sparse.hstack([F, scipy.sparse.csr_matrix((F.shape[0], m))]),
+                                 scipy.sparse.hstack([E, -S]), scipy.sparse.hstack([E, S])]).tocsc()
+        target = xk[self.x0:self.x0 + m]
+        inf = highspy.kHighsInf
+        lo_r = np.concatenate([self.fixed.lo, np.full(m, -np.inf), target])  # x - s <= xk <= x + s
+        hi_r = np.concatenate([self.fixed.hi, target, np.full(m, np.inf)])
+        clo = np.concatenate([self.col_lo, np.zeros(m)])
+        chi = np.concatenate([self.col_hi, np.full(m, np.inf)])
+        clo[self.rho] = chi[self.rho] = 0.0
+        lp = highspy.HighsLp()
+        lp.num_col_, lp.num_row_ = n + m, A.shape[0]
+        lp.col_cost_ = np.concatenate([np.zeros(n), np.ones(m)])
+        lp.col_lower_, lp.col_upper_ = np.where(np.isinf(clo), -inf, clo), np.where(np.isinf(chi), inf, chi)
+        lp.row_lower_, lp.row_upper_ = np.where(np.isinf(lo_r), -inf, lo_r), np.where(np.isinf(hi_r), inf, hi_r)
+        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+        lp.a_matrix_.start_, lp.a_matrix_.index_ = A.indptr.astype(np.int32), A.indices.astype(np.int32)
+        lp.a_matrix_.value_ = A.data
+        lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n + m, A.shape[0]
+        h = self._highs(highspy, time_limit)
         h.passModel(lp)
+        h.run()
+        if h.modelStatusToString(h.getModelStatus()) not in _SOLVED:
+            return None
+        return np.clip(np.asarray(h.getSolution().col_value, float)[:n], self.col_lo, self.col_hi)
+
+    def completed(self, highspy, chain: np.ndarray, time_limit: float) -> np.ndarray | None:
+        """A complete solution of the current model with the knot chain fixed at ``chain``: the binaries and the
+        largest rho the rows allow for it (a MIP over them alone); None if none was found within ``time_limit``."""
+        fix = {c: chain[c] for c in range(self.n_cont) if c != self.rho}
+        return self._restricted(highspy, fix, time_limit)
+
+    def _restricted(self, highspy, fix: dict, time_limit: float, start: np.ndarray | None = None
+                    ) -> np.ndarray | None:
+        """The best solution HiGHS finds within ``time_limit`` for the current model with the columns in ``fix``
+        fixed at their values (from ``start``, if given), binaries rounded; None if it found none."""
+        lp = self._lp(highspy)
+        lo, hi = np.asarray(lp.col_lower_, float), np.asarray(lp.col_upper_, float)
+        cols = np.fromiter(fix.keys(), int, len(fix))
+        lo[cols] = hi[cols] = np.fromiter(fix.values(), float, len(fix))
+        lp.col_lower_, lp.col_upper_ = lo, hi
+        h = self._highs(highspy, time_limit)
+        h.passModel(lp)
+        if start is not None:
+            h.setSolution(start.size, np.arange(start.size, dtype=np.int32), start)
+        h.run()
+        if h.getInfo().primal_solution_status != 2:
+            return None
+        out = np.asarray(h.getSolution().col_value, float)
+        out[self.n_cont:] = np.round(out[self.n_cont:])
+        return out
+
+    def _highs(self, highspy, time_limit: float):
+        h = highspy.Highs()
+        h.setOptionValue("output_flag", False)
+        h.setOptionValue("threads", int(self.cfg.threads))  # HiGHS's thread pool keeps the size it started with
+        h.setOptionValue("time_limit", float(time_limit))
+        h.setOptionValue("mip_rel_gap", float(self.cfg.mip_rel_gap))
         return h
+
+    def full_rho(self, x: np.ndarray) -> float:
+        """A lower bound of the robustness the whole model (every lazy row in) grants ``x``, a solution of the
+        current one: its rho, or less where a left-out atom's hull value is lower."""
+        CP = self.control_points(x)
+        rho = float(x[self.rho])
+        low = min([float(self._hull_values(node, CP)[sorted(self._atom_segs[key])].min())
+                   for key, node in self._atoms.items()], default=np.inf)
+        return rho if low >= rho - 1e-6 else low  # within violated_count's tolerance, the rows hold at rho
+
+    def _choice(self, key, CP: np.ndarray) -> float:
+        """1.0 if the binary ``("atom", (id(atom), seg), i)`` names the face (or the axis and sign) on which the
+        control points ``CP`` of segment seg are furthest inside (so that the new atom holds at the largest
+        value ``CP`` allows), else 0.0."""
+        _, (atom_id, seg), i = key
+        node = self._atoms[atom_id]
+        if node.op == "polytope":  # outside: some face i with a_i . p - b_i >= rho on every control point
+            margin = (CP[node.drone, seg] @ node.A.T - node.b[None, :]).min(axis=0)
+        else:  # separation: some axis and sign s with s (p_i - p_j) - d >= rho on every control point
+            diff = CP[node.i, seg] - CP[node.j, seg]
+            margin = np.stack([diff.min(axis=0), (-diff).min(axis=0)], axis=1).reshape(-1)
+        return 1.0 if i == int(np.argmax(margin)) else 0.0
 
     def _binary(self, key) -> int:
         c = self.n_cols
@@ -461,6 +682,7 @@ class _Encoder(Visitor):
         if id(node) in self._lazy_ids:  # on the hull of its knot segment, once the segment is active
             self._atoms.setdefault(id(node), node)
             seg = min(k // self.seg_steps, self.K - 2)
+            self._atom_segs.setdefault(id(node), set()).add(seg)
             key = (id(node), seg, tuple(sorted(expr.items())), const)
             if (id(node), seg) in self.active and key not in self._emitted:
                 self._emitted.add(key)
