@@ -67,6 +67,9 @@ class STLPlanner:
     hull_frac: float = option(0.5, gt=0)  # a hull row is in the working set beyond this fraction of its bound
     lazy_min_leaves: int = option(64, ge=2)  # epigraph blocks with this many leaves have lazy rows
     lazy_rounds: int = option(5, ge=1)  # solves at most; the last but one adds every row left out
+    # ... or, if set, only those within this of their block's value (at 32 drones "every row" is 240 k more rows,
+    # and the round that adds them costs more than the others together)
+    last_margin_m: float | None = option(None, gt=0)
     polish: bool = True  # then fix each F/or to its best witness time and maximise the exact robustness
     trust_m: float = option(0.5, gt=0)  # the exact stage moves position knots at most this far per solve
     trust_moves: int = option(4, ge=0)  # the exact stage re-centres its trust region at most this often (its own rounds)
@@ -170,7 +173,11 @@ class STLPlanner:
         if solves.poor_at is not None:
             res = solves.result(scenario, prob, sol, raw)
             return dataclasses.replace(res, info=dict(res.info, poor_at=solves.poor_at))
-        if cfg.polish and ipopt.converged(raw) and not solves.rounds[-1].get("added", 0):
+        # a smooth stage that ended with rows still violated is no start, unless its last adding round was told
+        # to stop short of every row (last_margin_m): its plan is then a start like any, the exact stage checks
+        # every row of its own
+        if cfg.polish and ipopt.converged(raw) and (not solves.rounds[-1].get("added", 0)
+                                                   or cfg.last_margin_m is not None):
             smooth, x = prob, np.asarray(sol["x"]).ravel()
             # the smooth robustness reached predicts the exact one: rows near it enter the working set
             prob = solves.build(lambda: Problem(scenario, cfg, "exact", start=smooth.knots(x).reshape(-1),
@@ -496,6 +503,7 @@ class Problem:
     def add_violated(self, w: np.ndarray, last: bool = False) -> int:
         """Add the left-out rows the solution w violates (and their neighbours); all of them if ``last``."""
         cfg, tol = self.cfg, 1e-6
+        far = np.inf if cfg.last_margin_m is None else cfg.last_margin_m
         P, z = self.positions(w), w[self.n_x + self.n_q:]
         plans, violated = [], 0
         for n, sel in self.sel.items():
@@ -503,7 +511,7 @@ class Problem:
                 out = np.ones(v.size, bool)
                 out[sel[ci]] = False
                 violated += int(np.count_nonzero(out & (v < z[n] - tol)))
-                plans.append((n, ci, np.nonzero(out & ((v < z[n] + self.margin) | last))[0]))
+                plans.append((n, ci, np.nonzero(out & ((v < z[n] + self.margin) | (last & (v < z[n] + far))))[0]))
         hv = np.abs(self.Hm @ w[: self.n_x])
         hout = np.ones(hv.size, bool)
         hout[self.hull_sel] = False
