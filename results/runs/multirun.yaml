@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-iXVV5k/runs
+    - runs_dir=/tmp/towerbench-paper-9u79Xd/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-iXVV5k/tree
+    cwd: /tmp/towerbench-paper-9u79Xd/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-iXVV5k/tree/conf
+    - path: /tmp/towerbench-paper-9u79Xd/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -352,7 +352,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-iXVV5k/runs
+runs_dir: /tmp/towerbench-paper-9u79Xd/runs
 force: false
 harness:
   isolate: true

@@ -32,7 +32,7 @@ def test_the_committed_sweep_is_one_page_with_every_run_and_its_failed_checks(tm
     assert page.count("plotly.js v") == 1
     rows = _rows(page)
     committed = [r for r in open(ROOT / "results" / "runs.csv")][1:]
-    assert len(rows) == len(committed) == 142
+    assert len(rows) == len(committed) == 143
     bad = [r for r in rows if not r["success"]]
     assert bad and all(r["failed"] for r in bad) and all(not r["failed"] for r in rows if r["success"])
     assert {"stl_satisfied"} & {c for r in bad for c in r["failed"].split(", ")}
@@ -42,7 +42,7 @@ def test_the_committed_sweep_is_one_page_with_every_run_and_its_failed_checks(tm
         assert f"<h2>{title}" in page, title
     groups = dict(re.findall(r"<tr class='[a-z]*'><td class='l'>([^<]+)</td><td>\d+</td><td>([^<]+)</td>", page))
     assert groups["power_tower_2d4t / stl"] == "10/10 (100 %)" and groups["power_tower_2d4t / rrtstar"] == "20/20 (100 %)"
-    assert groups["power_tower_4d8t / stl_milp"].startswith("0/1")  # the time-limit run: counted, never a gap
+    assert groups["power_tower_4d8t / stl_milp"].startswith("0/2")  # the time-limit runs: counted, never a gap
 
 
 def test_a_sweep_of_your_own_gets_anytime_curves_and_linked_views(tmp_path):
@@ -97,5 +97,5 @@ def test_the_page_loads_in_chromium_without_errors_and_draws_its_plots(tmp_path)
     plots = len(re.findall(r"<h2>(Success|Distribution|Against|Anytime)", shown))
     assert shown.count('class="main-svg"') >= plots >= 8  # plotly drew every plot
     runs_table = shown[shown.index('id="runs-body"'):]
-    assert len(re.findall(r"<tr class=", runs_table)) == 142  # the table script filled every run in
-    assert "142 of 142 runs" in shown
+    assert len(re.findall(r"<tr class=", runs_table)) == 143  # the table script filled every run in
+    assert "143 of 143 runs" in shown
