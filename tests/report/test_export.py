@@ -17,8 +17,8 @@ from towerbench.harness.rundir import load_run, read_row
 RUNS = ROOT / "results" / "runs"
 
 
-def _run(method: str, success: bool):
-    for p in sorted((RUNS / "power_tower_2d4t" / method).glob("seed*/result.json")):
+def _run(method: str, success: bool, scenario: str = "power_tower_2d4t"):
+    for p in sorted((RUNS / scenario / method).glob("seed*/result.json")):
         row = json.loads(p.read_text())
         if row["success"] is success and row["overrides"] == "" and "trajectory.csv" in row["files"]:
             return p.parent
@@ -73,7 +73,8 @@ def test_an_mrs_export_read_back_still_meets_the_mission(tmp_path):
 
 
 def test_a_run_that_is_no_solution_is_refused_unless_forced(tmp_path):
-    src = _run("stl_milp", False)  # a time-limited MILP incumbent (every committed rrtstar run succeeds)
+    # a time-limited MILP row (every committed rrtstar run succeeds, and so does stl_milp on 2d4t)
+    src = _run("stl_milp", False, "power_tower_4d8t")
     proc = _export(src, "--format", "mrs", "--out", tmp_path / "x")
     assert proc.returncode == 2
     assert "not a checked solution" in proc.stderr and "--force" in proc.stderr
