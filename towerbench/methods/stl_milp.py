@@ -190,11 +190,10 @@ class _Rounds:
         res = STLPlanner(anytime=False, max_wall_time_s=budget).plan(scenario, seed=self.seed)
         info = {"status": res.status.value, "time_s": round(time.perf_counter() - t, 3)}
         if res.trajectory is not None:
-            self.anchor = self.enc.project(self.highspy, self.enc.knots_of(res.trajectory),
-                                           max(1.0, budget - (time.perf_counter() - t)))
+            read = self.enc.knots_of(res.trajectory)
+            self.anchor = self.enc.project(self.highspy, read, max(1.0, budget - (time.perf_counter() - t)))
             info["moved_m"] = (None if self.anchor is None else
-                               round(float(np.abs(self.anchor - self.enc.knots_of(res.trajectory))[
-                                   self.enc.x0:self.enc.x0 + self.enc.n_knots].max()), 4))
+                               round(float(np.abs(self.anchor - read)[self.enc.x0:self.enc.x0 + self.enc.n_knots].max()), 4))
         if self.anchor is not None:  # the lazy rows that bind near it are in from the first round: those within
             # lazy_margin_m of its robustness without them (the lazy rows, the infinity norm above all, may give it
             # less, and rows within the margin of that would leave out the ones a plan this good needs)
@@ -516,27 +515,13 @@ class _Encoder(Visitor):
         """The model of the last ``_encode`` as a HighsLp; with ``fixed`` (a value per binary), the LP in which
         every binary is fixed at its value and no column is integer."""
         A, lo_r, hi_r, cost = self._arrays
-        inf = highspy.kHighsInf
         clo = np.concatenate([self.col_lo, np.zeros(self.n_bin)])
         chi = np.concatenate([self.col_hi, np.ones(self.n_bin)])
-        lp = highspy.HighsLp()
-        lp.num_col_, lp.num_row_ = int(self.n_cols), int(self.n_rows)
-        lp.col_cost_ = cost
-        lp.row_lower_ = np.where(np.isinf(lo_r), -inf, lo_r)
-        lp.row_upper_ = np.where(np.isinf(hi_r), inf, hi_r)
-        lp.sense_ = highspy.ObjSense.kMaximize
-        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-        lp.a_matrix_.start_ = A.indptr.astype(np.int32)
-        lp.a_matrix_.index_ = A.indices.astype(np.int32)
-        lp.a_matrix_.value_ = A.data
-        lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = int(self.n_cols), int(self.n_rows)
         if fixed is not None:
             clo[self.n_cont:] = chi[self.n_cont:] = fixed
-        lp.col_lower_ = np.where(np.isinf(clo), -inf, clo)
-        lp.col_upper_ = np.where(np.isinf(chi), inf, chi)
         kind = highspy.HighsVarType.kContinuous if fixed is not None else highspy.HighsVarType.kInteger
-        lp.integrality_ = [highspy.HighsVarType.kContinuous] * self.n_cont + [kind] * self.n_bin
-        return lp
+        return _highs_lp(highspy, A, cost, clo, chi, lo_r, hi_r, maximize=True,
+                         integrality=[highspy.HighsVarType.kContinuous] * self.n_cont + [kind] * self.n_bin)
 
     def carried_start(self, highspy, last: dict, time_limit: float, start: np.ndarray | None = None
                       ) -> np.ndarray | None:
@@ -589,21 +574,12 @@ class _Encoder(Visitor):
         A = scipy.sparse.vstack([scipy.sparse.hstack([F, scipy.sparse.csr_matrix((F.shape[0], m))]),
                                  scipy.sparse.hstack([E, -S]), scipy.sparse.hstack([E, S])]).tocsc()
         target = xk[self.x0:self.x0 + m]
-        inf = highspy.kHighsInf
         lo_r = np.concatenate([self.fixed.lo, np.full(m, -np.inf), target])  # x - s <= xk <= x + s
         hi_r = np.concatenate([self.fixed.hi, target, np.full(m, np.inf)])
         clo = np.concatenate([self.col_lo, np.zeros(m)])
         chi = np.concatenate([self.col_hi, np.full(m, np.inf)])
         clo[self.rho] = chi[self.rho] = 0.0
-        lp = highspy.HighsLp()
-        lp.num_col_, lp.num_row_ = n + m, A.shape[0]
-        lp.col_cost_ = np.concatenate([np.zeros(n), np.ones(m)])
-        lp.col_lower_, lp.col_upper_ = np.where(np.isinf(clo), -inf, clo), np.where(np.isinf(chi), inf, chi)
-        lp.row_lower_, lp.row_upper_ = np.where(np.isinf(lo_r), -inf, lo_r), np.where(np.isinf(hi_r), inf, hi_r)
-        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-        lp.a_matrix_.start_, lp.a_matrix_.index_ = A.indptr.astype(np.int32), A.indices.astype(np.int32)
-        lp.a_matrix_.value_ = A.data
-        lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n + m, A.shape[0]
+        lp = _highs_lp(highspy, A, np.concatenate([np.zeros(n), np.ones(m)]), clo, chi, lo_r, hi_r)
         h = self._highs(highspy, time_limit)
         h.passModel(lp)
         h.run()
@@ -865,6 +841,26 @@ class _Encoder(Visitor):
                     kn[d, axis, what] = x[c:c + self.K]
         t = np.linspace(0.0, self.scn.params.T, self.scn.params.n_steps)
         return Trajectory(t, *sample_chain(self.knot_t, kn, t))  # the same sampling of the same chain as stl
+
+
+def _highs_lp(highspy, A: scipy.sparse.csc_matrix, cost, clo, chi, lo_r, hi_r, *, maximize: bool = False,
+              integrality: list | None = None):
+    """A HighsLp of ``lo_r <= A x <= hi_r``, ``clo <= x <= chi`` (inf for no bound) and the given cost."""
+    inf = highspy.kHighsInf
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = int(A.shape[1]), int(A.shape[0])
+    lp.col_cost_ = cost
+    lp.col_lower_, lp.col_upper_ = np.where(np.isinf(clo), -inf, clo), np.where(np.isinf(chi), inf, chi)
+    lp.row_lower_, lp.row_upper_ = np.where(np.isinf(lo_r), -inf, lo_r), np.where(np.isinf(hi_r), inf, hi_r)
+    if maximize:
+        lp.sense_ = highspy.ObjSense.kMaximize
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_, lp.a_matrix_.index_ = A.indptr.astype(np.int32), A.indices.astype(np.int32)
+    lp.a_matrix_.value_ = A.data
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = int(A.shape[1]), int(A.shape[0])
+    if integrality is not None:
+        lp.integrality_ = integrality
+    return lp
 
 
 def _plus(expr: dict, P: list[dict], a: np.ndarray) -> dict:
