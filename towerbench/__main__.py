@@ -150,10 +150,20 @@ def main() -> None:
         raise
 
 
+def script() -> None:
+    """The process entry (the ``towerbench`` command, ``python -m towerbench``): ``main()`` in a process that plans
+    nothing itself, so each run's child is a fork of it (``towerbench.harness.isolate``), which has the
+    interpreter and imports a fresh one would spend about a second and a half on."""
+    from towerbench.harness.isolate import enable_forked_runs
+
+    enable_forked_runs()
+    main()
+
+
 def _say_stopped() -> None:
     print("towerbench: stopped by a signal; nothing of the unfinished run was written, finished runs are kept",
           file=sys.stderr)
 
 
 if __name__ == "__main__":
-    main()
+    script()

@@ -180,8 +180,8 @@ def test_a_child_stopped_from_outside_is_no_row_but_a_killed_one_is_crashed(tmp_
     while not list((tmp_path / ".staging").glob("*.job.json")) and time.time() < deadline:
         time.sleep(0.1)
     time.sleep(2.0)  # the child is planning
-    child = subprocess.run(["pgrep", "-f", "towerbench.harness.worker", "-P", str(proc.pid)], capture_output=True,
-                           text=True).stdout.split()  # this run's child only (other suites may run beside)
+    child = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True,
+                           text=True).stdout.split()  # this run's child, the CLI's only one (other suites may run beside)
     assert len(child) == 1, child
     os.kill(int(child[0]), sig)
     out, err = proc.communicate(timeout=60)

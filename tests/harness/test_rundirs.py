@@ -254,7 +254,7 @@ def test_kill_9_takes_the_worker_along_and_the_next_run_cleans_up(tmp_path):
     deadline = time.time() + 60
     child = None
     while child is None and time.time() < deadline:
-        out = subprocess.run(["pgrep", "-f", "towerbench.harness.worker", "-P", str(proc.pid)], capture_output=True, text=True)
+        out = subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True, text=True)
         child = int(out.stdout.split()[0]) if out.stdout.strip() else None
         time.sleep(0.2)
     assert child is not None

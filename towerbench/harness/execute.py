@@ -40,6 +40,14 @@ def fly_and_check(cfg: DictConfig, scn: Scenario, fc, result: PlanResult, status
     return {**cols, "flight_status": "flown", "flight_message": "", **metrics}, res
 
 
+_PLANNED_HERE: list[bool] = []  # a method planned in this process (_timed_plan)
+
+
+def planned_in_this_process() -> bool:
+    """Whether a method planned in this process (through the harness: ``plan_and_check``, ``execute``)."""
+    return bool(_PLANNED_HERE)
+
+
 def plan_and_check(scn: Scenario, method, seed: int) -> tuple[PlanResult, Status, dict, float]:
     """Time ``method.plan`` the same way for every method, then run the harness checks (in-process)."""
     result, runtime = _timed_plan(scn, method, seed)
@@ -49,6 +57,7 @@ def plan_and_check(scn: Scenario, method, seed: int) -> tuple[PlanResult, Status
 
 def _timed_plan(scn: Scenario, method, seed: int) -> tuple[PlanResult, float]:
     """``method.plan`` timed, its report_anytime points recorded on the same clock (``PlanResult.anytime``)."""
+    _PLANNED_HERE[:] = [True]
     with recording_anytime() as rec:
         t0 = time.perf_counter()
         try:

@@ -7,8 +7,11 @@ flight the parent validated; a signal from outside abandons the attempt with no 
 from __future__ import annotations
 
 import ctypes
+import io
 import json
+import logging
 import os
+import selectors
 import signal
 import subprocess
 import sys
@@ -21,7 +24,8 @@ from omegaconf import DictConfig, OmegaConf
 
 from towerbench.contract import PROGRESS_ENV, PlanResult, Status
 from towerbench.harness import rundir
-from towerbench.harness.execute import fly_and_check, write_stage
+from towerbench.harness.execute import fly_and_check, planned_in_this_process, write_stage
+from towerbench.harness import worker
 from towerbench.harness.worker import CANNOT_WRITE
 from towerbench.metrics.checks import evaluate_plan
 from towerbench.scenarios import Scenario
@@ -77,9 +81,136 @@ def check_stopped() -> None:
         raise Stopped(_REQUESTED[0])
 
 
+# "1" (set by ``enable_forked_runs``, from towerbench's own command line) in a process that only hands runs to
+# children, and inherited by the launchers' job processes: each run's child is then a fork of that process,
+# which has imported what the worker needs, instead of a fresh interpreter that imports it all again.
+# TOWERBENCH_FORK_RUNS=0 in the environment keeps a fresh interpreter per run.
+FORK_ENV = "TOWERBENCH_FORK_RUNS"
+
+
+def enable_forked_runs() -> None:
+    """Make this process's runs (and its launcher jobs' runs) forked children; for a process that plans nothing itself."""
+    os.environ.setdefault(FORK_ENV, "1")
+
+
+def _may_fork() -> bool:
+    """Whether a run's child may be a fork of this process: asked for; nothing planned here (``plan_and_check``:
+    harness.isolate=false, ``towerbench.plan``), whose state (OMPL's seed, solver caches) would be no clean
+    start; one thread only (a fork copies the calling thread alone, and a lock another holds stays held)."""
+    return (os.environ.get(FORK_ENV) == "1" and not planned_in_this_process() and hasattr(os, "fork")
+            and threading.active_count() == 1)
+
+
+class _Forked:
+    """The worker in a fork of this process, with the parts of ``subprocess.Popen`` the harness uses: ``pid``,
+    ``communicate(timeout)``, ``wait()`` and ``returncode`` (minus the signal's number when a signal ended it).
+
+    The child starts a session of its own, dies with its parent, has the signal dispositions of a fresh
+    interpreter and the stdout and stderr pipes of a Popen child, and leaves by ``os._exit`` with the worker's
+    exit code: none of this process's exit handlers run there."""
+
+    def __init__(self, job: Path, progress: Path):
+        pipes = [os.pipe(), os.pipe()]  # (read, write) for stdout and stderr
+        for stream in (sys.stdout, sys.stderr):  # what this process wrote is not written again by the child
+            try:
+                stream.flush()
+            except (AttributeError, OSError, ValueError):
+                pass
+        pid = os.fork()
+        if pid == 0:  # pragma: no cover - the child; its exit code and files are what the tests see
+            _child(job, progress, pipes)
+        self.pid, self.returncode = pid, None
+        for r, w in pipes:
+            os.close(w)
+        self._sel = selectors.DefaultSelector()
+        self._bufs = {r: [] for r, _ in pipes}
+        self._fds = [r for r, _ in pipes]
+        for r in self._fds:
+            self._sel.register(r, selectors.EVENT_READ)
+
+    def communicate(self, timeout: float | None = None) -> tuple[str, str]:
+        """(stdout, stderr) once the child closed both and ended; TimeoutExpired past ``timeout`` (call again to go on)."""
+        end = None if timeout is None else time.monotonic() + timeout
+        while self._sel.get_map():
+            left = None if end is None else end - time.monotonic()
+            if left is not None and left <= 0:
+                raise subprocess.TimeoutExpired(f"fork of {self.pid}", timeout)
+            for key, _ in self._sel.select(left):
+                data = os.read(key.fd, 65536)
+                if data:
+                    self._bufs[key.fd].append(data)
+                else:
+                    self._sel.unregister(key.fd)
+                    os.close(key.fd)
+        while self.returncode is None:  # the pipes closed: the child is ending
+            left = None if end is None else end - time.monotonic()
+            if left is not None and left <= 0:
+                raise subprocess.TimeoutExpired(f"fork of {self.pid}", timeout)
+            if not self._reap(block=False):
+                time.sleep(min(0.01, left) if left is not None else 0.01)
+        out, err = (b"".join(self._bufs[fd]).decode(errors="replace") for fd in self._fds)
+        return out, err
+
+    def _reap(self, block: bool) -> bool:
+        pid, status = os.waitpid(self.pid, 0 if block else os.WNOHANG)
+        if pid == 0:
+            return False
+        self.returncode = os.waitstatus_to_exitcode(status)
+        return True
+
+    def wait(self) -> int:
+        if self.returncode is None:
+            self._reap(block=True)
+        for fd in list(self._sel.get_map()):
+            self._sel.unregister(fd)
+            os.close(fd)
+        return self.returncode
+
+
+def _child(job: Path, progress: Path, pipes) -> None:  # pragma: no cover - runs in the forked child
+    """The forked child: a session and streams of its own, a fresh interpreter's signal handling, the worker, exit."""
+    code = 1
+    try:
+        os.setsid()
+        _die_with_parent()
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        signal.signal(signal.SIGHUP, signal.SIG_DFL)
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        _REQUESTED.clear()
+        (out_r, out_w), (err_r, err_w) = pipes
+        os.dup2(out_w, 1)
+        os.dup2(err_w, 2)
+        for fd in (out_r, out_w, err_r, err_w):
+            os.close(fd)
+        sys.stdout = io.TextIOWrapper(io.FileIO(1, "w", closefd=False), line_buffering=True)
+        sys.stderr = io.TextIOWrapper(io.FileIO(2, "w", closefd=False), write_through=True, errors="backslashreplace")
+        root = logging.getLogger()  # the parent's log handlers (Hydra's file and console) are not the child's
+        root.handlers[:] = []
+        root.setLevel(logging.WARNING)
+        os.environ[PROGRESS_ENV] = str(progress)
+        code = worker.main([str(job)])
+    except SystemExit as e:
+        code = e.code if isinstance(e.code, int) else (0 if e.code is None else 1)
+    except KeyboardInterrupt:  # as a fresh interpreter does: end by the signal itself
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+        os.kill(os.getpid(), signal.SIGINT)
+    except BaseException:
+        import traceback
+
+        traceback.print_exc()
+        code = 1
+    finally:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(code)
+
+
 def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout_s: float,
                      overrides: str = "", timeout_why: str = "") -> tuple[Path, dict]:
-    """``execute`` in a fresh interpreter (``towerbench.harness.worker``), killed past ``timeout_s`` or with its parent.
+    """``execute`` in a child process (``towerbench.harness.worker``), killed past ``timeout_s`` or with its parent.
 
     ``scn`` and ``fc`` are the config's scenario and flight as the parent validated them: the
     row of a run that did not finish is made from them.
@@ -116,9 +247,12 @@ def _run_child(stage: Path, cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, 
     t0 = time.perf_counter()
     progress = job.with_name(job.name + ".progress")  # the method's last report_progress line
     try:
-        proc = subprocess.Popen([sys.executable, "-m", "towerbench.harness.worker", str(job)], stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True, start_new_session=True,
-                                preexec_fn=_die_with_parent, env={**os.environ, PROGRESS_ENV: str(progress)})
+        if _may_fork():
+            proc = _Forked(job, progress)
+        else:
+            proc = subprocess.Popen([sys.executable, "-m", "towerbench.harness.worker", str(job)],
+                                    stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                                    preexec_fn=_die_with_parent, env={**os.environ, PROGRESS_ENV: str(progress)})
         try:
             check_stopped()
             err = _wait_with_heartbeat(proc, timeout_s, f"{cfg.scenario.get('name', '?')} / "
@@ -165,7 +299,7 @@ def heartbeat_s() -> float:
         return 10.0
 
 
-def _wait_with_heartbeat(proc: subprocess.Popen, timeout_s: float, label: str, progress: Path) -> str:
+def _wait_with_heartbeat(proc: "subprocess.Popen | _Forked", timeout_s: float, label: str, progress: Path) -> str:
     """The child's stderr once it ends; meanwhile a sign of life on stderr: on a terminal one line that counts the
     seconds, otherwise a line every ``heartbeat_s()``, each with the method's last ``report_progress`` line.
     Raises TimeoutExpired past ``timeout_s``."""
@@ -198,7 +332,7 @@ def _wait_with_heartbeat(proc: subprocess.Popen, timeout_s: float, label: str, p
     return err
 
 
-def _kill(proc: subprocess.Popen) -> None:
+def _kill(proc: "subprocess.Popen | _Forked") -> None:
     try:
         os.killpg(proc.pid, signal.SIGKILL)
     except (ProcessLookupError, PermissionError):

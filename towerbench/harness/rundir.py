@@ -129,7 +129,9 @@ def _alive(pid: int) -> bool:
     return True
 
 
-_SUFFIXES = (".lock", ".dest", ".old", ".job.json")
+# the worker's job file and its method's last report_progress line (and that line's temp file)
+_JOB_FILES = (".job.json.progress.tmp", ".job.json.progress", ".job.json")
+_SUFFIXES = (".lock", ".dest", ".old", *_JOB_FILES)
 
 
 def _base(name: str) -> str:
@@ -214,7 +216,7 @@ def _finish(root: Path, base: str) -> list[Path]:
             carry_over(entry, dest)
         shutil.rmtree(entry, ignore_errors=True)
         out.append(entry)
-    leftovers = [root / f"{base}.job.json", side] + [e for e in root.iterdir()
+    leftovers = [root / f"{base}{j}" for j in _JOB_FILES] + [side] + [e for e in root.iterdir()
                                                     if e.name.startswith(f".{base}.") and e.name.endswith(".tmp")]
     for f in leftovers:
         if f.exists():
