@@ -28,7 +28,7 @@ lazy_margin_m: 1.0    # a lazy row is kept when within this of its block's value
 hull_frac: 0.5        # a hull row is kept beyond this fraction of its bound
 lazy_min_leaves: 64   # epigraph blocks with this many leaves have lazy rows
 lazy_rounds: 5        # solves per stage at most; the last but one adds every row left out
-last_margin_m: null   # or only the rows within this of their block's value (m)
+last_margin_m: 1.0    # but only the rows within this of their block's value (m; null: every row)
 polish: true          # exact stage: each F / or fixed to its witness, each keep-out to its face, on the Ts grid
 trust_m: 0.5          # the exact stage moves position knots at most this far per solve
 trust_moves: 4        # the exact stage re-centres its trust region at most this often (rounds of their own)

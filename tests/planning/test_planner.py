@@ -213,14 +213,16 @@ def test_trust_region_moves_do_not_pull_every_row_in(full):
 def test_the_last_adding_round_can_stop_short_of_every_row(short):
     """last_margin_m: the round that would add every row left out adds only those within the margin of their
     block's value. With two rounds a stage and a small lazy margin, the first round leaves binding rows out and
-    the first adding round is that one: by default every candidate row is in the smooth stage's second solve,
-    with the option only some; its plan still starts the exact stage, and both plans are checked solutions."""
+    the first adding round is that one: with last_margin_m=None every candidate row is in the smooth stage's
+    second solve, with the default (1 m) only some; its plan still starts the exact stage, and both plans are
+    checked solutions."""
     def smooth_rows(res):
         return [r["rows"] for r in res.info["rounds"] if r["stage"] == "smooth"]
 
     kw = dict(lazy_rounds=2, restarts=0, lazy_margin_m=0.01)
-    every = STLPlanner(**kw).plan(short, seed=0)
-    near = STLPlanner(**kw, last_margin_m=1.0).plan(short, seed=0)
+    every = STLPlanner(**kw, last_margin_m=None).plan(short, seed=0)
+    near = STLPlanner(**kw).plan(short, seed=0)
+    assert STLPlanner().last_margin_m == 1.0
     assert len(smooth_rows(every)) == len(smooth_rows(near)) == 2
     assert smooth_rows(every)[0] == smooth_rows(near)[0]  # the same first round
     assert smooth_rows(near)[1] < 0.8 * smooth_rows(every)[1]

@@ -68,8 +68,8 @@ class STLPlanner:
     lazy_min_leaves: int = option(64, ge=2)  # epigraph blocks with this many leaves have lazy rows
     lazy_rounds: int = option(5, ge=1)  # solves at most; the last but one adds every row left out
     # ... or, if set, only those within this of their block's value (at 32 drones "every row" is 240 k more rows,
-    # and the round that adds them costs more than the others together)
-    last_margin_m: float | None = option(None, gt=0)
+    # and the round that adds them costs more than the others together); null: every row
+    last_margin_m: float | None = option(1.0, gt=0)
     polish: bool = True  # then fix each F/or to its best witness time and maximise the exact robustness
     trust_m: float = option(0.5, gt=0)  # the exact stage moves position knots at most this far per solve
     trust_moves: int = option(4, ge=0)  # the exact stage re-centres its trust region at most this often (its own rounds)
