@@ -215,9 +215,10 @@ def execute_in_child(cfg: DictConfig, scn: Scenario, fc, runs_dir: Path, timeout
     ``scn`` and ``fc`` are the config's scenario and flight as the parent validated them: the
     row of a run that did not finish is made from them.
 
-    A subprocess rather than multiprocessing, so it works the same under every launcher
-    (joblib's loky workers cannot spawn multiprocessing children), and a fresh process per
-    run gives methods with process-wide state (OMPL's seed) a clean start.
+    A process of its own rather than multiprocessing, so it works the same under every launcher
+    (joblib's loky workers cannot spawn multiprocessing children), and a new process per run gives
+    methods with process-wide state (OMPL's seed) a clean start: a fork of this process when it
+    may (``_may_fork``: the towerbench command, which plans nothing itself), else a fresh interpreter.
 
     SIGTERM to this process while the child runs (Slurm's scancel; submitit's job process
     would otherwise ignore it), or a child killed by SIGTERM, SIGINT or SIGHUP, raises
