@@ -230,3 +230,31 @@ def test_the_last_adding_round_can_stop_short_of_every_row(short):
     for res in (every, near):
         status, m = evaluate_plan(short, res)
         assert status is Status.SOLVED and m["success"]
+
+
+def test_a_warm_start_can_be_made_to_meet_every_row(short):
+    """warm_meets_rows: a re-solve's start has each block's value lowered to what its positions give over every
+    candidate row, so that every epigraph row (z <= leaf), the left-out ones included, holds there; values
+    already met stay as they are; positions are not moved. With it the planner still plans a checked solution."""
+    from towerbench.methods.stl_planner import Problem
+    from towerbench.stl.encoding import MIN
+
+    prob = Problem(short, STLPlanner(lazy_margin_m=0.01))
+    zi = prob.n_x + prob.n_q
+    high = prob.w0.copy()
+    high[zi:] += 5.0  # values maximised without rows that the positions violate
+    met = prob.meeting_every_row(high)
+    assert np.array_equal(met[:zi], high[:zi]) and np.all(met[zi:] <= high[zi:])
+    P, z = prob.positions(met), met[zi:]
+    mins = [n for n, blk in enumerate(prob.enc.blocks) if blk.kind == MIN and blk.epigraph]
+    assert mins
+    for n in mins:
+        for v in prob.enc.blocks[n].leaf_values(P, z):
+            assert np.all(v >= z[n] - 1e-9), n
+    raised = [n for n in mins if min(float(np.min(v)) for v in prob.enc.blocks[n].leaf_values(P, high[zi:]))
+              < high[zi + n]]
+    assert raised  # the raised start did violate rows, which the lowered one meets
+    assert np.allclose(prob.meeting_every_row(prob.w0), prob.w0)  # the first start meets its rows already
+    res = STLPlanner(restarts=0, warm_meets_rows=True).plan(short, seed=0)
+    status, m = evaluate_plan(short, res)
+    assert status is Status.SOLVED and m["success"]

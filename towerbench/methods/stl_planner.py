@@ -78,6 +78,9 @@ class STLPlanner:
     mu_strategy: Literal["adaptive", "monotone"] = "adaptive"  # IPOPT's barrier update
     warm_duals: bool = True  # a re-solve after rows were added starts from the last multipliers
     warm_mu_init: float = option(1e-4, gt=0)  # and from a small barrier parameter
+    # and (smooth stage) with each block's value at most what the last solution's positions give over every row,
+    # so that its start meets every mission row, the added ones included (Problem.meeting_every_row)
+    warm_meets_rows: bool = False
     exact_tol: float = option(1e-6, gt=0)  # IPOPT's tol in the exact stage: at 1e-5 it stops about 0.005 m short on 2d4t
     anytime: bool = True  # report every IPOPT iteration's robustness variable and row violation (report_anytime)
     restarts: int = option(2, ge=0)  # new starts when a solve ends far below the mission's ceiling
@@ -264,7 +267,7 @@ class _Solves:
             self.rounds[-1]["trust_recentred"] = bool(moved)
             if added == 0 and not moved:
                 return False
-            warm["w0"] = w
+            warm["w0"] = prob.meeting_every_row(w) if cfg.warm_meets_rows and not prob.exact else w
             warm["duals"] = (np.asarray(cand["lam_x"]).ravel(), dict(zip(keys, np.asarray(cand["lam_g"]).ravel())))
             return True
 
@@ -484,6 +487,17 @@ class Problem:
 
     def knots(self, w: np.ndarray) -> np.ndarray:
         return w[: self.n_x].reshape(self.D, 3, 3, self.K)
+
+    def meeting_every_row(self, w: np.ndarray) -> np.ndarray:
+        """w with each block's value lowered, where it is above it, to what w's positions give over every
+        candidate row (less 1e-3, as the first start's values): a start that meets every mission row, the
+        rows just added included. The last solution's values were maximised without those rows, and some of
+        them are violated by metres there (a keep-out the first working set left out, crossed)."""
+        out = np.array(w, float)
+        zi = self.n_x + self.n_q
+        met = np.clip(self.enc.values(self.positions(w), exact=self.exact) - 1e-3, -self.zb, self.zb)
+        out[zi:] = np.minimum(out[zi:], met)
+        return out
 
     def n_candidates(self) -> int:
         return int(sum(blk.size() if blk.lazy else 0 for blk in self.enc.blocks) + self.hull_bound.size)
