@@ -193,3 +193,27 @@ def test_a_child_stopped_from_outside_is_no_row_but_a_killed_one_is_crashed(tmp_
         assert proc.returncode == 3, (out, err)
         row = _row(tmp_path, "power_tower_2d4t_short", "sleep")
         assert row["status"] == "crashed" and "SIGKILL" in row["message"]
+
+
+@pytest.mark.parametrize("method", ["stl", "rrtstar method.motion_checks_per_leg=300"])
+def test_a_forked_run_child_plans_what_a_fresh_interpreter_plans(tmp_path, method):
+    """The towerbench command forks each run's child from itself (TOWERBENCH_FORK_RUNS, set by the command);
+    TOWERBENCH_FORK_RUNS=0 gives a fresh interpreter per run. Both make the same run: the same trajectory to the
+    bit and the same row apart from times and provenance, for a method with process-wide state (OMPL's seed)
+    too, over a sweep of two seeds in one parent, so no run's state reaches the next."""
+    rows = {}
+    for fork in ("1", "0"):
+        runs = tmp_path / f"fork{fork}"
+        proc = _app("scenario=mini_flight", *f"method={method}".split(), "seed=2,1", f"runs_dir={runs}", "-m",
+                    env={"TOWERBENCH_FORK_RUNS": fork})
+        assert proc.returncode == 0, proc.stderr
+        for seed in (1, 2):
+            run = find_run(runs, "mini_flight", method.split()[0], seed, " ".join(method.split()[1:]))
+            row = json.loads((run / "result.json").read_text())
+            rows[fork, seed] = ((run / "trajectory.csv").read_bytes(),
+                                {k: v for k, v in row.items() if not any(w in k for w in (
+                                    "time", "runtime", "timestamp", "host", "pid", "git", "row_sha", "_s", "files"))})
+    for seed in (1, 2):
+        assert rows["1", seed][0] == rows["0", seed][0] and len(rows["1", seed][0]) > 1000
+        assert rows["1", seed][1] == rows["0", seed][1]
+    assert rows["1", 1][0] != rows["1", 2][0]  # the seeds are different runs
