@@ -116,7 +116,12 @@ class _Forked:
                 stream.flush()
             except (AttributeError, OSError, ValueError):
                 pass
-        pid = os.fork()
+        try:
+            pid = os.fork()
+        except OSError:  # no process to be had (EAGAIN, ENOMEM): nothing of this attempt stays open
+            for fd in (fd for pair in pipes for fd in pair):
+                os.close(fd)
+            raise
         if pid == 0:  # pragma: no cover - the child; its exit code and files are what the tests see
             _child(job, progress, pipes)
         self.pid, self.returncode = pid, None
