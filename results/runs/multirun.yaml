@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-9u79Xd/runs
+    - runs_dir=/tmp/towerbench-paper-O0Hw8P/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-9u79Xd/tree
+    cwd: /tmp/towerbench-paper-O0Hw8P/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-9u79Xd/tree/conf
+    - path: /tmp/towerbench-paper-O0Hw8P/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -336,6 +336,7 @@ method:
   hull_frac: 0.5
   lazy_min_leaves: 64
   lazy_rounds: 5
+  last_margin_m: 1.0
   polish: true
   trust_m: 0.5
   trust_moves: 4
@@ -352,7 +353,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-9u79Xd/runs
+runs_dir: /tmp/towerbench-paper-O0Hw8P/runs
 force: false
 harness:
   isolate: true

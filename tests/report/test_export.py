@@ -73,7 +73,7 @@ def test_an_mrs_export_read_back_still_meets_the_mission(tmp_path):
 
 
 def test_a_run_that_is_no_solution_is_refused_unless_forced(tmp_path):
-    # a time-limited MILP row (every committed rrtstar run succeeds, and so does stl_milp on 2d4t)
+    # a time-limited MILP row (every committed rrtstar run succeeds)
     src = _run("stl_milp", False, "power_tower_4d8t")
     proc = _export(src, "--format", "mrs", "--out", tmp_path / "x")
     assert proc.returncode == 2
