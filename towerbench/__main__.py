@@ -24,7 +24,7 @@ from omegaconf import DictConfig, OmegaConf  # noqa: E402
 
 from towerbench.harness import limits, slurm  # noqa: E402
 from towerbench.harness.config import CONF_DIR, ConfigError, check_top, config_hash, harness_of, run_dir_of  # noqa: E402
-from towerbench.harness.isolate import Stopped, _stop, check_stopped, stop_requested  # noqa: E402
+from towerbench.harness.isolate import Stopped, _stop, check_stopped, enable_forked_runs, stop_requested  # noqa: E402
 from towerbench.harness.run import cached_row, error_row, run  # noqa: E402
 from towerbench.harness.rows import summary  # noqa: E402
 from towerbench.scenarios import ScenarioError  # noqa: E402
@@ -154,8 +154,6 @@ def script() -> None:
     """The process entry (the ``towerbench`` command, ``python -m towerbench``): ``main()`` in a process that plans
     nothing itself, so each run's child is a fork of it (``towerbench.harness.isolate``), which has the
     interpreter and imports a fresh one would spend about a second and a half on."""
-    from towerbench.harness.isolate import enable_forked_runs
-
     enable_forked_runs()
     main()
 

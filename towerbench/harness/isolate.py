@@ -23,9 +23,8 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from towerbench.contract import PROGRESS_ENV, PlanResult, Status
-from towerbench.harness import rundir
+from towerbench.harness import rundir, worker
 from towerbench.harness.execute import fly_and_check, planned_in_this_process, write_stage
-from towerbench.harness import worker
 from towerbench.harness.worker import CANNOT_WRITE
 from towerbench.metrics.checks import evaluate_plan
 from towerbench.scenarios import Scenario
