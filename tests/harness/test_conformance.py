@@ -29,7 +29,7 @@ def _lines(proc):
 CHECKS = ("the config builds and validate accepts it", "validate refuses an unknown option, naming it",
           "validate refuses a number option given as text, naming it", "plan returns a PlanResult on the Ts grid",
           "the same seed gives the same trajectory", "a method that raises is an error row",
-          "a method that hangs is a timeout row within harness.timeout_s=10", "a NaN in its output is an invalid_output row")
+          "a method that hangs is a timeout row within harness.timeout_s=5", "a NaN in its output is an invalid_output row")
 
 
 @pytest.mark.slow

@@ -27,6 +27,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -142,35 +143,44 @@ def check_determinism(scn, make_method, first: PlanResult | None) -> Check:
                                f"random by design, and seed it from `seed` otherwise)")
 
 
-def check_in_harness(args: list[str], cfg: DictConfig) -> list[Check]:
-    """The three wrapped runs through the CLI: raise -> error, hang -> timeout, NaN -> invalid_output."""
+# the hanging run never plans: its timeout need only cover the child's start (a fork of the CLI process, or a fresh
+# interpreter's imports, about 2 s, where it cannot fork) and the method's build and validate
+HARNESS_TIMEOUT_S = 5.0
+IN_HARNESS = (("Raising", "error", "a method that raises is an error row"),
+              ("Hanging", "timeout", f"a method that hangs is a timeout row within harness.timeout_s={HARNESS_TIMEOUT_S:g}"),
+              ("NaNOutput", "invalid_output", "a NaN in its output is an invalid_output row"))
+
+
+def start_in_harness(args: list[str], cfg: DictConfig, runs: str) -> list[Future]:
+    """The three wrapped runs through the CLI (raise -> error, hang -> timeout, NaN -> invalid_output), started
+    side by side into ``runs``: each is its own ``towerbench`` process, so they wait on each other for nothing,
+    and the hanging one's wait passes while the others (and the in-process checks) run."""
     target = cfg.method.get("_target_")
-    timeout = 10.0  # the hanging run never plans: its timeout need only cover the child's start
-    out = []
-    with tempfile.TemporaryDirectory(prefix="towerbench-conformance-") as runs:
-        for wrapper, want, name in (("Raising", "error", "a method that raises is an error row"),
-                                    ("Hanging", "timeout", f"a method that hangs is a timeout row within "
-                                                           f"harness.timeout_s={timeout:g}"),
-                                    ("NaNOutput", "invalid_output", "a NaN in its output is an invalid_output row")):
-            cmd = [sys.executable, "-m", "towerbench", *args, f"method._target_={__name__}.{wrapper}",
-                   f"+method.inner_target={target}", f"runs_dir={runs}"]
-            if want == "timeout":
-                cmd.append(f"harness.timeout_s={timeout:g}")
-            t0 = time.perf_counter()
-            proc = subprocess.run(cmd, capture_output=True, text=True, env=os.environ.copy(),
-                                  timeout=timeout + 120 if want == "timeout" else None)
-            took = time.perf_counter() - t0
-            rows = _rows_of(Path(runs), wrapper)
-            if len(rows) != 1:
-                tail = " | ".join(proc.stderr.strip().splitlines()[-2:])
-                out.append(Check(name, "FAIL", f"{len(rows)} rows (exit {proc.returncode}; {tail})"))
-                continue
-            row = rows[0]
-            ok = row["status"] == want and not row["success"] and (want != "timeout" or took < timeout + 60)
-            out.append(Check(name, "ok" if ok else "FAIL",
-                             f"status {row['status']}" + (f", after {took:.0f} s" if want == "timeout" else "")
-                             + ("" if ok else f" (wanted {want})")))
-    return out
+    pool = ThreadPoolExecutor(max_workers=len(IN_HARNESS), thread_name_prefix="check_method")
+    try:
+        return [pool.submit(_in_harness, args, target, runs, wrapper, want, name) for wrapper, want, name in IN_HARNESS]
+    finally:
+        pool.shutdown(wait=False)
+
+
+def _in_harness(args: list[str], target: str, runs: str, wrapper: str, want: str, name: str) -> Check:
+    cmd = [sys.executable, "-m", "towerbench", *args, f"method._target_={__name__}.{wrapper}",
+           f"+method.inner_target={target}", f"runs_dir={runs}"]
+    if want == "timeout":
+        cmd.append(f"harness.timeout_s={HARNESS_TIMEOUT_S:g}")
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=os.environ.copy(),
+                          timeout=HARNESS_TIMEOUT_S + 120 if want == "timeout" else None)
+    took = time.perf_counter() - t0
+    rows = _rows_of(Path(runs), wrapper)
+    if len(rows) != 1:
+        tail = " | ".join(proc.stderr.strip().splitlines()[-2:])
+        return Check(name, "FAIL", f"{len(rows)} rows (exit {proc.returncode}; {tail})")
+    row = rows[0]
+    ok = row["status"] == want and not row["success"] and (want != "timeout" or took < HARNESS_TIMEOUT_S + 60)
+    return Check(name, "ok" if ok else "FAIL",
+                 f"status {row['status']}" + (f", after {took:.0f} s" if want == "timeout" else "")
+                 + ("" if ok else f" (wanted {want})"))
 
 
 def _rows_of(runs: Path, wrapper: str) -> list[dict]:
@@ -193,10 +203,12 @@ def run_checks(argv: list[str]) -> list[Check]:
     checks = [Check("the config builds and validate accepts it", "ok",
                     f"{type(method).__name__} on {scn.name} ({cfg.method._target_})")]
     checks += check_options(args, cfg)
-    plan_checks, first, _ = check_plan(scn, method)
-    checks += plan_checks
-    checks.append(check_determinism(scn, lambda: build_method_from_cfg(cfg.method), first))
-    checks += check_in_harness(args, cfg)
+    with tempfile.TemporaryDirectory(prefix="towerbench-conformance-") as runs:
+        in_harness = start_in_harness(args, cfg, runs)
+        plan_checks, first, _ = check_plan(scn, method)
+        checks += plan_checks
+        checks.append(check_determinism(scn, lambda: build_method_from_cfg(cfg.method), first))
+        checks += [f.result() for f in in_harness]
     return checks
 
 
