@@ -15,6 +15,8 @@ Default output: RUN_DIR/figures/fleet.gif.
 from __future__ import annotations
 
 import argparse
+import shutil
+import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -24,7 +26,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib import animation  # noqa: E402
 
 from towerbench.harness.io import atomic_write_bytes  # noqa: E402
 from towerbench.metrics.checks import fcl_clearance  # noqa: E402
@@ -37,10 +38,14 @@ class AnimateError(ValueError):
     pass
 
 
-def frame_steps(t: np.ndarray, speed: float, fps: float) -> np.ndarray:
-    """Sample indices of the frames: one every ``speed / fps`` simulated seconds, and the last sample."""
+def check_rate(speed: float, fps: float) -> None:
     if not (speed > 0 and fps > 0):
         raise AnimateError(f"--speed and --fps must be > 0 (got {speed!r}, {fps!r})")
+
+
+def frame_steps(t: np.ndarray, speed: float, fps: float) -> np.ndarray:
+    """Sample indices of the frames: one every ``speed / fps`` simulated seconds, and the last sample."""
+    check_rate(speed, fps)
     Ts = float(t[1] - t[0])
     every = max(1, int(round(speed / fps / Ts)))
     idx = np.arange(0, t.size, every)
@@ -58,8 +63,34 @@ def margins(scn, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return clear, sep
 
 
+class Movie:
+    """The frames of an animation over a fixed camera: the scene is drawn once, and each frame puts only what
+    moves (``animated``, redrawn by ``update(k)``) over a copy of it, as matplotlib's blitting does on screen.
+    A frame costs a few line segments and a text instead of the whole 3-D axes with its ticks and labels;
+    what moves is drawn over the scene rather than sorted into it by depth."""
+
+    def __init__(self, fig, update, steps, animated):
+        self.fig, self.update, self.steps, self.animated = fig, update, list(steps), list(animated)
+
+    def __len__(self) -> int:
+        return len(self.steps)
+
+    def frames(self):
+        """Each frame as an (height, width, 4) uint8 RGBA array, in order."""
+        canvas = self.fig.canvas
+        for a in self.animated:
+            a.set_animated(True)  # left out of the full draw below
+        canvas.draw()
+        scene = canvas.copy_from_bbox(self.fig.bbox)
+        for k in self.steps:
+            canvas.restore_region(scene)
+            for a in self.update(k):
+                self.fig.draw_artist(a)
+            yield np.asarray(canvas.buffer_rgba()).copy()
+
+
 def build(data, flight=None, *, speed: float = 4.0, fps: float = 10.0, dpi: int = 80, azim: float = -60):
-    """The matplotlib Figure and FuncAnimation of a run (its flight, when flown)."""
+    """The matplotlib Figure and the Movie of a run (its flight, when flown)."""
     scn, t = data.scenario, data.t
     pos = flight.p if flight is not None else data.p
     clear, sep = margins(scn, pos)
@@ -82,7 +113,7 @@ def build(data, flight=None, *, speed: float = 4.0, fps: float = 10.0, dpi: int 
                  + f", {'a checked solution' if data.row.get('success') else 'not a solution'}", fontsize=9)
     label = fig.text(0.02, 0.02, "", fontsize=9, family="monospace", va="bottom")
 
-    def draw(k: int):
+    def update(k: int):
         for d in range(scn.n_drones):
             trails[d].set_data_3d(pos[d, :k + 1, 0], pos[d, :k + 1, 1], pos[d, :k + 1, 2])
             dots[d].set_data_3d(pos[d, k:k + 1, 0], pos[d, k:k + 1, 1], pos[d, k:k + 1, 2])
@@ -93,30 +124,63 @@ def build(data, flight=None, *, speed: float = 4.0, fps: float = 10.0, dpi: int 
         label.set_text("\n".join(lines))
         return trails + dots + [label]
 
-    anim = animation.FuncAnimation(fig, draw, frames=list(steps), interval=1000 / fps, blit=False)
-    return fig, anim, len(steps)
+    movie = Movie(fig, update, steps, trails + dots + [label])
+    return fig, movie, len(movie)
 
 
-def write(anim, n_frames: int, out: Path, fps: float, dpi: int, progress: bool = True) -> None:
-    """Render ``anim`` into ``out`` (.gif or .mp4) with a progress bar, atomically."""
+def check_out(out: Path) -> str:
+    """The output's suffix (.gif or .mp4), or an AnimateError naming what is wrong with it."""
+    suffix = out.suffix.lower()
+    if suffix not in (".gif", ".mp4"):
+        raise AnimateError(f"--out {out}: the file must end in .gif or .mp4")
+    if suffix == ".mp4" and shutil.which("ffmpeg") is None:
+        raise AnimateError(f"--out {out}: an MP4 needs ffmpeg, which is not installed (apt-get install ffmpeg); "
+                           "a .gif needs nothing")
+    return suffix
+
+
+def write(movie: Movie, n_frames: int, out: Path, fps: float, progress: bool = True) -> None:
+    """Render ``movie`` into ``out`` (.gif with Pillow, or .mp4 with ffmpeg) with a progress bar, atomically."""
     from tqdm import tqdm
 
-    suffix = out.suffix.lower()
-    if suffix == ".gif":
-        writer = animation.PillowWriter(fps=fps)
-    elif suffix == ".mp4":
-        if not animation.writers.is_available("ffmpeg"):
-            raise AnimateError(f"--out {out}: an MP4 needs ffmpeg, which is not installed (apt-get install ffmpeg); "
-                               "a .gif needs nothing")
-        writer = animation.FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
-    else:
-        raise AnimateError(f"--out {out}: the file must end in .gif or .mp4")
+    suffix = check_out(out)
     bar = tqdm(total=n_frames, desc=f"rendering {out.name}", unit="frame", disable=not progress, file=sys.stderr)
     with tempfile.TemporaryDirectory() as tmp:
         part = Path(tmp) / f"render{suffix}"
-        anim.save(part, writer=writer, dpi=dpi, progress_callback=lambda i, n: bar.update(1))
+        (_gif if suffix == ".gif" else _mp4)(movie, part, fps, bar)
         bar.close()
         atomic_write_bytes(out, part.read_bytes())
+
+
+def _gif(movie: Movie, path: Path, fps: float, bar) -> None:
+    from PIL import Image
+
+    frames = []
+    for rgba in movie.frames():
+        frames.append(Image.fromarray(rgba[..., :3]))  # opaque: RGB quantizes to the GIF's palette better
+        bar.update(1)
+    frames[0].save(path, save_all=True, append_images=frames[1:], duration=int(round(1000 / fps)), loop=0)
+
+
+def _mp4(movie: Movie, path: Path, fps: float, bar) -> None:
+    """ffmpeg reads the raw RGBA frames on its stdin; H.264 in yuv420p wants even sides, so odd ones are padded."""
+    w, h = movie.fig.canvas.get_width_height()
+    cmd = ["ffmpeg", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s", f"{w}x{h}",
+           "-r", f"{fps:g}", "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
+           "-pix_fmt", "yuv420p", str(path)]
+    proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        for rgba in movie.frames():
+            proc.stdin.write(rgba.tobytes())
+            bar.update(1)
+    except BrokenPipeError:
+        pass  # ffmpeg stopped; its message follows
+    finally:
+        proc.stdin.close()
+        err = proc.stderr.read().decode(errors="replace").strip()
+        proc.wait()
+    if proc.returncode != 0:
+        raise AnimateError(f"--out {path.name}: ffmpeg failed (exit {proc.returncode}): {err[-500:]}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -129,11 +193,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--azim", type=float, default=-60.0, help="camera azimuth in degrees")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
-    try:
+    try:  # the options first: a bad one is refused before the run is read and drawn
+        if args.out:
+            check_out(Path(args.out))
+        check_rate(args.speed, args.fps)
+        if args.dpi <= 0:
+            raise AnimateError(f"--dpi must be > 0 (got {args.dpi!r})")
         data, flight = load_run_and_flight(args.run_dir)
         out = Path(args.out) if args.out else data.path / "figures" / "fleet.gif"
-        fig, anim, n = build(data, flight, speed=args.speed, fps=args.fps, dpi=args.dpi, azim=args.azim)
-        write(anim, n, out, args.fps, args.dpi, progress=not args.no_progress)
+        fig, movie, n = build(data, flight, speed=args.speed, fps=args.fps, dpi=args.dpi, azim=args.azim)
+        write(movie, n, out, args.fps, progress=not args.no_progress)
         plt.close(fig)
     except (MissingRunError, DamagedRunError, AnimateError, OSError) as e:
         print(f"animate: error: {e}", file=sys.stderr)

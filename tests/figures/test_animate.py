@@ -45,6 +45,8 @@ def test_bad_output_is_refused_and_nothing_written(tmp_path):
     assert proc.returncode == 2 and "must end in .gif or .mp4" in proc.stderr
     proc = _animate(_flown_run(), "--out", tmp_path / "fleet.gif", "--fps", 0)
     assert proc.returncode == 2 and "--fps" in proc.stderr
+    proc = _animate(_flown_run(), "--out", tmp_path / "fleet.gif", "--dpi", 0)
+    assert proc.returncode == 2 and "--dpi must be > 0 (got 0)" in proc.stderr
     if shutil.which("ffmpeg") is None:
         proc = _animate(_flown_run(), "--out", tmp_path / "fleet.mp4")
         assert proc.returncode == 2 and "needs ffmpeg" in proc.stderr
