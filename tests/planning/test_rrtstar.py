@@ -125,8 +125,12 @@ def test_a_leg_waits_for_an_earlier_drone_and_holds_its_target_until_the_window_
 def test_the_fleet_of_four_is_coordinated_and_every_leg_keeps_its_ompl_outcome(tmp_path):
     import json
 
+    # a third of the default budget: the coordination is the same, the legs cheaper (the committed paper rows
+    # have this run at the default budget, re-judged by check_runs --rejudge); 300 checks per leg leave d4's
+    # first leg approximate and the mission unmet
     proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_4d8t", "method=rrtstar", "seed=0",
-                           f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True, text=True, timeout=900)
+                           "method.motion_checks_per_leg=500", f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True,
+                          text=True, timeout=900)
     assert proc.returncode == 0, proc.stderr[-2000:]
     row = json.loads(next(tmp_path.glob("power_tower_4d8t/rrtstar/seed0-*/result.json")).read_text())
     assert row["success"] is True and row["status"] == "solved"  # judged by the harness, 4 drones, 8 targets
