@@ -222,6 +222,34 @@ def test_concurrent_commits_of_one_config_all_end_whole_and_a_reader_always_find
     assert sorted(p.name for p in (runs / rundir.STAGING).iterdir()) == []
 
 
+def test_a_read_across_a_swap_and_back_reads_one_run(tmp_path, monkeypatch):
+    """commit swaps a failed row back out when a completed run arrived meanwhile (A, then B, then A at one path):
+    a reader that read A's result.json and, in between, B's files must not take them for A's damage. The read
+    holds the directory it began in; a device-and-inode check of the path cannot see this (A is A again), nor a
+    run swapped in under an inode number the removed one freed, which the concurrent test above met under load."""
+    if not os.path.isdir("/proc/self/fd"):
+        pytest.skip("the held directory is read through /proc/self/fd (Linux)")
+    runs = tmp_path / "runs"
+    dest = rundir.run_path(runs, "s", "m", 0, "h")
+    rundir.commit(_sealed(runs, 1), dest)
+    other = _sealed(runs, 2)
+    real, swapped = rundir.sha256_file, []
+
+    def swap_during(f):
+        if swapped:
+            return real(f)
+        swapped.append(f)
+        rundir._swap(other, dest)  # B at dest while the first vouched file is checked ...
+        try:
+            return real(f)
+        finally:
+            rundir._swap(other, dest)  # ... and A back
+    monkeypatch.setattr(rundir, "sha256_file", swap_during)
+    row = rundir.read_row(dest)
+    assert swapped and row["attempt"] == 1
+    assert (dest / "config.yaml").read_text() == "attempt: 1\n"
+
+
 def test_cleanup_keeps_a_stage_whose_owner_lives_whatever_its_pid_says(tmp_path):
     """A stage of a live process in another PID namespace carries a pid that is dead here: its lock decides."""
     runs = tmp_path / "runs"

@@ -386,11 +386,12 @@ def flight_json(flight, row: dict) -> dict:
 def read_row(run_dir: str | Path, *, verify_files: bool = True) -> dict:
     """The verified result.json of ``run_dir``; DamagedRunError says what does not match.
 
-    A commit may swap a new run in while this reads (a different directory at the same path): what
-    was read then mixes two runs and fails its checksums, so it is read again from the new one. Only a
-    run that fails while it stays in place is damaged.
+    A commit may swap a new run in while this reads (a different directory at the same path): every
+    file is read from the one directory that was there when the read began (``_steady``), and a read
+    that fails because that directory was swapped out and removed meanwhile is made again from the new
+    one. Only a run that fails while it stays in place is damaged.
     """
-    return _steady(Path(run_dir), lambda p: _read_row(p, verify_files))
+    return _steady(Path(run_dir), lambda src, shown: _read_row(src, shown, verify_files))
 
 
 def _identity(path: Path):
@@ -401,17 +402,23 @@ def _identity(path: Path):
     return st.st_dev, st.st_ino
 
 
-def _read_row(run_dir: Path, verify_files: bool) -> dict:
+def _named(e: Exception, src: Path, path: Path) -> str:
+    """An error's text with the held directory (``_steady``'s ``src``) named by the run's own path."""
+    return str(e).replace(str(src), str(path))
+
+
+def _read_row(src: Path, run_dir: Path, verify_files: bool) -> dict:
+    """The checks of ``read_row`` on the files under ``src``; messages name ``run_dir``."""
     from towerbench.harness.schema import type_errors
 
-    path = run_dir / "result.json"
+    path = src / "result.json"
     if not path.is_file():
         raise MissingRunError(f"{run_dir}: no saved run here (no result.json); run `towerbench` (or `make run`) "
                               f"first, and give the run directory it prints")
     try:
         doc = json.loads(path.read_text())
     except (OSError, UnicodeDecodeError, ValueError) as e:
-        raise DamagedRunError(f"{run_dir}: result.json is not readable JSON ({e})") from None
+        raise DamagedRunError(f"{run_dir}: result.json is not readable JSON ({_named(e, src, run_dir)})") from None
     if not isinstance(doc, dict):
         raise DamagedRunError(f"{run_dir}: result.json is not a JSON object")
     missing = [k for k in KEYS if k not in doc]
@@ -427,7 +434,7 @@ def _read_row(run_dir: Path, verify_files: bool) -> dict:
         raise DamagedRunError(f"{run_dir}: result.json: {bad[0]}")
     if verify_files:
         for name, digest in doc["files"].items():
-            f = run_dir / name
+            f = src / name
             if not f.is_file():
                 raise DamagedRunError(f"{run_dir}: {name} is missing (result.json vouches for it)")
             if sha256_file(f) != digest:
@@ -450,13 +457,13 @@ class RunData:
         return f"{self.row['scenario']} / {self.row['method']} / seed {self.row['seed']}"
 
 
-def _states(path: Path, name: str, columns: list[str], n_drones: int) -> tuple[np.ndarray, dict]:
+def _states(src: Path, path: Path, name: str, columns: list[str], n_drones: int) -> tuple[np.ndarray, dict]:
     import pandas as pd  # here, not at the top: every run's parent and child import this module, few read a run back
 
     try:
-        df = pd.read_csv(path / name)
+        df = pd.read_csv(src / name)
     except (OSError, ValueError) as e:
-        raise DamagedRunError(f"{path}: {name} is not readable ({e})") from None
+        raise DamagedRunError(f"{path}: {name} is not readable ({_named(e, src, path)})") from None
     lack = [c for c in columns if c not in df.columns]
     if lack:
         raise DamagedRunError(f"{path}: {name} lacks columns {', '.join(lack)}")
@@ -479,19 +486,37 @@ def _xyz(cols: dict, names: list[str]) -> np.ndarray:
 
 
 def _steady(path: Path, load):
-    """``load(path)``, read again when a commit swapped another run in while it read (so the row and the
-    files it returns are of one run)."""
-    for _ in range(16):
-        before = _identity(path)
+    """``load(src, path)`` of the run at ``path``: every file read under ``src``, messages naming ``path``.
+
+    Where Linux's ``/proc/self/fd`` is at hand, ``src`` is the directory that is at ``path`` when the
+    read begins, held open: a commit that swaps another run in meanwhile changes nothing that is read,
+    and its number cannot be given to a new directory while it is held (a path compared by device and
+    inode number alone would be fooled by a run swapped in under a reused number, and read as a mix
+    of two). A read that fails while another directory has taken ``path`` is made again from that
+    one (a file of the held directory may vanish as the replaced run is removed); one that fails while
+    its directory stays is the run's own failure. Elsewhere ``src`` is
+    ``path``, and a read is made again when the directory at ``path`` changed while it read."""
+    for attempt in range(16):
         try:
-            out = load(path)
-        except (DamagedRunError, MissingRunError):
-            if before is None or _identity(path) == before:
-                raise
-            continue
-        if _identity(path) == before:
-            return out
-    return load(path)
+            fd = os.open(path, os.O_RDONLY | os.O_DIRECTORY)
+        except OSError:  # nothing (or no directory) there: the loader says so in its own words
+            return load(path, path)
+        try:
+            held = Path(f"/proc/self/fd/{fd}")
+            pinned = held.is_dir()
+            src = held if pinned else path
+            mine = os.fstat(fd)
+            try:
+                out = load(src, path)
+            except (DamagedRunError, MissingRunError, OSError):  # OSError: a file removed with the swapped-out run
+                if attempt == 15 or _identity(path) == (mine.st_dev, mine.st_ino):
+                    raise
+                continue
+            if pinned or _identity(path) == (mine.st_dev, mine.st_ino):
+                return out
+        finally:
+            os.close(fd)
+    return load(path, path)
 
 
 def load_run(path: str | Path) -> RunData:
@@ -499,17 +524,16 @@ def load_run(path: str | Path) -> RunData:
     return _steady(Path(path), _load_run)
 
 
-def _load_run(path: Path) -> RunData:
+def _load_run(src: Path, path: Path) -> RunData:
     from towerbench.scenarios import scenario_from_json
 
-    path = Path(path)
-    row = read_row(path)
+    row = _read_row(src, path, True)
     missing = [f for f in ("scenario.json", "trajectory.csv") if f not in row["files"]]
     if missing:
         raise MissingRunError(f"{path}: this run has no {' or '.join(missing)} (status {row['status']}: no plan "
                               f"to draw)")
-    scn = scenario_from_json(json.loads((path / "scenario.json").read_text()))
-    t, cols = _states(path, "trajectory.csv", TRAJECTORY_COLUMNS, scn.n_drones)
+    scn = scenario_from_json(json.loads((src / "scenario.json").read_text()))
+    t, cols = _states(src, path, "trajectory.csv", TRAJECTORY_COLUMNS, scn.n_drones)
     if t.size != scn.params.n_steps:
         raise DamagedRunError(f"{path}: trajectory.csv has {t.size} samples per drone, the scenario's Ts grid "
                               f"{scn.params.n_steps}")
@@ -533,15 +557,15 @@ def load_flight(path: str | Path) -> FlightData:
     return _steady(Path(path), _load_flight)
 
 
-def _load_flight(path: Path) -> FlightData:
-    run = _load_run(path)
+def _load_flight(src: Path, path: Path) -> FlightData:
+    run = _load_run(src, path)
     missing = [f for f in ("flown.csv", "flight.json") if f not in run.row["files"]]
     if missing:
         raise MissingRunError(f"{path}: not a flown run (missing {', '.join(missing)}); run `towerbench ... "
                               f"flight=nominal` (or `towerbench experiment=flight`) first")
-    _, cols = _states(path, "flown.csv", FLOWN_COLUMNS, run.scenario.n_drones)
+    _, cols = _states(src, path, "flown.csv", FLOWN_COLUMNS, run.scenario.n_drones)
     return FlightData(run, _xyz(cols, ["x", "y", "z"]), _xyz(cols, ["vx", "vy", "vz"]),
-                      _xyz(cols, ["ref_x", "ref_y", "ref_z"]), json.loads((path / "flight.json").read_text()))
+                      _xyz(cols, ["ref_x", "ref_y", "ref_z"]), json.loads((src / "flight.json").read_text()))
 
 
 def load_run_and_flight(path: str | Path) -> tuple[RunData, FlightData | None]:
