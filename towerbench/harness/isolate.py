@@ -135,11 +135,17 @@ class _Forked:
     def communicate(self, timeout: float | None = None) -> tuple[str, str]:
         """(stdout, stderr) once the child closed both and ended; TimeoutExpired past ``timeout`` (call again to go on)."""
         end = None if timeout is None else time.monotonic() + timeout
-        while self._sel.get_map():
-            left = None if end is None else end - time.monotonic()
-            if left is not None and left <= 0:
+
+        def left() -> float | None:
+            """Seconds to ``end`` (None: no end); TimeoutExpired once it has passed."""
+            if end is None:
+                return None
+            if (rest := end - time.monotonic()) <= 0:
                 raise subprocess.TimeoutExpired(f"fork of {self.pid}", timeout)
-            for key, _ in self._sel.select(left):
+            return rest
+
+        while self._sel.get_map():
+            for key, _ in self._sel.select(left()):
                 data = os.read(key.fd, 65536)
                 if data:
                     self._bufs[key.fd].append(data)
@@ -147,11 +153,9 @@ class _Forked:
                     self._sel.unregister(key.fd)
                     os.close(key.fd)
         while self.returncode is None:  # the pipes closed: the child is ending
-            left = None if end is None else end - time.monotonic()
-            if left is not None and left <= 0:
-                raise subprocess.TimeoutExpired(f"fork of {self.pid}", timeout)
+            rest = left()
             if not self._reap(block=False):
-                time.sleep(min(0.01, left) if left is not None else 0.01)
+                time.sleep(0.01 if rest is None else min(0.01, rest))
         out, err = (b"".join(self._bufs[fd]).decode(errors="replace") for fd in self._fds)
         return out, err
 

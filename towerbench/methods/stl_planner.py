@@ -424,7 +424,7 @@ class Problem:
         q0 = self.Wp @ self.x0
         P0 = self._positions(q0)
         self.zb = float(np.ptp(scn.workspace.vertices, axis=0).max()) * 2.0  # block values are metres
-        z0 = np.clip(self.enc.values(P0, exact=self.exact) - 1e-3, -self.zb, self.zb)
+        z0 = self._block_values(P0)
         self.witness = self.enc.witnesses(P0) if self.exact else None
         self.live = self._reached() if self.exact else set(range(len(self.enc.blocks)))
         self.n_x, self.n_q = self.x0.size, (0 if self.exact else q0.size)
@@ -495,9 +495,12 @@ class Problem:
         them are violated by metres there (a keep-out the first working set left out, crossed)."""
         out = np.array(w, float)
         zi = self.n_x + self.n_q
-        met = np.clip(self.enc.values(self.positions(w), exact=self.exact) - 1e-3, -self.zb, self.zb)
-        out[zi:] = np.minimum(out[zi:], met)
+        out[zi:] = np.minimum(out[zi:], self._block_values(self.positions(w)))
         return out
+
+    def _block_values(self, P: np.ndarray) -> np.ndarray:
+        """Each block's value at positions P over every candidate row, 1 mm under (a start strictly inside)."""
+        return np.clip(self.enc.values(P, exact=self.exact) - 1e-3, -self.zb, self.zb)
 
     def n_candidates(self) -> int:
         return int(sum(blk.size() if blk.lazy else 0 for blk in self.enc.blocks) + self.hull_bound.size)
