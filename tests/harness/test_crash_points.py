@@ -17,6 +17,7 @@ import time
 import pytest
 from omegaconf import OmegaConf, open_dict
 
+from conftest import TEST_CONF
 from towerbench.harness import rundir
 from towerbench.harness.config import run_dir_of
 from towerbench.harness.run import cached_row, run
@@ -28,11 +29,14 @@ _TEMPLATE = []
 
 
 def _cfg(runs):
-    """The config of the replaced run (composed once: Hydra's compose costs more than the run), in ``runs``."""
+    """The config of the replaced run (composed once: Hydra's compose costs more than the run), in ``runs``: the
+    tests' small scene (12 s, a third of power_tower_2d4t_short's samples to check and write), as the crash
+    points are the run directory's, whatever the plan."""
     if not _TEMPLATE:
         import towerbench.api as tb
 
-        cfg = tb._compose(["scenario=power_tower_2d4t_short", "harness.isolate=false", "force=true"])
+        cfg = tb._compose([f"hydra.searchpath=[file://{TEST_CONF}]", "scenario=mini_flight", "harness.isolate=false",
+                           "force=true"])
         with open_dict(cfg):
             cfg.method = OmegaConf.create({"_target_": "bad_methods.HoverMethod", "name": "hover"})
         _TEMPLATE.append(cfg)
