@@ -498,7 +498,7 @@ def _steady(path: Path, load):
     ``path``, and a read is made again when the directory at ``path`` changed while it read."""
     for attempt in range(16):
         try:
-            fd = os.open(path, os.O_RDONLY | os.O_DIRECTORY)
+            fd = os.open(path, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
         except OSError:  # nothing (or no directory) there: the loader says so in its own words
             return load(path, path)
         try:
