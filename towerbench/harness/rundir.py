@@ -557,8 +557,8 @@ def load_flight(path: str | Path) -> FlightData:
     return _steady(Path(path), _load_flight)
 
 
-def _load_flight(src: Path, path: Path) -> FlightData:
-    run = _load_run(src, path)
+def _load_flight(src: Path, path: Path, run: RunData | None = None) -> FlightData:
+    run = _load_run(src, path) if run is None else run
     missing = [f for f in ("flown.csv", "flight.json") if f not in run.row["files"]]
     if missing:
         raise MissingRunError(f"{path}: not a flown run (missing {', '.join(missing)}); run `towerbench ... "
@@ -569,6 +569,11 @@ def _load_flight(src: Path, path: Path) -> FlightData:
 
 
 def load_run_and_flight(path: str | Path) -> tuple[RunData, FlightData | None]:
-    """A saved run (``load_run``) and, when it was flown, its flight (``load_flight``)."""
-    run = load_run(path)
-    return run, (load_flight(run.path) if "flown.csv" in run.row["files"] else None)
+    """A saved run (``load_run``) and, when it was flown, its flight (``load_flight``), both read in one
+    steady read: of one run, whatever a commit swaps in meanwhile."""
+    return _steady(Path(path), _load_run_and_flight)
+
+
+def _load_run_and_flight(src: Path, path: Path) -> tuple[RunData, FlightData | None]:
+    run = _load_run(src, path)
+    return run, (_load_flight(src, path, run) if "flown.csv" in run.row["files"] else None)
