@@ -65,12 +65,13 @@ def margins(scn, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 class Movie:
     """The frames of an animation over a fixed camera: the scene is drawn once, and each frame puts only what
-    moves (``animated``, redrawn by ``update(k)``) over a copy of it, as matplotlib's blitting does on screen.
+    moves (``animated``, set to sample ``k`` by ``update(k)``) over a copy of it, as matplotlib's blitting does
+    on screen; ``fps`` frames a second, the rate the steps were spaced for.
     A frame costs a few line segments and a text instead of the whole 3-D axes with its ticks and labels;
     what moves is drawn over the scene rather than sorted into it by depth."""
 
-    def __init__(self, fig, update, steps, animated):
-        self.fig, self.update, self.steps, self.animated = fig, update, list(steps), list(animated)
+    def __init__(self, fig, update, steps, animated, fps: float):
+        self.fig, self.update, self.steps, self.animated, self.fps = fig, update, list(steps), list(animated), fps
 
     def __len__(self) -> int:
         return len(self.steps)
@@ -84,13 +85,14 @@ class Movie:
         scene = canvas.copy_from_bbox(self.fig.bbox)
         for k in self.steps:
             canvas.restore_region(scene)
-            for a in self.update(k):
+            self.update(k)
+            for a in self.animated:
                 self.fig.draw_artist(a)
             yield np.asarray(canvas.buffer_rgba()).copy()
 
 
 def build(data, flight=None, *, speed: float = 4.0, fps: float = 10.0, dpi: int = 80, azim: float = -60):
-    """The matplotlib Figure and the Movie of a run (its flight, when flown)."""
+    """The matplotlib Figure and the Movie of a run (its flight, when flown), ``fps`` frames a second."""
     scn, t = data.scenario, data.t
     pos = flight.p if flight is not None else data.p
     clear, sep = margins(scn, pos)
@@ -122,10 +124,8 @@ def build(data, flight=None, *, speed: float = 4.0, fps: float = 10.0, dpi: int 
         if scn.n_drones > 1:
             lines.append(f"separation now: {sep[k]:5.2f} m (>= {scn.params.delta_min:g})")
         label.set_text("\n".join(lines))
-        return trails + dots + [label]
 
-    movie = Movie(fig, update, steps, trails + dots + [label])
-    return fig, movie, len(movie)
+    return fig, Movie(fig, update, steps, trails + dots + [label], fps)
 
 
 def check_out(out: Path) -> str:
@@ -139,34 +139,34 @@ def check_out(out: Path) -> str:
     return suffix
 
 
-def write(movie: Movie, n_frames: int, out: Path, fps: float, progress: bool = True) -> None:
+def write(movie: Movie, out: Path, progress: bool = True) -> None:
     """Render ``movie`` into ``out`` (.gif with Pillow, or .mp4 with ffmpeg) with a progress bar, atomically."""
     from tqdm import tqdm
 
     suffix = check_out(out)
-    bar = tqdm(total=n_frames, desc=f"rendering {out.name}", unit="frame", disable=not progress, file=sys.stderr)
+    bar = tqdm(total=len(movie), desc=f"rendering {out.name}", unit="frame", disable=not progress, file=sys.stderr)
     with tempfile.TemporaryDirectory() as tmp:
         part = Path(tmp) / f"render{suffix}"
-        (_gif if suffix == ".gif" else _mp4)(movie, part, fps, bar)
+        (_gif if suffix == ".gif" else _mp4)(movie, part, bar)
         bar.close()
         atomic_write_bytes(out, part.read_bytes())
 
 
-def _gif(movie: Movie, path: Path, fps: float, bar) -> None:
+def _gif(movie: Movie, path: Path, bar) -> None:
     from PIL import Image
 
     frames = []
     for rgba in movie.frames():
         frames.append(Image.fromarray(rgba[..., :3]))  # opaque: RGB quantizes to the GIF's palette better
         bar.update(1)
-    frames[0].save(path, save_all=True, append_images=frames[1:], duration=int(round(1000 / fps)), loop=0)
+    frames[0].save(path, save_all=True, append_images=frames[1:], duration=int(round(1000 / movie.fps)), loop=0)
 
 
-def _mp4(movie: Movie, path: Path, fps: float, bar) -> None:
+def _mp4(movie: Movie, path: Path, bar) -> None:
     """ffmpeg reads the raw RGBA frames on its stdin; H.264 in yuv420p wants even sides, so odd ones are padded."""
     w, h = movie.fig.canvas.get_width_height()
     cmd = ["ffmpeg", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s", f"{w}x{h}",
-           "-r", f"{fps:g}", "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
+           "-r", f"{movie.fps:g}", "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
            "-pix_fmt", "yuv420p", str(path)]
     proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stderr=subprocess.PIPE)
     try:
@@ -201,13 +201,13 @@ def main(argv: list[str] | None = None) -> int:
             raise AnimateError(f"--dpi must be > 0 (got {args.dpi!r})")
         data, flight = load_run_and_flight(args.run_dir)
         out = Path(args.out) if args.out else data.path / "figures" / "fleet.gif"
-        fig, movie, n = build(data, flight, speed=args.speed, fps=args.fps, dpi=args.dpi, azim=args.azim)
-        write(movie, n, out, args.fps, progress=not args.no_progress)
+        fig, movie = build(data, flight, speed=args.speed, fps=args.fps, dpi=args.dpi, azim=args.azim)
+        write(movie, out, progress=not args.no_progress)
         plt.close(fig)
     except (MissingRunError, DamagedRunError, AnimateError, OSError) as e:
         print(f"animate: error: {e}", file=sys.stderr)
         return 2
-    print(f"wrote {out} ({n} frames)")
+    print(f"wrote {out} ({len(movie)} frames)")
     return 0
 
 

@@ -47,8 +47,8 @@ def draw(entry: Entry, rows: Rows) -> Path | str | None:
     if made is None or isinstance(made, str):  # a figure may say more precisely what it lacks
         return made or entry.needs
     if entry.kind == "animation":
-        fig, movie, n = made
-        animate.write(movie, n, out, fps=10.0)
+        fig, movie = made
+        animate.write(movie, out)
     else:
         fig = made
         atomic_save_figure(out, fig, dpi=130)

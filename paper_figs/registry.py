@@ -26,7 +26,7 @@ from towerbench.report.frame import succeeded, variants
 class Entry:
     name: str  # the file written under RESULTS/figures/
     needs: str  # the rows it draws from, in words: the reason given when they are not there
-    draw: Callable[["Rows"], Any]  # a matplotlib Figure (or, for kind "animation", paper_figs.animate's triple)
+    draw: Callable[["Rows"], Any]  # a matplotlib Figure (for kind "animation": paper_figs.animate's (figure, Movie))
     kind: str = "png"  # "png": saved with savefig; "animation": written by paper_figs.animate.write
 
 
