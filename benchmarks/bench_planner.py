@@ -47,7 +47,8 @@ scn = build_scenario_from_cfg(cfg.scenario)
 res, status, m, runtime = plan_and_check(scn, build_method_from_cfg(cfg.method), int(cfg.seed))
 print("RESULT " + json.dumps({"build_s": res.build_time_s, "solve_s": res.solve_time_s, "total_s": runtime,
       "iters": res.iterations, "robustness": m["robustness"], "status": status.value,
-      "solver_status": res.solver_status, "success": bool(m["success"])}))
+      "solver_status": res.solver_status, "success": bool(m["success"]),
+      "attempts": [t["robustness"] for t in (res.info or {}).get("restarts", [])]}))
 """
 
 

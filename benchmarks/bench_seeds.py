@@ -5,7 +5,8 @@
 
 Each seed plans in a fresh interpreter (as the harness's worker does, ``bench_planner.run_one``),
 one after another. The table gives per seed the build, solve and plan() time, IPOPT's iterations,
-the exact robustness the harness computes, and the plan time over the median; then the slowest
+the exact robustness the harness computes (and, where the first start fell under the restart bar, each
+attempt's robustness at the round it ended), and the plan time over the median; then the slowest
 seed's ratio (issue 27's goal: at most 3x) and the least robustness (goal: at least +0.95), each
 with its verdict. With ``--baseline COMMIT`` the three slowest seeds (and any over ``--slow`` x the
 median) are planned again by that commit's package and configs, back to back with the current
@@ -37,6 +38,12 @@ def seed_range(text: str) -> list[int]:
     return seeds
 
 
+def _attempts(r: dict) -> str:
+    """The restarts, where the first start fell under the bar: each attempt's robustness (at the round it ended)."""
+    tried = r.get("attempts") or []
+    return "" if len(tried) < 2 else "  attempts " + ", ".join("-" if x is None else f"{x:+.3f}" for x in tried)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default="power_tower_2d4t")
@@ -61,7 +68,7 @@ def main() -> int:
         r = rows[s]
         print(f"seed {s:>3}: build {r['build_s'] or float('nan'):6.2f} s  solve {r['solve_s'] or float('nan'):6.2f} s  "
               f"plan {r['total_s']:6.2f} s  {r['iters'] or 0:>5} iterations  robustness {r['robustness']:+.4f}  "
-              f"{r['status']}", flush=True)
+              f"{r['status']}{_attempts(r)}", flush=True)
     times = {s: r["total_s"] for s, r in rows.items()}
     med = statistics.median(times.values())
     slowest = max(times, key=times.get)

@@ -184,12 +184,17 @@ def full():
 
 
 def test_a_start_that_falls_under_the_ceiling_is_planned_again(full):
-    """2d4t seed 102 (never tuned for): its own start's smooth stage sinks to a local optimum near +0.53
-    (a round under 0.95 of the mission's ceiling, +1.0), so the planner ends that attempt and plans again
-    from a start drawn from (seed, 1); the plan kept reaches the ceiling's neighbourhood."""
-    res = STLPlanner().plan(full, seed=102)
+    """An attempt whose smooth stage has a round under the bar is ended there, and the planner plans again from
+    a start drawn from (seed, 1); the plan kept is the finished one, and the work of both is counted.
+
+    The bar here is the mission's ceiling itself (restart_below=1): the smooth robustness is always under the
+    exact one, which no plan lifts above the ceiling, so the first attempt falls under it on any machine. (With
+    the default 0.95, 2d4t seed 102 fell to a local optimum near +0.53 from its own start on a Zen 2/3 machine,
+    and reached +1.00 without a restart on an AVX-512 one: which start sinks depends on the last bits of the
+    arithmetic. benchmarks/bench_seeds.py prints the attempts of every seed.)"""
+    res = STLPlanner(restarts=1, restart_below=1.0).plan(full, seed=102)
     tried = res.info["restarts"]
-    assert tried[0]["ended_early"] and tried[0]["robustness"] < res.info["restart_bar"] == pytest.approx(0.95)
+    assert tried[0]["ended_early"] and tried[0]["robustness"] < res.info["restart_bar"] == pytest.approx(1.0)
     assert len(tried) == 2 and not tried[1]["ended_early"]
     status, m = evaluate_plan(full, res)
     assert status is Status.SOLVED and m["robustness"] >= 0.95

@@ -5,7 +5,7 @@ import pytest
 
 from conftest import scenario_cfg
 from towerbench.scenarios import ScenarioError, build_scenario
-from towerbench.scenarios.allocation import _route_length, allocate, windows
+from towerbench.scenarios.allocation import _route_length, allocate, distance, distances, windows
 from towerbench.scenarios.generate import tower_family
 
 
@@ -24,6 +24,22 @@ def test_balanced_assignment_beats_the_paper_split_on_distance():
     total = lambda routes: sum(_route_length(homes[d], targets, r) for d, r in enumerate(routes))  # noqa: E731
     assert total(bal) < total(paper)
     assert all(len(r) == 2 for r in bal)
+
+
+def test_distances_are_the_same_bits_on_every_machine():
+    """The allocation compares distances that often tie (a closed route and its reverse): they are computed as
+    sqrt(dx*dx + dy*dy + dz*dz), rounded step by step in that order, never through a CPU-dependent kernel. The
+    matrix form gives the same bits as the scalar one, and both the bits of that formula."""
+    import math
+
+    rng = np.random.default_rng(7)
+    P, Q = rng.uniform(-30, 30, (9, 3)), rng.uniform(-30, 30, (11, 3))
+    D = distances(P, Q)
+    for i, p in enumerate(P):
+        for j, q in enumerate(Q):
+            dx, dy, dz = (float(a) - float(b) for a, b in zip(p, q))
+            want = math.sqrt(dx * dx + dy * dy + dz * dz)
+            assert distance(p, q) == want and D[i, j] == want
 
 
 def test_balanced_sizes_differ_by_at_most_one():

@@ -39,15 +39,42 @@ def allocate(homes: np.ndarray, targets: np.ndarray, method: str) -> list[list[i
             i += s
         return out
     slots = [d for d in range(n) for _ in range(sizes[d])]
-    cost = np.linalg.norm(homes[slots][:, None, :] - targets[None, :, :], axis=2)
+    cost = distances(homes[slots], targets)
     rows, cols = linear_sum_assignment(cost)
     mine = [[int(c) for r, c in zip(rows, cols) if slots[r] == d] for d in range(n)]
     return [_best_order(homes[d], targets, mine[d]) for d in range(n)]
 
 
+def distance(p, q) -> float:
+    """|p - q|, computed the same on every machine: sqrt(dx*dx + dy*dy + ...) in that order, in IEEE double
+    arithmetic, each step rounded (``numpy.linalg.norm`` sums through the CPU's vector instructions, with fused
+    multiply-adds where it has them, and its last bit differs between machines).
+
+    Scenario generation compares such distances, and many of them tie: a closed route and its reverse have the
+    same length, targets on a lattice are equally far apart. The last bit breaks those ties, so with ``norm`` one
+    seed gave two scenarios, depending on the CPU (on an AVX-512 machine, 8 of the ladder's 39 instances and
+    tower_family(16, seed=1) came out different from the ones the committed rows were planned on)."""
+    s = 0.0
+    for a, b in zip(map(float, p), map(float, q)):
+        s = s + (a - b) * (a - b)
+    return math.sqrt(s)
+
+
+def distances(P: np.ndarray, Q: np.ndarray) -> np.ndarray:
+    """The (len(P), len(Q)) matrix of ``distance``: elementwise operations in the same order, so the same bits."""
+    d = np.asarray(P, float)[:, None, :] - np.asarray(Q, float)[None, :, :]
+    s = np.zeros(d.shape[:2])
+    for k in range(d.shape[2]):
+        s = s + d[..., k] * d[..., k]
+    return np.sqrt(s)
+
+
 def _route_length(home, targets, order) -> float:
     pts = [home] + [targets[i] for i in order] + [home]
-    return float(sum(np.linalg.norm(pts[k + 1] - pts[k]) for k in range(len(pts) - 1)))
+    total = 0.0
+    for k in range(len(pts) - 1):  # not sum(): Python 3.12's sum() of floats compensates, and would round otherwise
+        total = total + distance(pts[k + 1], pts[k])
+    return total
 
 
 def _best_order(home, targets, idx: list[int]) -> list[int]:
@@ -55,7 +82,7 @@ def _best_order(home, targets, idx: list[int]) -> list[int]:
         return list(min(itertools.permutations(idx), key=lambda o: _route_length(home, targets, o)))
     left, order, at = set(idx), [], home
     while left:
-        nxt = min(left, key=lambda i: np.linalg.norm(targets[i] - at))
+        nxt = min(left, key=lambda i: distance(targets[i], at))
         order.append(nxt)
         left.remove(nxt)
         at = targets[nxt]

@@ -25,6 +25,7 @@ import math
 import numpy as np
 
 from towerbench.options import check_fields, check_instance, option
+from towerbench.scenarios.allocation import distance
 from towerbench.scenarios.tower import CX, CY, H, L, W, _homes, _perimeter, _targets
 from towerbench.scenarios.scenario import Scenario, ScenarioError, build_scenario, home_by
 
@@ -187,7 +188,7 @@ def _rest_to_rest_s(d: float, v: float, a: float) -> float:
 
 def _to_box(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[float, np.ndarray]:
     q = np.clip(p, lo, hi)
-    return float(np.linalg.norm(q - p)), q
+    return distance(q, p), q
 
 
 def least_horizon(cfg: dict, lo: float = 1.0, hi: float = 3600.0) -> float:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from towerbench.scenarios.allocation import distance
 from towerbench.scenarios.scenario import ScenarioError
 
 W, L, H = 14.0, 18.0, 23.0
@@ -63,7 +64,7 @@ def _targets(m: int, rng: np.random.Generator, min_gap: float = 4.0, center: tup
             break
         ang = rng.uniform(0, 2 * np.pi)
         c = np.array([cx + 5.0 * np.cos(ang), cy + 5.0 * np.sin(ang), rng.uniform(8.0, 20.0)])
-        if all(np.linalg.norm(c - p) >= min_gap for p in pts) and (clear is None or clear(c)):
+        if all(distance(c, p) >= min_gap for p in pts) and (clear is None or clear(c)):
             pts.append(c)
     if len(pts) < m:
         if not lattice:
@@ -86,7 +87,7 @@ def _lattice(m: int, rng: np.random.Generator, min_gap: float) -> list[np.ndarra
         phase = rng.uniform(0, 2 * np.pi)
         pts = [np.array([CX + 5.0 * np.cos(a), CY + 5.0 * np.sin(a), zz])
                for i, zz in enumerate(z) for a in phase + (np.arange(per) + 0.5 * (i % 2)) * 2 * np.pi / per]
-        gaps = [np.linalg.norm(p - q) for i, p in enumerate(pts) for q in pts[i + 1:]]
+        gaps = [distance(p, q) for i, p in enumerate(pts) for q in pts[i + 1:]]
         if min(gaps) >= 0.9 * min_gap and len(pts) >= m:
             keep = np.sort(rng.choice(len(pts), size=m, replace=False))
             return [pts[i] for i in keep]
