@@ -35,6 +35,7 @@ trust_moves: 4        # the exact stage re-centres its trust region at most this
 trust_gain_m: 0.005   # and again only when the robustness rose this much (m) since the last re-centring
 exact_margin_m: 0.4   # the exact stage's lazy margin
 mu_strategy: adaptive  # IPOPT's barrier update (adaptive or monotone)
+mu_max: 1.0e-3        # the adaptive update's ceiling on the barrier parameter (null: IPOPT's, 1e5); it ends the tail over seeds
 warm_duals: true      # a re-solve after rows were added starts from the last multipliers
 warm_mu_init: 1.0e-4
 warm_meets_rows: false  # and (smooth stage) with block values lowered to what its positions give over every row: a start meeting every mission row

@@ -59,7 +59,7 @@ def test_a_method_that_breaks_the_contract_is_told_which_check_failed(method, fa
     proc = _check(*MINI, f"method={method}", pythonpath=[ROOT / "tests"])
     assert proc.returncode == 1, proc.stdout + proc.stderr
     seen = _lines(proc)
-    assert [k for k, v in seen.items() if v == "FAIL"] == [failing], proc.stdout
+    assert [k for k, v in seen.items() if v == "FAIL"] == [failing], proc.stdout + proc.stderr
     assert proc.stdout.strip().endswith("1 checks failed")
     if method == "off_grid":
         assert "p has shape (2, 240, 3), not (2, 241, 3)" in proc.stdout

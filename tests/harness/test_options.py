@@ -76,6 +76,14 @@ def test_the_message_states_the_whole_range():
     assert str(e.value) == "method.mumps_pivot_order must be an integer in [0, 7] (got 9)"
 
 
+def test_mu_max_reaches_ipopt_and_null_leaves_ipopts_own():
+    assert STLPlanner()._ipopt_options()["ipopt.mu_max"] == 1e-3
+    assert "ipopt.mu_max" not in STLPlanner(mu_max=None)._ipopt_options()
+    with pytest.raises(ValueError) as e:
+        STLPlanner(mu_max=0)
+    assert str(e.value) == "method.mu_max must be a finite number > 0 or null (got 0)"
+
+
 def test_no_module_checks_a_range_by_hand():
     """The checker writes "must be a finite number ..." and "must be an integer >= ..."; nobody else does."""
     pattern = re.compile(r"must be (a finite number [<>]|an integer >=|a number in)")

@@ -76,6 +76,10 @@ class STLPlanner:
     trust_gain_m: float = option(0.005, ge=0)  # and again only when the robustness rose this much since the last time
     exact_margin_m: float = option(0.4, gt=0)  # the exact stage's lazy margin (it starts near its optimum, in a trust region)
     mu_strategy: Literal["adaptive", "monotone"] = "adaptive"  # IPOPT's barrier update
+    # the adaptive update's ceiling on the barrier parameter (IPOPT's own: 1e5). From some starts the update raised
+    # it to 0.1 a few iterations in, the iterate went to the barrier's centre, far from the optimum (objective
+    # -0.5 -> +8), and crawled back over 200-400 iterations; that was the tail over seeds. null: IPOPT's cap
+    mu_max: float | None = option(1e-3, gt=0)
     warm_duals: bool = True  # a re-solve after rows were added starts from the last multipliers
     warm_mu_init: float = option(1e-4, gt=0)  # and from a small barrier parameter
     # and (smooth stage) with each block's value at most what the last solution's positions give over every row,
@@ -194,7 +198,8 @@ class STLPlanner:
     def _ipopt_options(self) -> dict:
         return ipopt.options(max_iter=self.max_iter, tol=self.tol, mu_strategy=self.mu_strategy,
                              max_wall_time=self.max_wall_time_s, print_level=self.print_level,
-                             linear_solver=self.linear_solver, mumps_pivot_order=self.mumps_pivot_order)
+                             linear_solver=self.linear_solver, mumps_pivot_order=self.mumps_pivot_order,
+                             mu_max=self.mu_max)
 
     def _grid(self, scn: Scenario):
         p = scn.params

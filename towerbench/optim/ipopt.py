@@ -27,10 +27,12 @@ def converged(return_status: str) -> bool:
 
 
 def options(*, max_iter: int, tol: float, mu_strategy: str, max_wall_time: float, print_level: int = 0,
-            linear_solver: str | None = None, mumps_pivot_order: int | None = None) -> dict:
+            linear_solver: str | None = None, mumps_pivot_order: int | None = None,
+            mu_max: float | None = None) -> dict:
     """The ``nlpsol`` options of one IPOPT solve; ``print_level >= 3`` adds IPOPT's timing table.
 
     A linear solver left as None is IPOPT's default (MUMPS); the pivot order applies to MUMPS only.
+    ``mu_max`` caps the barrier parameter of the adaptive update (None: IPOPT's own cap, 1e5).
     """
     opts = {
         "print_time": False,
@@ -45,6 +47,8 @@ def options(*, max_iter: int, tol: float, mu_strategy: str, max_wall_time: float
         opts["ipopt.linear_solver"] = linear_solver
         if linear_solver == "mumps" and mumps_pivot_order is not None:
             opts["ipopt.mumps_pivot_order"] = mumps_pivot_order
+    if mu_max is not None:
+        opts["ipopt.mu_max"] = mu_max
     if print_level >= 3:
         opts["ipopt.print_timing_statistics"] = "yes"
     return opts
