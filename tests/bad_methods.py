@@ -1,5 +1,6 @@
 """Methods that misbehave on purpose, to exercise the harness: a NaN trajectory, a hang, a seed-blind plan."""
 
+import os
 import time
 
 import numpy as np
@@ -66,7 +67,8 @@ class SlowHoverMethod(HoverMethod):
         self.nap_s = nap_s
 
     def plan(self, scenario, *, seed: int):
-        time.sleep(self.nap_s)
+        # TOWERBENCH_TEST_NAP_S: a test that has interrupted the nap once lets the run it resumes finish at once
+        time.sleep(float(os.environ.get("TOWERBENCH_TEST_NAP_S", self.nap_s)))
         return super().plan(scenario, seed=seed)
 
 

@@ -38,7 +38,7 @@ mu_strategy: adaptive  # IPOPT's barrier update (adaptive or monotone)
 mu_max: 1.0e-3        # the adaptive update's ceiling on the barrier parameter (null: IPOPT's, 1e5); it ends the tail over seeds
 warm_duals: true      # a re-solve after rows were added starts from the last multipliers
 warm_mu_init: 1.0e-4
-warm_meets_rows: false  # and (smooth stage) with block values lowered to what its positions give over every row: a start meeting every mission row
+warm_meets_rows: true   # and (smooth stage) with block values lowered to what its positions give over every row: a start meeting every mission row
 exact_tol: 1.0e-6       # IPOPT tol of the exact stage
 restarts: 2           # new starts (drawn from seed and attempt) when a plan ends under restart_below x the mission's ceiling
 restart_below: 0.95   # the ceiling: what no plan from these starts can exceed (towerbench/stl/bounds.py)

@@ -164,8 +164,11 @@ def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code)
     assert list((runs / ".staging").iterdir()) == []  # the interrupted run's stage went with it
     assert not (runs / "power_tower_2d4t_short" / "napping_hover").exists()  # nothing half-written in place
     json.loads(first.read_text())  # whole, parseable
-    again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600, env=ENV)
+    # the resumed sweep plans the interrupted job again, without its nap this time (it has been interrupted)
+    again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600,
+                           env=dict(ENV, TOWERBENCH_TEST_NAP_S="0"))
     assert "2 runs: 1 cached, 1 to run" in again.stdout, again.stdout
+    assert again.returncode == 0 and (runs / "power_tower_2d4t_short" / "napping_hover").exists(), again.stderr
 
 
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])

@@ -206,10 +206,10 @@ def test_a_start_that_falls_under_the_ceiling_is_planned_again(full):
 def test_trust_region_moves_do_not_pull_every_row_in(full):
     """2d4t seed 109: the exact stage re-centres its trust region several times. Those rounds used to count
     as lazy rounds, so the last-but-one added all 38 k candidate rows and one solve took 15 s; they are
-    counted apart now, and the working set stays a small part of the candidates. A trust region of 2 cm
+    counted apart now, and the working set stays a small part of the candidates. A trust region of 1 cm
     makes the exact stage move on any machine (with the default 0.5 m and mu_max it no longer had to here;
     with IPOPT's own mu_max it moved three times)."""
-    res = STLPlanner(restarts=0, trust_m=0.02).plan(full, seed=109)
+    res = STLPlanner(restarts=0, trust_m=0.01).plan(full, seed=109)
     exact = [r for r in res.info["rounds"] if r["stage"] == "exact"]
     assert sum(r["trust_recentred"] for r in exact) >= 3
     assert max(r["rows"] for r in exact) < 0.25 * res.info["n_candidate_rows"]

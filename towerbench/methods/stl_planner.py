@@ -84,7 +84,9 @@ class STLPlanner:
     warm_mu_init: float = option(1e-4, gt=0)  # and from a small barrier parameter
     # and (smooth stage) with each block's value at most what the last solution's positions give over every row,
     # so that its start meets every mission row, the added ones included (Problem.meeting_every_row)
-    warm_meets_rows: bool = False
+    # (on since mu_max: 4d8t seed 512's second round started 19 m inside the rows it had just added and spent 260
+    # iterations in IPOPT's restoration phase; 4d8t seeds 500-519 4.34x -> 3.11x the median)
+    warm_meets_rows: bool = True
     exact_tol: float = option(1e-6, gt=0)  # IPOPT's tol in the exact stage: at 1e-5 it stops about 0.005 m short on 2d4t
     anytime: bool = True  # report every IPOPT iteration's robustness variable and row violation (report_anytime)
     restarts: int = option(2, ge=0)  # new starts when a solve ends far below the mission's ceiling
