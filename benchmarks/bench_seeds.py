@@ -1,7 +1,7 @@
 """The tail over seeds: every seed of one scenario planned by stl, its time against the median, its robustness.
 
     python benchmarks/bench_seeds.py [--scenario power_tower_2d4t] [--seeds 0-19] [--baseline de4630c]
-                                     [--slow 3] [overrides ...]
+                                     [--slow 3] [--pairs A,B,...] [overrides ...]
 
 Each seed plans in a fresh interpreter (as the harness's worker does, ``bench_planner.run_one``),
 one after another. The table gives per seed the build, solve and plan() time, IPOPT's iterations,
@@ -10,8 +10,8 @@ attempt's robustness at the round it ended), and the plan time over the median; 
 seed's ratio (issue 27's goal: at most 3x) and the least robustness (goal: at least +0.95), each
 with its verdict. With ``--baseline COMMIT`` the three slowest seeds (and any over ``--slow`` x the
 median) are planned again by that commit's package and configs, back to back with the current
-code, and the ratio old / new is printed per seed: pairs measured side by side hold when the
-machine's speed drifts.
+code, and the ratio old / new is printed per seed (``--pairs A,B`` adds seeds of your choice, such as
+the ones that were slow at the baseline): pairs measured side by side hold when the machine's speed drifts.
 """
 
 from __future__ import annotations
@@ -38,6 +38,13 @@ def seed_range(text: str) -> list[int]:
     return seeds
 
 
+def _pairs(text: str | None) -> list[int]:
+    try:
+        return [int(x) for x in (text or "").split(",") if x.strip()]
+    except ValueError:
+        raise SystemExit(f"bench_seeds: --pairs must be seeds A,B,... (got {text!r})") from None
+
+
 def _attempts(r: dict) -> str:
     """The restarts, where the first start fell under the bar: each attempt's robustness (at the round it ended)."""
     tried = r.get("attempts") or []
@@ -51,9 +58,12 @@ def main() -> int:
     ap.add_argument("--seeds", default="0-19")
     ap.add_argument("--baseline", help="an earlier commit whose planner runs next to this one on the slow seeds")
     ap.add_argument("--slow", type=float, default=3.0, help="a seed over this many times the median is a tail")
+    ap.add_argument("--pairs", help="with --baseline: these seeds (A,B,...) side by side as well, e.g. the ones that "
+                                    "were slow at the baseline")
     ap.add_argument("overrides", nargs="*")
     a = ap.parse_args()
     seeds = seed_range(a.seeds)
+    pairs = _pairs(a.pairs)
     sys.path.insert(0, str(ROOT))
     from towerbench.harness.provenance import provenance
 
@@ -84,7 +94,7 @@ def main() -> int:
           f"{sum(r['success'] for r in rows.values())}/{len(rows)} checked solutions")
     if a.baseline:
         slow = sorted(times, key=times.get, reverse=True)
-        pick = sorted(set(slow[:3]) | {s for s in seeds if times[s] > a.slow * med})
+        pick = sorted(set(slow[:3]) | {s for s in seeds if times[s] > a.slow * med} | set(pairs))
         with tempfile.TemporaryDirectory() as tmp:
             old = checkout(a.baseline, Path(tmp) / "baseline")
             print(f"\nside by side with {a.baseline} on the slowest seeds (old, then new, per seed):")

@@ -6,6 +6,7 @@ The number of cases each test ran is printed at the end of the session (``-s`` o
 line ``fuzz: ...``), and stated in the README.
 """
 
+import copy
 import dataclasses
 import math
 import time
@@ -149,10 +150,26 @@ VALUES = st.one_of(st.sampled_from(["true", "false", "'false'", "maybe", "null",
 
 @pytest.fixture(scope="module")
 def compose():
+    """Hydra's compose, as the CLI calls it, with each config file read once for the module.
+
+    Hydra reads and parses every file of the defaults tree again for each compose (its cache lives for one
+    compose). The fuzzed part is the overrides, and the files do not change between cases, so each file's parsed
+    form is kept here across composes, and every compose gets a copy of it (composing changes what it loaded)."""
     from hydra import compose as hydra_compose
     from hydra import initialize_config_dir
+    from hydra._internal.config_repository import ConfigRepository
 
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+    read = ConfigRepository.load_config
+    seen = {}
+
+    def once(repo, config_path):
+        key = (tuple((type(src).__name__, src.path) for src in repo.sources), config_path)  # a new repo per compose
+        if key not in seen:
+            seen[key] = read(repo, config_path)
+        return copy.deepcopy(seen[key])  # a compose changes what it loaded: each gets its own
+
+    with pytest.MonkeyPatch.context() as mp, initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        mp.setattr(ConfigRepository, "load_config", once)
         yield hydra_compose
 
 
