@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-O0Hw8P/runs
+    - runs_dir=/tmp/towerbench-paper-8MaUAb/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-O0Hw8P/tree
+    cwd: /tmp/towerbench-paper-8MaUAb/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-O0Hw8P/tree/conf
+    - path: /tmp/towerbench-paper-8MaUAb/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -343,8 +343,10 @@ method:
   trust_gain_m: 0.005
   exact_margin_m: 0.4
   mu_strategy: adaptive
+  mu_max: 0.001
   warm_duals: true
   warm_mu_init: 0.0001
+  warm_meets_rows: true
   exact_tol: 1.0e-06
   restarts: 2
   restart_below: 0.95
@@ -353,7 +355,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-O0Hw8P/runs
+runs_dir: /tmp/towerbench-paper-8MaUAb/runs
 force: false
 harness:
   isolate: true
