@@ -1,6 +1,7 @@
 """Bounded input: a config file beyond the size or alias-expansion limits is an exit 2 with one line, within
 seconds; SIGTERM is honoured at every stage of a run, before its child starts too."""
 
+import os
 import signal
 import subprocess
 import sys
@@ -8,7 +9,7 @@ import time
 
 import pytest
 
-from conftest import ROOT
+from conftest import ROOT, TEST_CONF
 from towerbench.harness import limits
 
 
@@ -56,9 +57,14 @@ def test_the_limits_raise_for_the_python_api():
 
 @pytest.mark.parametrize("delay_s", [0.2, 1.0, 2.0])
 def test_sigterm_is_honoured_at_any_stage(tmp_path, delay_s):
-    """Imports, composition, validation, the child's start: the run stops within seconds and writes no row."""
-    proc = subprocess.Popen([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short",
-                             f"runs_dir={tmp_path}"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    """Imports, composition, validation, the child's start: the run stops within seconds and writes no row.
+
+    The run is the test method that naps 8 s before it plans (tests/bad_methods.py), so the signal lands
+    inside it however fast the machine: stl plans the short scene in under 2 s with the start-up here."""
+    proc = subprocess.Popen([sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF),
+                             "scenario=power_tower_2d4t_short", "method=napping_hover", f"runs_dir={tmp_path}"],
+                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            env=dict(os.environ, PYTHONPATH=str(ROOT / "tests")))
     time.sleep(delay_s)
     proc.send_signal(signal.SIGTERM)
     t0 = time.monotonic()
