@@ -10,6 +10,7 @@ from typing import Any
 import numpy as np
 
 from towerbench.options import check_fields, check_instance, option
+from towerbench.scenarios.allocation import distance
 from towerbench.scenarios.geometry import GeometryError, Region
 from towerbench.stl import Formula, conjunction
 from towerbench.stl.formula import Separation, to_steps
@@ -193,7 +194,7 @@ class Scenario:
         starts = self.starts
         for i in range(self.n_drones):
             for j in range(i + 1, self.n_drones):
-                d = float(np.linalg.norm(starts[i] - starts[j]))
+                d = distance(starts[i], starts[j])  # the same bits on every CPU: a start at delta_min is one verdict
                 if d < p.delta_min:
                     raise ScenarioError(
                         f"homes of drones {i + 1} and {j + 1} are {d:.2f} m apart, less than delta_min = {p.delta_min}")
