@@ -27,6 +27,7 @@ import platform
 import re
 import secrets
 import shutil
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -458,26 +459,40 @@ class RunData:
 
 
 def _states(src: Path, path: Path, name: str, columns: list[str], n_drones: int) -> tuple[np.ndarray, dict]:
-    import pandas as pd  # here, not at the top: every run's parent and child import this module, few read a run back
+    """The columns of a saved states file (t, drone, ...) per drone: {column: (n_drones, n_samples)}, and t.
 
+    Parsed by numpy (correctly rounded, as float() is), not pandas: the CLI's cache, export and the figures
+    read runs back in processes that need nothing else of pandas, whose import costs them a fifth of a
+    second. A field that is no number makes the file unreadable."""
     try:
-        df = pd.read_csv(src / name)
-    except (OSError, ValueError) as e:
+        with open(src / name, newline="") as f:
+            header = [h.strip() for h in next(csv.reader([f.readline()]), [])]
+            if not header:
+                raise DamagedRunError(f"{path}: {name} is not readable (no columns to parse from file)")
+            lack = [c for c in columns if c not in header]
+            if lack:
+                raise DamagedRunError(f"{path}: {name} lacks columns {', '.join(lack)}")
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)  # numpy's "input contained no data": said below
+                data = np.loadtxt(f, delimiter=",", usecols=[header.index(c) for c in columns], ndmin=2)
+    except (OSError, UnicodeDecodeError, ValueError) as e:
         raise DamagedRunError(f"{path}: {name} is not readable ({_named(e, src, path)})") from None
-    lack = [c for c in columns if c not in df.columns]
-    if lack:
-        raise DamagedRunError(f"{path}: {name} lacks columns {', '.join(lack)}")
-    if df.empty:
+    if data.shape[0] == 0:
         raise DamagedRunError(f"{path}: {name} has a header and no rows")
-    df = df.sort_values(["drone", "t"])
-    drones = sorted(df["drone"].unique())
+    col = {c: data[:, j] for j, c in enumerate(columns)}
+    if not np.array_equal(col["drone"], np.round(col["drone"])):
+        raise DamagedRunError(f"{path}: {name} has drone numbers that are not whole")
+    col["drone"] = col["drone"].astype(np.int64)
+    order = np.lexsort((col["t"], col["drone"]))  # by drone, then t (stable)
+    col = {c: v[order] for c, v in col.items()}
+    drones = np.unique(col["drone"]).tolist()
     if drones != list(range(1, n_drones + 1)):
         raise DamagedRunError(f"{path}: {name} has drones {drones}, the scenario has {n_drones}")
-    per = [df[df["drone"] == d] for d in drones]
-    if len({len(g) for g in per}) != 1:
+    counts = np.bincount(col["drone"])[1:]
+    if len(set(counts.tolist())) != 1:
         raise DamagedRunError(f"{path}: {name} has a different number of samples per drone")
-    t = per[0]["t"].to_numpy()
-    return t, {c: np.stack([g[c].to_numpy() for g in per]) for c in columns}
+    per = int(counts[0])
+    return col["t"][:per], {c: v.reshape(n_drones, per) for c, v in col.items()}
 
 
 def _xyz(cols: dict, names: list[str]) -> np.ndarray:

@@ -43,7 +43,8 @@ def variants(df: pd.DataFrame) -> pd.Series:
     """The overrides each run was made with beyond scenario, method and seed ("" for none): its variant."""
     if "overrides" not in df:
         return pd.Series("", index=df.index)
-    return df["overrides"].fillna("").astype(str)
+    col = df["overrides"].astype(object)  # an all-empty column is read as floats (NaN): no "" to fill it with
+    return col.where(col.notna(), "").astype(str)
 
 
 def replicates(g: pd.DataFrame) -> pd.DataFrame:
