@@ -23,19 +23,23 @@ def _app(*args, env_extra=None, timeout=600):
 
 
 def _rows(runs):
-    out = subprocess.run([sys.executable, "-m", "towerbench.collect", str(runs), "--out", str(runs / "tables")],
-                         cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
+    """The sweep's rows as collect tables them (its main, called here: the CLI of collect is tests/report's)."""
+    from towerbench.report.collect import main as collect
+
+    assert collect([str(runs), "--out", str(runs / "tables")]) == 0
     return pd.read_csv(runs / "tables" / "runs.csv")
 
 
-# the smoke sweep's methods and seeds on the tests' small scene (the sweep itself is make smoke's, in CI)
+# the smoke sweep's methods and seeds on the tests' small scene (the sweep itself is make smoke's, in CI), rrtstar on
+# the budget that scene needs (tests/conf/method/rrtstar_quick.yaml)
 MINI = (f"hydra.searchpath=[file://{ROOT / 'tests' / 'conf'}]", "scenario=mini_flight")
+SMOKE_METHODS = "method=stl,stl_energy,rrtstar_quick"
 
 
 def test_joblib_sweep_then_cached_then_changed(tmp_path):
     runs = tmp_path / "runs"
-    first = _app("experiment=smoke", *MINI, f"runs_dir={runs}", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2")
+    first = _app("experiment=smoke", *MINI, SMOKE_METHODS, f"runs_dir={runs}", "hydra/launcher=joblib",
+                 "hydra.launcher.n_jobs=2")
     assert first.returncode == 0, first.stderr
     assert "6 runs: 0 cached, 6 to run" in first.stdout
     assert "sweep finished: 6 runs:" in first.stdout
@@ -43,7 +47,7 @@ def test_joblib_sweep_then_cached_then_changed(tmp_path):
     stl = df[df.method != "rrtstar"]
     assert len(df) == 6 and sorted(stl["seed"]) == [0, 0, 1, 1] and set(stl["status"]) == {"solved"} and stl["success"].all()
     assert set(df["scenario"]) == {"mini_flight"}
-    again = _app("experiment=smoke", *MINI, f"runs_dir={runs}", "hydra/launcher=joblib")
+    again = _app("experiment=smoke", *MINI, SMOKE_METHODS, f"runs_dir={runs}", "hydra/launcher=joblib")
     assert "6 runs: 6 cached, 0 to run" in again.stdout, again.stdout
     assert "SUCCESS" not in again.stdout  # nothing planned
     changed = _app("experiment=smoke", *MINI, f"runs_dir={runs}", "method=stl", "seed=0", "method.reg_weight=2e-4")
