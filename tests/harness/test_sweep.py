@@ -126,9 +126,9 @@ def test_committed_results_follow_the_schema_and_rebuild_the_figures(tmp_path):
     df = pd.read_csv(ROOT / "results" / "runs.csv")
     assert len(df) > 0
     assert [c for c in df.columns if spec_of(c) is None] == []
-    copy = tmp_path / "results"
-    shutil.copytree(ROOT / "results", copy)
-    shutil.rmtree(copy / "figures")
+    copy = tmp_path / "results"  # the paper sweep's rows and runs (the ladder and the seeded flights draw no figure)
+    shutil.copytree(ROOT / "results", copy, ignore=lambda d, names: ["figures", "ladder", "disturbance_seeds"]
+                    if os.path.samefile(d, ROOT / "results") else [])
     proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(copy)], cwd=ROOT, capture_output=True,
                           text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
