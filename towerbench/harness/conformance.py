@@ -164,6 +164,9 @@ def start_in_harness(args: list[str], cfg: DictConfig, runs: str) -> list[Future
 
 
 def _in_harness(args: list[str], target: str, runs: str, wrapper: str, want: str, name: str) -> Check:
+    # a runs folder of its own: its rows are read when its process has ended, while the other two may still be
+    # committing theirs (a run's files pass through the folder's staging area, where they come and go)
+    runs = str(Path(runs) / wrapper.lower())
     cmd = [sys.executable, "-m", "towerbench", *args, f"method._target_={__name__}.{wrapper}",
            f"+method.inner_target={target}", f"runs_dir={runs}"]
     if want == "timeout":
@@ -184,9 +187,13 @@ def _in_harness(args: list[str], target: str, runs: str, wrapper: str, want: str
 
 
 def _rows_of(runs: Path, wrapper: str) -> list[dict]:
-    """The rows whose config's _target_ is this module's ``wrapper``."""
+    """The rows whose config's _target_ is this module's ``wrapper`` (committed runs: not the staging area)."""
+    from towerbench.harness.rundir import STAGING
+
     out = []
     for p in runs.rglob("result.json"):
+        if STAGING in p.relative_to(runs).parts:
+            continue
         cfg = OmegaConf.load(p.parent / "config.yaml")
         if str(cfg.method.get("_target_", "")).endswith(f".{wrapper}"):
             out.append(json.loads(p.read_text()))
