@@ -19,9 +19,9 @@ run: $(STAMP)
 	$(BIN)/towerbench $(RUN)
 	$(BIN)/python -m paper_figs.make_run_figs "$$($(BIN)/python -m towerbench.locate $(RUN))"
 
-# the tests on TEST_JOBS worker processes (pytest-xdist; default: one more than the cores, as a fifth of the
-# tests' time is spent waiting on a hung method's timeout, a signal or a child: 6:06 against 6:40 with one per
-# core, on 2 cores), the slowest ten named
+# the tests on TEST_JOBS worker processes (pytest-xdist; default: one more than the cores, as with one per core
+# the cores idle for about an eighth of the run, while tests wait on a hung method's timeout, a signal or a child:
+# 6:06 against 6:40 on 2 cores), the slowest ten named
 TEST_JOBS ?= $(shell n=$$(nproc 2>/dev/null) && echo $$((n + 1)) || echo auto)
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --durations=10
