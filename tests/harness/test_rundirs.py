@@ -9,6 +9,7 @@ import subprocess
 import sys
 import time
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -297,3 +298,34 @@ def test_concurrent_sweeps_count_their_own_jobs(tmp_path):
     for out, total in ((out_a, 3), (out_b, 2)):
         counts = [line.split("]")[0].lstrip("[") for line in out.splitlines() if line.startswith("[")]
         assert counts == [f"{k}/{total}" for k in range(1, total + 1)], out
+
+
+@pytest.mark.parametrize("body, said", [
+    ("", "trajectory.csv is not readable (no columns to parse from file)"),
+    ("t,drone,x\n0,1,2\n", "trajectory.csv lacks columns y, z, vx, vy, vz, ax, ay, az"),
+    ("{h}\n", "trajectory.csv has a header and no rows"),
+    ("{h}\n0.0,1,a,2,3,4,5,6,7,8,9\n", "trajectory.csv is not readable (could not convert string 'a'"),
+    ("{h}\n0.0,1,2,3\n", "trajectory.csv is not readable (invalid column index"),
+    ("{h}\n0.0,1.5,1,2,3,4,5,6,7,8,9\n", "trajectory.csv has drone numbers that are not whole"),
+    ("{h}\n0.0,1,1,2,3,4,5,6,7,8,9\n", "trajectory.csv has drones [1], the scenario has 2"),
+    ("{h}\n0.0,1,1,2,3,4,5,6,7,8,9\n0.05,1,1,2,3,4,5,6,7,8,9\n0.0,2,1,2,3,4,5,6,7,8,9\n",
+     "trajectory.csv has a different number of samples per drone"),
+])
+def test_a_states_file_that_is_no_plan_says_what_is_wrong_with_it(tmp_path, body, said):
+    """A saved trajectory is read by numpy (rundir._states): each way it can be wrong is one plain message."""
+    from towerbench.harness.rundir import TRAJECTORY_COLUMNS, DamagedRunError, _states
+
+    (tmp_path / "trajectory.csv").write_text(body.format(h=",".join(TRAJECTORY_COLUMNS)))
+    with pytest.raises(DamagedRunError) as e:
+        _states(tmp_path, tmp_path, "trajectory.csv", TRAJECTORY_COLUMNS, 2)
+    assert str(e.value).startswith(f"{tmp_path}: {said}"), str(e.value)
+
+
+def test_a_states_file_is_read_per_drone_in_time_order(tmp_path):
+    from towerbench.harness.rundir import TRAJECTORY_COLUMNS, _states
+
+    rows = ["0.05,2,5,0,0,0,0,0,0,0,0", "0.0,2,4,0,0,0,0,0,0,0,0", "0.0,1,1,0,0,0,0,0,0,0,0", "0.05,1,2,0,0,0,0,0,0,0,0"]
+    (tmp_path / "trajectory.csv").write_text("\n".join([",".join(TRAJECTORY_COLUMNS), *rows]) + "\n")
+    t, cols = _states(tmp_path, tmp_path, "trajectory.csv", TRAJECTORY_COLUMNS, 2)
+    assert t.tolist() == [0.0, 0.05] and cols["x"].tolist() == [[1.0, 2.0], [4.0, 5.0]]
+    assert cols["drone"].dtype == np.int64

@@ -464,19 +464,23 @@ def _states(src: Path, path: Path, name: str, columns: list[str], n_drones: int)
     Parsed by numpy (correctly rounded, as float() is), not pandas: the CLI's cache, export and the figures
     read runs back in processes that need nothing else of pandas, whose import costs them a fifth of a
     second. A field that is no number makes the file unreadable."""
+    def unreadable(why) -> DamagedRunError:
+        return DamagedRunError(f"{path}: {name} is not readable ({why})")
+
     try:
         with open(src / name, newline="") as f:
             header = [h.strip() for h in next(csv.reader([f.readline()]), [])]
-            if not header:
-                raise DamagedRunError(f"{path}: {name} is not readable (no columns to parse from file)")
             lack = [c for c in columns if c not in header]
-            if lack:
-                raise DamagedRunError(f"{path}: {name} lacks columns {', '.join(lack)}")
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", UserWarning)  # numpy's "input contained no data": said below
-                data = np.loadtxt(f, delimiter=",", usecols=[header.index(c) for c in columns], ndmin=2)
+            if header and not lack:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", UserWarning)  # numpy's "input contained no data": said below
+                    data = np.loadtxt(f, delimiter=",", usecols=[header.index(c) for c in columns], ndmin=2)
     except (OSError, UnicodeDecodeError, ValueError) as e:
-        raise DamagedRunError(f"{path}: {name} is not readable ({_named(e, src, path)})") from None
+        raise unreadable(_named(e, src, path)) from None
+    if not header:
+        raise unreadable("no columns to parse from file")
+    if lack:
+        raise DamagedRunError(f"{path}: {name} lacks columns {', '.join(lack)}")
     if data.shape[0] == 0:
         raise DamagedRunError(f"{path}: {name} has a header and no rows")
     col = {c: data[:, j] for j, c in enumerate(columns)}
