@@ -98,3 +98,29 @@ def test_exact_stage_rows_bound_the_exact_robustness():
     z2 = z.copy()
     z2[enc.root] += 1e-6
     assert np.any(np.asarray(fn(q, z2)).ravel() < lb - 1e-9)
+
+
+@pytest.mark.parametrize("i", [5, 8])
+def test_a_folded_position_map_gives_the_same_rows(i):
+    """build(x, z, p_map=P) is build(P x, z): the map folded into the rows' matrices (the exact stage), with
+    the same bounds and row names; LSE rows (an F of an or) and pair distances (formula 8) included."""
+    import scipy.sparse
+
+    phi = _all_formulas()[i]
+    rng = np.random.default_rng(400 + i)
+    D, M, n_x = 2, 8, 20
+    enc = MissionEncoding(phi, 1.0, M, 5.0, fan_in=4)
+    asm = Affine(D, M, len(enc.blocks))
+    for n in range(len(enc.blocks)):
+        enc.emit(n, asm)
+    P = scipy.sparse.random(asm.n_p, n_x, density=0.3, random_state=np.random.RandomState(i), format="csc")
+    x, Z, p = ca.MX.sym("x", n_x), ca.MX.sym("z", len(enc.blocks)), ca.MX.sym("p", asm.n_p)
+    g, lb, ub = asm.build(p, Z)
+    keys = list(asm.keys)
+    gf, lbf, ubf = asm.build(x, Z, p_map=P)
+    assert asm.keys == keys and np.array_equal(lb, lbf) and np.array_equal(ub, ubf)
+    xv, zv = rng.uniform(-1, 3, n_x), rng.uniform(-1, 1, len(enc.blocks))
+    plain = np.asarray(ca.Function("g", [p, Z], [g])(P @ xv, zv)).ravel()
+    folded = np.asarray(ca.Function("g", [x, Z], [gf])(xv, zv)).ravel()
+    assert bool(asm.pairs) == (i == 8) and folded.size == len(keys)
+    assert np.allclose(folded, plain, rtol=1e-12, atol=1e-12)

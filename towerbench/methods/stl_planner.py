@@ -516,7 +516,7 @@ class Problem:
     def assemble(self) -> NLPBuilder:
         nlp = NLPBuilder()
         X, Q = kinematics(nlp, self)
-        mission(nlp, self, Q)
+        mission(nlp, self, Q, X)
         hull_bounds(nlp, self, X)
         if self.cfg.reg_weight > 0:
             regulariser(nlp, self, X)
@@ -565,12 +565,13 @@ def kinematics(nlp: NLPBuilder, pb: Problem):
         q = nlp.add_vars("q", pb.n_q, lb, ub, x0)
         nlp.add_constraints("kinematics", q - ca.mtimes(to_dm(pb.Wp), X), 0.0, 0.0)
     else:
-        q = ca.mtimes(to_dm(pb.Wp), X)
+        q = None  # positions are Wp @ X, folded into the mission's rows (``Affine.build``)
     return X, q
 
 
-def mission(nlp: NLPBuilder, pb: Problem, q):
-    """One value per block of the mission's encoding; the cost is minus the root's. Unreached blocks are fixed."""
+def mission(nlp: NLPBuilder, pb: Problem, q, X):
+    """One value per block of the mission's encoding; the cost is minus the root's. Unreached blocks are fixed.
+    ``q``: the positions' variables (smooth stage), or None: positions are ``pb.Wp @ X``."""
     enc = pb.enc
     z0 = pb.w0[pb.n_x + pb.n_q:]
     live = np.array([n in pb.live for n in range(len(enc.blocks))])
@@ -578,7 +579,7 @@ def mission(nlp: NLPBuilder, pb: Problem, q):
     asm = Affine(pb.D, pb.M, len(enc.blocks))
     for n in sorted(pb.live):
         enc.emit(n, asm, pb.sel.get(n), pb.witness)
-    g, lo, hi = asm.build(q, Z)
+    g, lo, hi = asm.build(q, Z) if q is not None else asm.build(X, Z, p_map=pb.Wp)
     if g.numel():
         nlp.add_constraints("mission", g, lo, hi, keys=asm.keys)
     nlp.add_cost("robustness", -Z[enc.root])

@@ -489,10 +489,18 @@ class Affine:
         self._lse.setdefault((m, upper), []).append((rows, cols, vals, const))
         self._lse_keys.setdefault((m, upper), []).extend(keys if keys is not None else [None] * (const.size // m))
 
-    def build(self, p, z) -> tuple:
-        """(g, lbg, ubg) on MX positions p (n_p,) and block values z (n_z,)."""
+    def build(self, p, z, p_map=None) -> tuple:
+        """(g, lbg, ubg) on MX positions p (n_p,) and block values z (n_z,).
+
+        ``p_map``: positions are a linear map of other variables, p = p_map @ x, and ``p`` is x. The
+        map is folded into each row's sparse matrix here (A_p p_map, a product of constants), so the
+        rows' graph, their derivatives and every evaluation of them skip the large map: in the exact
+        stage (positions on the Ts grid, p_map 57,648 x 9,360 at 16 drones) each Hessian evaluation
+        otherwise pushed every colour of its seed through it.
+        """
         self.keys = []
         pairs = sorted(self.pairs, key=self.pairs.get)
+        fold = (lambda A: A) if p_map is None else (lambda A: _fold(A, self.n_p, p_map))
         if pairs:
             i, j, k = (np.array([q[c] for q in pairs]) for c in range(3))
             a = np.concatenate([(i * 3 + ax) * self.M + k for ax in range(3)])
@@ -501,21 +509,21 @@ class Affine:
             Dm = scipy.sparse.csc_matrix((np.r_[np.ones(3 * n), -np.ones(3 * n)],
                                           (np.r_[np.arange(3 * n), np.arange(3 * n)], np.r_[a, b])),
                                          shape=(3 * n, self.n_p))
-            diff = ca.reshape(ca.mtimes(to_dm(Dm), p), n, 3)
+            diff = ca.reshape(ca.mtimes(to_dm(fold(Dm)), p), n, 3)
             norms = ca.sqrt(ca.sum2(diff**2))
             e = ca.vertcat(p, z, norms)
         else:
             e = ca.vertcat(p, z)
-        ne = e.numel()
+        ne = self.n_p + e.numel() - p.numel()  # the rows' columns: positions, then the rest of e
         g, lb, ub = [], [], []
         if self._lin:
             A, a = _stack(self._lin, ne)
-            g.append(ca.mtimes(to_dm(A), e) + a)
+            g.append(ca.mtimes(to_dm(fold(A)), e) + a)
             lb.append(np.zeros(a.size)), ub.append(np.full(a.size, np.inf))
             self.keys.extend(self._lin_keys)
         for (m, upper), parts in sorted(self._lse.items()):
             A, a = _stack(parts, ne)
-            u = ca.reshape(ca.mtimes(to_dm(A), e) + a, m, a.size // m)
+            u = ca.reshape(ca.mtimes(to_dm(fold(A)), e) + a, m, a.size // m)
             g.append(ca.log(ca.sum1(ca.exp(u))).T)
             r = a.size // m
             lb.append(np.full(r, -np.inf) if upper else np.zeros(r))
@@ -524,6 +532,12 @@ class Affine:
         if not g:
             return ca.MX(0, 1), np.zeros(0), np.zeros(0)
         return ca.vertcat(*g), np.concatenate(lb), np.concatenate(ub)
+
+
+def _fold(A, n_p: int, p_map):
+    """A over [p, rest] as a matrix over [x, rest], with p = p_map @ x."""
+    A = scipy.sparse.csc_matrix(A)
+    return scipy.sparse.hstack([A[:, :n_p] @ p_map, A[:, n_p:]], format="csc")
 
 
 def _stack(parts, ne: int):
