@@ -30,6 +30,7 @@ lazy_min_leaves: 64   # epigraph blocks with this many leaves have lazy rows
 lazy_rounds: 5        # solves per stage at most; the last but one adds every row left out
 last_margin_m: 1.0    # but only the rows within this of their block's value (m; null: every row)
 polish: true          # exact stage: each F / or fixed to its witness, each keep-out to its face, on the Ts grid
+skip_at_ceiling: true   # no exact stage after a smooth plan that meets every row at the mission's ceiling (no plan is more robust)
 trust_m: 0.5          # the exact stage moves position knots at most this far per solve
 trust_moves: 4        # the exact stage re-centres its trust region at most this often (rounds of their own)
 trust_gain_m: 0.005   # and again only when the robustness rose this much (m) since the last re-centring

@@ -265,3 +265,36 @@ def test_a_warm_start_can_be_made_to_meet_every_row(short):
     res = STLPlanner(restarts=0, warm_meets_rows=True).plan(short, seed=0)
     status, m = evaluate_plan(short, res)
     assert status is Status.SOLVED and m["success"]
+
+
+def test_a_smooth_plan_at_the_ceiling_skips_the_exact_stage():
+    """skip_at_ceiling: two drones that start 3.1 m apart under a 3 m separation keep at most 0.1 m of it
+    (the mission's ceiling, set at t = 0). The smooth stage's plan meets every row with exactly that exact
+    robustness, so no exact stage could raise it and none runs; with the option off the exact stage runs and
+    ends at the same robustness. On mini_flight itself (starts 9.9 m apart) the ceiling is out of reach and
+    the exact stage runs; with an energy term it always does."""
+    from conftest import TEST_CONF, scenario_cfg
+    from towerbench.scenarios import build_scenario
+    from towerbench.stl.bounds import robustness_range
+
+    cfg = scenario_cfg("mini_flight", TEST_CONF)
+    cfg.pop("_target_")
+    free = build_scenario(**cfg)
+    cfg["homes"][1].update(start=[4.6, 1.5, 1.0], box={"lo": [3.6, 0.5, 0.0], "hi": [5.6, 2.5, 2.0]})
+    capped = build_scenario(**cfg)
+    ceiling = robustness_range(capped.mission, capped.starts)[1]
+    assert ceiling == pytest.approx(0.1)
+
+    def stages(res):
+        return [r["stage"] for r in res.info["rounds"]]
+
+    skipped = STLPlanner(restarts=0).plan(capped, seed=0)
+    assert stages(skipped) == ["smooth"] * len(stages(skipped)) and "ceiling" in skipped.info["exact_stage"]
+    status, m = evaluate_plan(capped, skipped)
+    assert status is Status.SOLVED and m["success"] and m["robustness"] == pytest.approx(ceiling, abs=1e-12)
+    polished = STLPlanner(restarts=0, skip_at_ceiling=False).plan(capped, seed=0)
+    assert "exact" in stages(polished) and "exact_stage" not in polished.info
+    assert evaluate_plan(capped, polished)[1]["robustness"] == pytest.approx(ceiling, abs=1e-6)
+    for res in (STLPlanner(restarts=0).plan(free, seed=0),
+                STLPlanner(restarts=0, energy_weight=0.1).plan(capped, seed=0)):
+        assert "exact" in stages(res) and "exact_stage" not in res.info

@@ -71,6 +71,10 @@ class STLPlanner:
     # and the round that adds them costs more than the others together); null: every row
     last_margin_m: float | None = option(1.0, gt=0)
     polish: bool = True  # then fix each F/or to its best witness time and maximise the exact robustness
+    # skip that exact stage when the smooth stage's plan meets every row and its exact robustness is already the
+    # mission's ceiling (towerbench.stl.bounds: what no plan from these starts can exceed): no exact stage could raise
+    # it. With energy_weight > 0 the exact stage always runs (it may trade robustness for energy)
+    skip_at_ceiling: bool = True
     trust_m: float = option(0.5, gt=0)  # the exact stage moves position knots at most this far per solve
     trust_moves: int = option(4, ge=0)  # the exact stage re-centres its trust region at most this often (its own rounds)
     trust_gain_m: float = option(0.005, ge=0)  # and again only when the robustness rose this much since the last time
@@ -146,7 +150,7 @@ class STLPlanner:
         iters = solve_s = build_s = 0.0
         for k in range(cfg.restarts + 1 if bar is not None else 1):
             last = bar is None or k == cfg.restarts
-            res = STLPlanner._solve(scenario, cfg, seed, attempt=k, bar=None if last else bar, t0=t0)
+            res = STLPlanner._solve(scenario, cfg, seed, attempt=k, bar=None if last else bar, t0=t0, ceiling=ceiling)
             iters, solve_s, build_s = iters + (res.iterations or 0), solve_s + (res.solve_time_s or 0.0), \
                 build_s + (res.build_time_s or 0.0)
             early = "poor_at" in res.info
@@ -172,10 +176,12 @@ class STLPlanner:
 
     @staticmethod
     def _solve(scenario: Scenario, cfg: "STLPlanner", seed: int = 0, attempt: int = 0,
-               bar: float | None = None, t0: float | None = None) -> PlanResult:
+               bar: float | None = None, t0: float | None = None, ceiling: float = np.inf) -> PlanResult:
         """The smooth stage, then (``polish``) the exact stage from its plan: each a lazy-rounds solve.
         With ``bar``, a smooth stage with a round under it stops there (info ``poor_at``). The plan budget
-        counts from ``t0`` (the first attempt's start; default now)."""
+        counts from ``t0`` (the first attempt's start; default now). A smooth plan that meets every row with
+        the exact robustness ``ceiling`` (what no plan can exceed) is kept as it is, when ``skip_at_ceiling``
+        (info ``exact_stage``)."""
         solves = _Solves(cfg, bar, t0)
         prob = solves.build(lambda: Problem(scenario, cfg, seed=seed, attempt=attempt))
         sol, raw, _ = solves.stage(prob, None, "not solved")
@@ -188,6 +194,15 @@ class STLPlanner:
         if cfg.polish and ipopt.converged(raw) and (not solves.rounds[-1].get("added", 0)
                                                    or cfg.last_margin_m is not None):
             smooth, x = prob, np.asarray(sol["x"]).ravel()
+            if cfg.skip_at_ceiling and cfg.energy_weight == 0 and not solves.rounds[-1].get("added", 0) \
+                    and np.isfinite(ceiling) and np.all(np.isfinite(x)):
+                traj = cfg.trajectory(scenario, prob.knot_t, prob.knots(x))
+                r = float(scenario.mission.robustness(Signal(traj.p, scenario.params.Ts)))
+                if r >= ceiling - 1e-9 * max(1.0, abs(ceiling)):
+                    res = solves.result(scenario, prob, sol, raw)
+                    return dataclasses.replace(res, info=dict(
+                        res.info, exact_stage=f"skipped: the smooth plan's exact robustness {r:+.6f} is the "
+                                              f"mission's ceiling {ceiling:+.6f}"))
             # the smooth robustness reached predicts the exact one: rows near it enter the working set
             prob = solves.build(lambda: Problem(scenario, cfg, "exact", start=smooth.knots(x).reshape(-1),
                                                 r_hint=max(0.0, -float(sol["f"]))))
