@@ -124,3 +124,23 @@ def test_a_folded_position_map_gives_the_same_rows(i):
     folded = np.asarray(ca.Function("g", [x, Z], [gf])(xv, zv)).ravel()
     assert bool(asm.pairs) == (i == 8) and folded.size == len(keys)
     assert np.allclose(folded, plain, rtol=1e-12, atol=1e-12)
+
+
+def test_an_always_over_atoms_is_one_chunk_per_atom_holding_every_sample():
+    """G[0,T] over separations and keep-outs (the mission's biggest blocks): one chunk per atom with the
+    window's samples, as merging one chunk per sample would give, and the exact robustness as its value;
+    nested in the root, each outer sample's window is one run of samples, in order."""
+    from conftest import box
+    from towerbench.stl import G, outside, separated
+    from towerbench.stl.encoding import Pairs
+
+    M = 40
+    phi = G(separated(0, 1, 1.0) & outside("o", *box([1.5, 0, 0], [3, 2, 2]), 0), 0, M - 1)
+    enc = MissionEncoding(phi, 1.0, M, 5.0)
+    root = enc.blocks[enc.root]
+    assert len(root.chunks) == 2 and all(ch.ks == list(range(M)) for ch in root.chunks)
+    assert any(isinstance(ch, Pairs) for ch in root.chunks)
+    pos = np.random.default_rng(5).uniform(-1, 3, size=(2, M, 3))
+    assert enc.values(pos, exact=True)[enc.root] == pytest.approx(phi.robustness(Signal(pos, 1.0)), abs=1e-12)
+    nested = MissionEncoding(G(G(separated(0, 1, 1.0), 0, 2), 0, 5), 1.0, M, 5.0)
+    assert nested.blocks[nested.root].chunks[0].ks == [kk for k in range(6) for kk in range(k, k + 3)]

@@ -366,7 +366,19 @@ class MissionEncoding(Visitor):
     visit_or = visit_and
 
     def visit_always(self, node, kind, k, root, nested):
-        return [ch for kk in self._window(node, k) for ch in self._terms(node.phi, kind, kk, root, True)]
+        win = self._window(node, k)
+        if not win:
+            return []
+        first = self._terms(node.phi, kind, win[0], root, True)
+        if len(win) > 1 and len(first) == 1 and isinstance(first[0], (Pairs, Faces, KeepOut)) \
+                and first[0].ks == [win[0]]:
+            # an atom: its chunk at each sample of the window differs only in the sample, so one chunk holding
+            # them all is what merging the per-sample chunks by key makes (``_reduce``), without a call per
+            # sample (G[0,T] over 496 pairs on 1,201 samples was 0.6 M calls at 32 drones)
+            out = _copy(first[0])
+            out.ks = list(win)
+            return [out]
+        return first + [ch for kk in win[1:] for ch in self._terms(node.phi, kind, kk, root, True)]
 
     visit_eventually = visit_always
 
