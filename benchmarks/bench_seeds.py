@@ -1,6 +1,6 @@
 """The tail over seeds: every seed of one scenario planned by stl, its time against the median, its robustness.
 
-    python benchmarks/bench_seeds.py [--scenario power_tower_2d4t] [--seeds 0-19] [--baseline de4630c]
+    python benchmarks/bench_seeds.py [--scenario power_tower_2d4t] [--seeds 0-19] [--repeat 1] [--baseline de4630c]
                                      [--slow 3] [--pairs A,B,...] [overrides ...]
 
 Each seed plans in a fresh interpreter (as the harness's worker does, ``bench_planner.run_one``),
@@ -8,7 +8,9 @@ one after another. The table gives per seed the build, solve and plan() time, IP
 the exact robustness the harness computes (and, where the first start fell under the restart bar, each
 attempt's robustness at the round it ended), and the plan time over the median; then the slowest
 seed's ratio (issue 27's goal: at most 3x) and the least robustness (goal: at least +0.95), each
-with its verdict. With ``--baseline COMMIT`` the three slowest seeds (and any over ``--slow`` x the
+with its verdict, and the same ratio in IPOPT iterations, which no machine's speed moves. ``--repeat R``
+plans every seed R times in R passes over the seeds (0, 1, ..., 0, 1, ...), so that a machine that speeds
+up or slows down during the run moves every seed alike, and takes each seed's median time. With ``--baseline COMMIT`` the three slowest seeds (and any over ``--slow`` x the
 median) are planned again by that commit's package and configs, back to back with the current
 code, and the ratio old / new is printed per seed (``--pairs A,B`` adds seeds of your choice, such as
 the ones that were slow at the baseline): pairs measured side by side hold when the machine's speed drifts.
@@ -57,6 +59,7 @@ def main() -> int:
     ap.add_argument("--method", default="stl")
     ap.add_argument("--seeds", default="0-19")
     ap.add_argument("--baseline", help="an earlier commit whose planner runs next to this one on the slow seeds")
+    ap.add_argument("--repeat", type=int, default=1, help="passes over the seeds; each seed's median time is taken")
     ap.add_argument("--slow", type=float, default=3.0, help="a seed over this many times the median is a tail")
     ap.add_argument("--pairs", help="with --baseline: these seeds (A,B,...) side by side as well, e.g. the ones that "
                                     "were slow at the baseline")
@@ -64,6 +67,8 @@ def main() -> int:
     a = ap.parse_args()
     seeds = seed_range(a.seeds)
     pairs = _pairs(a.pairs)
+    if a.repeat < 1:
+        raise SystemExit(f"bench_seeds: --repeat must be >= 1 (got {a.repeat})")
     sys.path.insert(0, str(ROOT))
     from towerbench.harness.provenance import provenance
 
@@ -72,14 +77,16 @@ def main() -> int:
           f"{' (dirty)' if prov.get('git_dirty') else ''}")
     print(f"machine: {prov['cpu']}, {prov['n_cpus']} CPUs, Python {prov['python']}, casadi {prov['v_casadi']}")
     env = dict(os.environ, TOWERBENCH_NLP_CACHE="off")
-    rows = {}
-    for s in seeds:
-        rows[s] = run_one(ROOT, a.scenario, a.method, [f"seed={s}", *a.overrides], env)
-        r = rows[s]
-        print(f"seed {s:>3}: build {r['build_s'] or float('nan'):6.2f} s  solve {r['solve_s'] or float('nan'):6.2f} s  "
-              f"plan {r['total_s']:6.2f} s  {r['iters'] or 0:>5} iterations  robustness {r['robustness']:+.4f}  "
-              f"{r['status']}{_attempts(r)}", flush=True)
-    times = {s: r["total_s"] for s, r in rows.items()}
+    rows, runs = {}, {s: [] for s in seeds}
+    for rep in range(a.repeat):
+        for s in seeds:
+            r = run_one(ROOT, a.scenario, a.method, [f"seed={s}", *a.overrides], env)
+            rows.setdefault(s, r)
+            runs[s].append(r["total_s"])
+            print(f"seed {s:>3}{f' (pass {rep + 1})' if a.repeat > 1 else ''}: build {r['build_s'] or float('nan'):6.2f} s  "
+                  f"solve {r['solve_s'] or float('nan'):6.2f} s  plan {r['total_s']:6.2f} s  {r['iters'] or 0:>5} "
+                  f"iterations  robustness {r['robustness']:+.4f}  {r['status']}{_attempts(r)}", flush=True)
+    times = {s: statistics.median(runs[s]) for s in seeds}
     med = statistics.median(times.values())
     slowest = max(times, key=times.get)
     worst = min(rows, key=lambda s: rows[s]["robustness"])
@@ -87,8 +94,11 @@ def main() -> int:
     for s in seeds:
         print(f"{s:>4} {times[s]:7.2f} {times[s] / med:8.2f} {rows[s]['robustness']:+11.4f}")
     ratio = times[slowest] / med
-    print(f"\nmedian plan time {med:.2f} s; slowest seed {slowest}: {times[slowest]:.2f} s = {ratio:.2f}x the median "
+    print(f"\nmedian plan time {med:.2f} s{f' (each seed the median of {a.repeat} passes)' if a.repeat > 1 else ''}; slowest seed {slowest}: {times[slowest]:.2f} s = {ratio:.2f}x the median "
           f"({'within' if ratio <= a.slow else 'OVER'} {a.slow:g}x)")
+    its = {s: r["iters"] or 0 for s, r in rows.items()}
+    med_it, most = statistics.median(its.values()), max(its, key=its.get)
+    print(f"in IPOPT iterations: median {med_it:g}; most: seed {most}, {its[most]} = {its[most] / med_it:.2f}x the median")
     print(f"least robustness: seed {worst}, {rows[worst]['robustness']:+.4f} "
           f"({'>=' if rows[worst]['robustness'] >= 0.95 else 'BELOW'} +0.95); "
           f"{sum(r['success'] for r in rows.values())}/{len(rows)} checked solutions")
