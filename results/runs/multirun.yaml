@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-8MaUAb/runs
+    - runs_dir=/tmp/towerbench-paper-5MoMEf/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-8MaUAb/tree
+    cwd: /tmp/towerbench-paper-5MoMEf/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-8MaUAb/tree/conf
+    - path: /tmp/towerbench-paper-5MoMEf/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -338,6 +338,7 @@ method:
   lazy_rounds: 5
   last_margin_m: 1.0
   polish: true
+  skip_at_ceiling: true
   trust_m: 0.5
   trust_moves: 4
   trust_gain_m: 0.005
@@ -355,7 +356,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-8MaUAb/runs
+runs_dir: /tmp/towerbench-paper-5MoMEf/runs
 force: false
 harness:
   isolate: true
