@@ -39,7 +39,7 @@ from paper_figs.fig_scaling import fitted_exponent  # noqa: E402
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 COLUMNS = ["drones", "targets", "build_s", "solve_s", "total_s", "iters", "s_per_iter", "robustness", "status",
-           "solver_status", "success", "message"]
+           "solver_status", "success", "message", "exact_stage"]
 
 
 def one(n: int, seed: int, method_cfg) -> dict:
@@ -51,12 +51,15 @@ def one(n: int, seed: int, method_cfg) -> dict:
         row.update(build_s=res.build_time_s, solve_s=res.solve_time_s, total_s=runtime, iters=it,
                    s_per_iter=(res.solve_time_s / it) if it and res.solve_time_s else math.nan,
                    robustness=m["robustness"], status=status.value, solver_status=res.solver_status,
-                   success=bool(m["success"]), message=res.message)
+                   success=bool(m["success"]), message=res.message,
+                   # "skipped: ..." when the smooth plan was already at the mission's ceiling (skip_at_ceiling)
+                   exact_stage=(res.info or {}).get("exact_stage", "ran" if any(
+                       r.get("stage") == "exact" for r in (res.info or {}).get("rounds", [])) else "none"))
     except Exception as e:  # a size that fails is a row, not a crash
         traceback.print_exc()
         row.update(build_s=math.nan, solve_s=math.nan, total_s=math.nan, iters=math.nan, s_per_iter=math.nan,
                    robustness=math.nan, status="error", solver_status="", success=False,
-                   message=f"{type(e).__name__}: {e}")
+                   message=f"{type(e).__name__}: {e}", exact_stage="")
     return row
 
 

@@ -52,8 +52,11 @@ def make(df: pd.DataFrame):
         ax.text(r.drones, ax.get_ylim()[0] * 1.5, f" {int(r.drones)}d/{int(r.targets)}t: {r.status}\n {str(r.message)[:40]}",
                 color="tab:red", fontsize=6, ha="right", rotation=90, va="bottom")
     for _, r in df[df.total_s.notna()].iterrows():
-        ax.annotate(f"{int(r.drones)}d/{int(r.targets)}t", (r.drones, r.total_s), textcoords="offset points",
-                    xytext=(4, -10), fontsize=7)
+        # the smooth plan was already at the mission's ceiling: no exact stage (skip_at_ceiling)
+        skipped = str(r.get("exact_stage", "")).startswith("skipped")
+        ax.annotate(f"{int(r.drones)}d/{int(r.targets)}t" + ("\n(at the ceiling:\nno exact stage)" if skipped else ""),
+                    (r.drones, r.total_s), textcoords="offset points", xytext=(4, -10 if not skipped else -24),
+                    fontsize=7)
     ax.set_xlabel("drones (targets = 2 x drones)")
     ax.set_ylabel("wall time (s)")
     ax.set_xticks(sorted(df.drones.unique()))
