@@ -370,14 +370,16 @@ class MissionEncoding(Visitor):
         if not win:
             return []
         first = self._terms(node.phi, kind, win[0], root, True)
-        if len(win) > 1 and len(first) == 1 and isinstance(first[0], (Pairs, Faces, KeepOut)) \
-                and first[0].ks == [win[0]]:
-            # an atom: its chunk at each sample of the window differs only in the sample, so one chunk holding
-            # them all is what merging the per-sample chunks by key makes (``_reduce``), without a call per
-            # sample (G[0,T] over 496 pairs on 1,201 samples was 0.6 M calls at 32 drones)
-            out = _copy(first[0])
-            out.ks = list(win)
-            return [out]
+        if len(win) > 1 and all(isinstance(ch, (Pairs, Faces, KeepOut)) and ch.ks == [win[0]] for ch in first) \
+                and len({ch.key() for ch in first}) == len(first):
+            # atoms (one, or an and / or of them): their chunks at each sample of the window differ only in the
+            # sample, so one chunk per atom holding them all is what merging the per-sample chunks by key makes
+            # (``_reduce``), without calls per sample (G[0,T] over 496 pairs on 1,201 samples was 0.6 M calls at
+            # 32 drones). Atoms with one key twice would merge in another order, so they take the loop.
+            out = [_copy(ch) for ch in first]
+            for ch in out:
+                ch.ks = list(win)
+            return out
         return first + [ch for kk in win[1:] for ch in self._terms(node.phi, kind, kk, root, True)]
 
     visit_eventually = visit_always
