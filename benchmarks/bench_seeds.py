@@ -10,10 +10,11 @@ attempt's robustness at the round it ended), and the plan time over the median; 
 seed's ratio (issue 27's goal: at most 3x) and the least robustness (goal: at least +0.95), each
 with its verdict, and the same ratio in IPOPT iterations, which no machine's speed moves. ``--repeat R``
 plans every seed R times in R passes over the seeds (0, 1, ..., 0, 1, ...), so that a machine that speeds
-up or slows down during the run moves every seed alike, and takes each seed's median time. With ``--baseline COMMIT`` the three slowest seeds (and any over ``--slow`` x the
-median) are planned again by that commit's package and configs, back to back with the current
-code, and the ratio old / new is printed per seed (``--pairs A,B`` adds seeds of your choice, such as
-the ones that were slow at the baseline): pairs measured side by side hold when the machine's speed drifts.
+up or slows down during the run moves every seed alike, and takes each seed's median time. With
+``--baseline COMMIT`` the three slowest seeds (and any over ``--slow`` x the median) are planned again
+by that commit's package and configs, back to back with the current code, and the ratio old / new is
+printed per seed (``--pairs A,B`` adds seeds of your choice, such as the ones that were slow at the
+baseline): pairs measured side by side hold when the machine's speed drifts.
 """
 
 from __future__ import annotations
@@ -83,7 +84,8 @@ def main() -> int:
             r = run_one(ROOT, a.scenario, a.method, [f"seed={s}", *a.overrides], env)
             rows.setdefault(s, r)
             runs[s].append(r["total_s"])
-            print(f"seed {s:>3}{f' (pass {rep + 1})' if a.repeat > 1 else ''}: build {r['build_s'] or float('nan'):6.2f} s  "
+            tag = f" (pass {rep + 1})" if a.repeat > 1 else ""
+            print(f"seed {s:>3}{tag}: build {r['build_s'] or float('nan'):6.2f} s  "
                   f"solve {r['solve_s'] or float('nan'):6.2f} s  plan {r['total_s']:6.2f} s  {r['iters'] or 0:>5} "
                   f"iterations  robustness {r['robustness']:+.4f}  {r['status']}{_attempts(r)}", flush=True)
     times = {s: statistics.median(runs[s]) for s in seeds}
@@ -94,11 +96,13 @@ def main() -> int:
     for s in seeds:
         print(f"{s:>4} {times[s]:7.2f} {times[s] / med:8.2f} {rows[s]['robustness']:+11.4f}")
     ratio = times[slowest] / med
-    print(f"\nmedian plan time {med:.2f} s{f' (each seed the median of {a.repeat} passes)' if a.repeat > 1 else ''}; slowest seed {slowest}: {times[slowest]:.2f} s = {ratio:.2f}x the median "
+    passes = f" (each seed the median of {a.repeat} passes)" if a.repeat > 1 else ""
+    print(f"\nmedian plan time {med:.2f} s{passes}; slowest seed {slowest}: {times[slowest]:.2f} s = {ratio:.2f}x the median "
           f"({'within' if ratio <= a.slow else 'OVER'} {a.slow:g}x)")
     its = {s: r["iters"] or 0 for s, r in rows.items()}
     med_it, most = statistics.median(its.values()), max(its, key=its.get)
-    print(f"in IPOPT iterations: median {med_it:g}; most: seed {most}, {its[most]} = {its[most] / med_it:.2f}x the median")
+    print(f"in IPOPT iterations: median {med_it:g}; most: seed {most}, {its[most]} = "
+          f"{its[most] / med_it:.2f}x the median")
     print(f"least robustness: seed {worst}, {rows[worst]['robustness']:+.4f} "
           f"({'>=' if rows[worst]['robustness'] >= 0.95 else 'BELOW'} +0.95); "
           f"{sum(r['success'] for r in rows.values())}/{len(rows)} checked solutions")
