@@ -29,6 +29,7 @@ hull_frac: 0.5        # a hull row is kept beyond this fraction of its bound
 lazy_min_leaves: 64   # epigraph blocks with this many leaves have lazy rows
 lazy_rounds: 5        # solves per stage at most; the last but one adds every row left out
 last_margin_m: 1.0    # but only the rows within this of their block's value (m; null: every row)
+last_hull_frac: null  # and only the hull rows beyond this fraction of their bound (null: every hull row)
 polish: true          # exact stage: each F / or fixed to its witness, each keep-out to its face, on the Ts grid
 skip_at_ceiling: true   # no exact stage after a smooth plan that meets every row at the mission's ceiling (no plan is more robust)
 trust_m: 0.5          # the exact stage moves position knots at most this far per solve

@@ -239,6 +239,25 @@ def test_the_last_adding_round_can_stop_short_of_every_row(short):
         assert status is Status.SOLVED and m["success"]
 
 
+def test_the_last_adding_round_can_leave_the_slack_hull_rows_out(short):
+    """last_hull_frac: of the velocity / acceleration hull rows left out, the last adding round adds only
+    those beyond that fraction of their bound (on 4d8t it added 10.6 k hull rows, none within 5 % of its
+    bound). With two rounds a stage that round is the first: with last_hull_frac=None every hull row is in
+    the smooth stage's second solve, with 0.25 fewer; the plans are checked solutions all the same (the
+    harness checks the dynamic limits on the trajectory, not on the rows)."""
+    def smooth_rows(res):
+        return [r["rows"] for r in res.info["rounds"] if r["stage"] == "smooth"]
+
+    kw = dict(lazy_rounds=2, restarts=0, lazy_margin_m=0.01)
+    every = STLPlanner(**kw, last_hull_frac=None).plan(short, seed=0)
+    slack = STLPlanner(**kw, last_hull_frac=0.25).plan(short, seed=0)
+    assert smooth_rows(every)[0] == smooth_rows(slack)[0]  # the same first round
+    assert smooth_rows(slack)[1] < 0.6 * smooth_rows(every)[1]
+    for res in (every, slack):
+        status, m = evaluate_plan(short, res)
+        assert status is Status.SOLVED and m["success"] and m["within_bounds"]
+
+
 def test_a_warm_start_can_be_made_to_meet_every_row(short):
     """warm_meets_rows: a re-solve's start has each block's value lowered to what its positions give over every
     candidate row, so that every epigraph row (z <= leaf), the left-out ones included, holds there; values

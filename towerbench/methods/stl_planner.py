@@ -70,6 +70,9 @@ class STLPlanner:
     # ... or, if set, only those within this of their block's value (at 32 drones "every row" is 240 k more rows,
     # and the round that adds them costs more than the others together); null: every row
     last_margin_m: float | None = option(1.0, gt=0)
+    # and of the hull rows left out, only those beyond this fraction of their bound (null: every one). Hull rows are
+    # the most numerous: on 4d8t that round added 10.6 k of 13 k hull rows none of which was near its bound
+    last_hull_frac: float | None = option(None, ge=0)
     polish: bool = True  # then fix each F/or to its best witness time and maximise the exact robustness
     # skip that exact stage when the smooth stage's plan meets every row and its exact robustness is already the
     # mission's ceiling (towerbench.stl.bounds: what no plan from these starts can exceed): no exact stage could raise
@@ -189,10 +192,11 @@ class STLPlanner:
             res = solves.result(scenario, prob, sol, raw)
             return dataclasses.replace(res, info=dict(res.info, poor_at=solves.poor_at))
         # a smooth stage that ended with rows still violated is no start, unless its last adding round was told
-        # to stop short of every row (last_margin_m): its plan is then a start like any, the exact stage checks
-        # every row of its own
+        # to stop short of every row (last_margin_m, last_hull_frac): its plan is then a start like any, the
+        # exact stage checks every row of its own
         if cfg.polish and ipopt.converged(raw) and (not solves.rounds[-1].get("added", 0)
-                                                   or cfg.last_margin_m is not None):
+                                                   or cfg.last_margin_m is not None
+                                                   or cfg.last_hull_frac is not None):
             smooth, x = prob, np.asarray(sol["x"]).ravel()
             if cfg.skip_at_ceiling and cfg.energy_weight == 0 and not solves.rounds[-1].get("added", 0) \
                     and np.isfinite(ceiling) and np.all(np.isfinite(x)):
@@ -562,7 +566,9 @@ class Problem:
             if new.size:
                 self.sel[n][ci] = np.union1d(self.sel[n][ci], new)
                 added += new.size
-        hnew = np.nonzero(hout & ((hv > cfg.hull_frac * self.hull_bound) | last))[0]
+        last_frac = -np.inf if cfg.last_hull_frac is None else cfg.last_hull_frac
+        hnew = np.nonzero(hout & ((hv > cfg.hull_frac * self.hull_bound)
+                                  | (last & (hv > last_frac * self.hull_bound))))[0]
         self.hull_sel = np.union1d(self.hull_sel, hnew)
         return added + hnew.size
 
