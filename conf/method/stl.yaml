@@ -44,4 +44,5 @@ warm_meets_rows: true   # and (smooth stage) with block values lowered to what i
 exact_tol: 1.0e-6       # IPOPT tol of the exact stage
 restarts: 2           # new starts (drawn from seed and attempt) when a plan ends under restart_below x the mission's ceiling
 restart_below: 0.95   # the ceiling: what no plan from these starts can exceed (towerbench/stl/bounds.py)
+restart_early_below: 0.9  # a smooth round under this x the ceiling ends the attempt before its exact stage
 anytime: true         # anytime data: each IPOPT iteration's robustness variable and row violation (progress.csv)

@@ -187,12 +187,13 @@ def test_a_start_that_falls_under_the_ceiling_is_planned_again(full):
     """An attempt whose smooth stage has a round under the bar is ended there, and the planner plans again from
     a start drawn from (seed, 1); the plan kept is the finished one, and the work of both is counted.
 
-    The bar here is the mission's ceiling itself (restart_below=1): the smooth robustness is always under the
-    exact one, which no plan lifts above the ceiling, so the first attempt falls under it on any machine. (With
+    The bar here is the mission's ceiling itself (restart_below=restart_early_below=1): the smooth robustness is
+    always under the exact one, which no plan lifts above the ceiling, so the first attempt falls under it on any
+    machine. (With
     the default 0.95, 2d4t seed 102 fell to a local optimum near +0.53 from its own start on a Zen 2/3 machine,
     and reached +1.00 without a restart on an AVX-512 one: which start sinks depends on the last bits of the
     arithmetic. benchmarks/bench_seeds.py prints the attempts of every seed.)"""
-    res = STLPlanner(restarts=1, restart_below=1.0).plan(full, seed=102)
+    res = STLPlanner(restarts=1, restart_below=1.0, restart_early_below=1.0).plan(full, seed=102)
     tried = res.info["restarts"]
     assert tried[0]["ended_early"] and tried[0]["robustness"] < res.info["restart_bar"] == pytest.approx(1.0)
     assert len(tried) == 2 and not tried[1]["ended_early"]
@@ -201,6 +202,24 @@ def test_a_start_that_falls_under_the_ceiling_is_planned_again(full):
     assert m["robustness"] == pytest.approx(tried[1]["robustness"], abs=1e-6)
     assert res.iterations == sum(t["iterations"] for t in tried)  # every attempt's work is counted
     assert res.solve_time_s + res.build_time_s == pytest.approx(sum(t["plan_s"] for t in tried), abs=1e-3)
+
+
+def test_a_smooth_round_under_the_finish_bar_but_over_the_early_one_is_finished_first(full):
+    """restart_early_below: a smooth round ends an attempt only under that (lower) bar; over it the attempt
+    goes through its exact stage, and is planned again only if the finished plan is under restart_below.
+    With the finish bar at the ceiling and the early one at half of it, 2d4t seed 102's first attempt is
+    finished (its exact robustness is under the ceiling, as every plan's is), then planned again."""
+    res = STLPlanner(restarts=1, restart_below=1.0, restart_early_below=0.5).plan(full, seed=102)
+    tried = res.info["restarts"]
+    assert len(tried) == 2 and not tried[0]["ended_early"] and not tried[1]["ended_early"]
+    assert res.info["restart_early_bar"] == pytest.approx(0.5) and res.info["restart_bar"] == pytest.approx(1.0)
+    assert 0.5 <= tried[0]["robustness"] < 1.0  # the finished first plan's exact robustness, under the bar
+    status, m = evaluate_plan(full, res)
+    assert status is Status.SOLVED
+    assert m["robustness"] == pytest.approx(max(t["robustness"] for t in tried), abs=1e-6)  # the most robust kept
+    with pytest.raises(ValueError, match=r"method\.restart_early_below must be at most method\.restart_below = 0\.9 "
+                                         r"\(got 0\.95\)"):
+        STLPlanner(restart_below=0.9, restart_early_below=0.95)
 
 
 def test_trust_region_moves_do_not_pull_every_row_in(full):

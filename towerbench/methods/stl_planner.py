@@ -98,9 +98,16 @@ class STLPlanner:
     anytime: bool = True  # report every IPOPT iteration's robustness variable and row violation (report_anytime)
     restarts: int = option(2, ge=0)  # new starts when a solve ends far below the mission's ceiling
     restart_below: float = option(0.95, gt=0, le=1)  # "far below": under this fraction of the ceiling
+    # an attempt is ended early, before its exact stage, when a smooth round falls under this fraction of the
+    # ceiling. Lower than restart_below: the smooth value is under the exact one, and the exact stage lifts it
+    # (4d8t seed 3017: a round at +0.945, finished +0.984; seed 506: +0.959, finished +0.993)
+    restart_early_below: float = option(0.9, gt=0, le=1)
 
     def __post_init__(self):
         check_instance(self, "method")
+        if self.restart_early_below > self.restart_below:
+            raise ValueError(f"method.restart_early_below must be at most method.restart_below = "
+                             f"{self.restart_below} (got {self.restart_early_below})")
 
     def validate(self, scenario: Scenario) -> None:
         """Raise ValueError if this configuration cannot plan ``scenario`` (grids, intervals)."""
@@ -138,8 +145,10 @@ class STLPlanner:
         ceiling (``towerbench.stl.bounds``: no trajectory can exceed it), solve again from a new start drawn
         from (seed, attempt), at most ``restarts`` times, and keep the most robust plan.
 
-        An attempt ends as soon as a round of its smooth stage is under the bar (each round is a
-        relaxation of the next: the rows it leaves out would only lower it); the last attempt always runs
+        An attempt ends early as soon as a round of its smooth stage is under the lower bar
+        ``restart_early_below`` of the ceiling (the rows a round leaves out would only lower the smooth
+        optimum, but the exact stage then lifts it: the smooth value is under the exact one); a finished
+        attempt under ``restart_below`` is planned again as well. The last attempt always runs
         to the end, and a finished plan is preferred to one ended early. Times and iterations add up over
         the attempts (each one's are in info ``restarts``), and the plan budget ``max_wall_time_s`` is
         theirs together. The ceiling knows the starts, so a cap they set (drones that start 3.2 m apart
@@ -149,11 +158,13 @@ class STLPlanner:
 
         ceiling = robustness_range(scenario.mission, scenario.starts)[1]
         bar = cfg.restart_below * ceiling if 0 < ceiling < np.inf and cfg.restarts else None
+        early_bar = None if bar is None else cfg.restart_early_below * ceiling
         t0, kept, tried = time.perf_counter(), None, []
         iters = solve_s = build_s = 0.0
         for k in range(cfg.restarts + 1 if bar is not None else 1):
             last = bar is None or k == cfg.restarts
-            res = STLPlanner._solve(scenario, cfg, seed, attempt=k, bar=None if last else bar, t0=t0, ceiling=ceiling)
+            res = STLPlanner._solve(scenario, cfg, seed, attempt=k, bar=None if last else early_bar, t0=t0,
+                                    ceiling=ceiling)
             iters, solve_s, build_s = iters + (res.iterations or 0), solve_s + (res.solve_time_s or 0.0), \
                 build_s + (res.build_time_s or 0.0)
             early = "poor_at" in res.info
@@ -173,7 +184,7 @@ class STLPlanner:
         res = kept[0]
         if len(tried) == 1:
             return res
-        info = dict(res.info, restarts=tried, restart_bar=round(bar, 6))
+        info = dict(res.info, restarts=tried, restart_bar=round(bar, 6), restart_early_bar=round(early_bar, 6))
         info.pop("poor_at", None)
         return dataclasses.replace(res, info=info, iterations=int(iters), solve_time_s=solve_s, build_time_s=build_s)
 
