@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-5MoMEf/runs
+    - runs_dir=/tmp/towerbench-paper-yqm644/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-5MoMEf/tree
+    cwd: /tmp/towerbench-paper-yqm644/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-5MoMEf/tree/conf
+    - path: /tmp/towerbench-paper-yqm644/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -337,6 +337,7 @@ method:
   lazy_min_leaves: 64
   lazy_rounds: 5
   last_margin_m: 1.0
+  last_hull_frac: null
   polish: true
   skip_at_ceiling: true
   trust_m: 0.5
@@ -351,12 +352,13 @@ method:
   exact_tol: 1.0e-06
   restarts: 2
   restart_below: 0.95
+  restart_early_below: 0.9
   anytime: true
 flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-5MoMEf/runs
+runs_dir: /tmp/towerbench-paper-yqm644/runs
 force: false
 harness:
   isolate: true
