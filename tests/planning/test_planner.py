@@ -189,10 +189,9 @@ def test_a_start_that_falls_under_the_ceiling_is_planned_again(full):
 
     The bar here is the mission's ceiling itself (restart_below=restart_early_below=1): the smooth robustness is
     always under the exact one, which no plan lifts above the ceiling, so the first attempt falls under it on any
-    machine. (With
-    the default 0.95, 2d4t seed 102 fell to a local optimum near +0.53 from its own start on a Zen 2/3 machine,
-    and reached +1.00 without a restart on an AVX-512 one: which start sinks depends on the last bits of the
-    arithmetic. benchmarks/bench_seeds.py prints the attempts of every seed.)"""
+    machine. (With the default 0.95, 2d4t seed 102 fell to a local optimum near +0.53 from its own start on a
+    Zen 2/3 machine, and reached +1.00 without a restart on an AVX-512 one: which start sinks depends on the last
+    bits of the arithmetic. benchmarks/bench_seeds.py prints the attempts of every seed.)"""
     res = STLPlanner(restarts=1, restart_below=1.0, restart_early_below=1.0).plan(full, seed=102)
     tried = res.info["restarts"]
     assert tried[0]["ended_early"] and tried[0]["robustness"] < res.info["restart_bar"] == pytest.approx(1.0)
