@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from omegaconf import OmegaConf
 
 from conftest import CONF, load_scenario, scenario_cfg
 from towerbench.stl import Signal
@@ -148,19 +149,30 @@ VALUES = st.one_of(st.sampled_from(["true", "false", "'false'", "maybe", "null",
                    st.integers(-1000, 10**6).map(str), st.floats(-1e6, 1e6, allow_nan=False).map(lambda x: f"{x:.6g}"))
 
 
+GROUPS = ("scenario", "method", "flight")
+
+
 @pytest.fixture(scope="module")
 def compose():
-    """Hydra's compose, as the CLI calls it, with each config file read once for the module.
+    """Hydra's compose, as the CLI calls it, with the part that does not depend on the fuzzed values done once.
 
-    Hydra reads and parses every file of the defaults tree again for each compose (its cache lives for one
-    compose). The fuzzed part is the overrides, and the files do not change between cases, so each file's parsed
-    form is kept here across composes, and every compose gets a copy of it (composing changes what it loaded)."""
+    A compose (about 0.3 s) parses the overrides, builds the defaults list from the group choices (scenario=,
+    method=, flight=), reads and merges every file of it, and then applies the value overrides (``key=value``,
+    none of which names a config group) to the merged config, in ``ConfigLoaderImpl._apply_overrides_to_config``.
+    Only that last step and the parsing depend on the fuzzed values. So each combination of group choices is
+    composed once by Hydra (nine in all), and each case parses its value overrides with Hydra's parser and
+    applies them, with Hydra's own function, to a copy of that config. Every tenth case is also composed in
+    full by Hydra's ``compose`` (with each config file read once for the module, and each compose given its
+    own copy of it), and the two must give the same config or the same error."""
     from hydra import compose as hydra_compose
     from hydra import initialize_config_dir
+    from hydra._internal.config_loader_impl import ConfigLoaderImpl
     from hydra._internal.config_repository import ConfigRepository
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.types import RunMode
 
     read = ConfigRepository.load_config
-    seen = {}
+    seen, bases = {}, {}
 
     def once(repo, config_path):
         key = (tuple((type(src).__name__, src.path) for src in repo.sources), config_path)  # a new repo per compose
@@ -168,9 +180,34 @@ def compose():
             seen[key] = read(repo, config_path)
         return copy.deepcopy(seen[key])  # a compose changes what it loaded: each gets its own
 
+    def quick(config_name, overrides):
+        groups = tuple(o for o in overrides if o.split("=", 1)[0] in GROUPS)
+        parsed = OverridesParser.create().parse_overrides([o for o in overrides if o not in groups])
+        ConfigLoaderImpl.validate_sweep_overrides_legal(overrides=parsed, run_mode=RunMode.RUN, from_shell=False)
+        if groups not in bases:
+            bases[groups] = hydra_compose(config_name=config_name, overrides=list(groups))
+        cfg = copy.deepcopy(bases[groups])
+        ConfigLoaderImpl._apply_overrides_to_config(parsed, cfg)
+        return cfg
+
+    def outcome(fn, *args):
+        try:
+            return OmegaConf.to_container(fn(*args), resolve=False)
+        except Exception as e:  # noqa: BLE001 - compared, then raised again by the caller's compose
+            return type(e), str(e)
+
+    calls = []
+
+    def checked(config_name, overrides):
+        calls.append(1)
+        if len(calls) % 10 == 1:
+            assert outcome(quick, config_name, overrides) == outcome(hydra_compose, config_name, overrides), overrides
+            _count("overrides also composed in full by Hydra")
+        return quick(config_name, overrides)
+
     with pytest.MonkeyPatch.context() as mp, initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         mp.setattr(ConfigRepository, "load_config", once)
-        yield hydra_compose
+        yield checked
 
 
 @FUZZ
@@ -187,7 +224,7 @@ def test_overrides_validate_or_give_a_named_error(compose, flight, method, overr
     args = ["scenario=power_tower_2d4t_short", f"method={method}", f"flight={flight}",
             *(f"{k}={v}" for k, v in dict(overrides).items())]
     try:
-        cfg = compose(config_name="config", overrides=args)
+        cfg = compose("config", args)
     except (HydraException, OmegaConfBaseException):
         _count("overrides refused by Hydra")
         return  # Hydra's own one-line error about the override itself (exit 1 in the CLI)
