@@ -22,9 +22,13 @@ run: $(STAMP)
 # the tests on TEST_JOBS worker processes (pytest-xdist; default: one more than the cores, as with one per core
 # the cores idle for about an eighth of the run, while tests wait on a hung method's timeout, a signal or a child:
 # 6:06 against 6:40 on 2 cores), the slowest ten named
+# Bytecode is written (PYTHONDONTWRITEBYTECODE emptied, where the machine sets it): the suite starts about 150 Python
+# processes and four pytest workers, which otherwise compile the package from source, and pytest's
+# assertion rewriting of Hydra (a pytest plugin's package), every time. Tests marked xdist_group("name") share
+# what they compute once (a flight, a sweep) and run on one worker (--dist loadgroup; the rest as -n's "load").
 TEST_JOBS ?= $(shell n=$$(nproc 2>/dev/null) && echo $$((n + 1)) || echo auto)
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -n $(TEST_JOBS) --durations=10
+	PYTHONDONTWRITEBYTECODE= $(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadgroup --durations=10
 
 # every method on the reduced-horizon scenario, in parallel, and one flown run; collected and checked
 smoke: $(STAMP)

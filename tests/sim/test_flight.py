@@ -39,6 +39,23 @@ def leg_plan(scn, stops_t=(0.0, 4.0, 6.0, 10.0, 12.0)) -> Trajectory:
     return Trajectory(t, np.stack(p), np.stack(v), np.stack(a))
 
 
+# the pushed flight with Sec. IV-B's replanner (every checked segment flown, no hold while pushed): three tests
+# look at it from different sides, so it is flown once per process and shared (xdist_group keeps them together)
+PUSHED_ALWAYS = {"enabled": True,
+                 "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
+                 "replanner": {"enabled": True, "eta": 0.4, "accept": "always", "hold_force_N": None}}
+_FLOWN: dict = {}
+
+
+def flown(scn, spec: dict):
+    """``fly(scn, leg_plan(scn), spec)``, once per spec in this process; (plan, result)."""
+    key = json.dumps(spec, sort_keys=True)
+    if key not in _FLOWN:
+        plan = leg_plan(scn)
+        _FLOWN[key] = plan, fly(scn, plan, FlightConfig.from_config(spec, scn, 0))
+    return _FLOWN[key]
+
+
 def test_f450_hover_power_agrees_with_the_energy_model():
     w = hover_rotor_speed(F450)
     assert 450 < w < 600 < F450["rotor_speed_max"]
@@ -169,13 +186,11 @@ def test_push_deviates_the_drone_and_flight_is_reproducible(mini):
     assert err[0, k] > 0.5 and err[1].max() < 0.25  # drone 1 pushed, drone 2 not
 
 
+@pytest.mark.xdist_group("pushed_always")
 def test_replanner_triggers_replans_within_bounds_and_rejoins(mini):
-    plan = leg_plan(mini)
-    spec = {"enabled": True,
-            "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
-            "replanner": {"enabled": True, "T_e": 0.25, "T_g": 2.0, "eta": 0.4, "accept": "always",
-                          "hold_force_N": None}}  # Sec. IV-B's replanner: every checked segment is flown
-    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    cfg = FlightConfig.from_config(PUSHED_ALWAYS, mini, 0)
+    assert (cfg.replanner.T_e, cfg.replanner.T_g, cfg.replanner.start) == (0.25, 2.0, "measured")  # the defaults
+    plan, res = flown(mini, PUSHED_ALWAYS)  # Sec. IV-B's replanner: every checked segment is flown
     trig = res.triggers
     assert trig and all(tr.drone == 1 and 2.0 <= tr.t <= 4.0 for tr in trig)
     assert all(tr.deviation_m > 0.4 for tr in trig)
@@ -268,13 +283,11 @@ def test_collect_summarizes_flown_runs_apart():
     assert r["robustness_flown_min"] == -0.5 and r["triggers"] == 1 and r["latency_max_ms"] == 20.0
 
 
+@pytest.mark.xdist_group("pushed_always")
 @pytest.mark.parametrize("start", ["measured", "position"])
 def test_replanned_segment_starts_where_the_option_says(mini, start):
-    plan = leg_plan(mini)
-    spec = {"enabled": True,
-            "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
-            "replanner": {"enabled": True, "eta": 0.4, "start": start, "accept": "always", "hold_force_N": None}}
-    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    spec = {**PUSHED_ALWAYS, "replanner": {**PUSHED_ALWAYS["replanner"], "start": start}}
+    plan, res = flown(mini, PUSHED_ALWAYS if start == "measured" else spec)  # measured: the default
     first = next(tr for tr in res.triggers if tr.replanned)
     seg = next(s for s in res.reference_ref.segments[0] if s.knots is not None)
     i = int(round(first.t / mini.params.Ts))
@@ -318,13 +331,10 @@ def test_the_reference_at_many_times_is_the_reference_at_each(mini):
     assert not np.allclose(many["p"][seg_t], ref.planned(0, grid[seg_t])["p"])  # the segment is used there
 
 
+@pytest.mark.xdist_group("pushed_always")
 @pytest.mark.parametrize("accept", ["better", "always"])
 def test_a_segment_is_flown_only_when_it_is_predicted_to_beat_the_controller(mini, accept):
-    plan = leg_plan(mini)
-    spec = {"enabled": True,
-            "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
-            "replanner": {"enabled": True, "eta": 0.4, "accept": accept, "hold_force_N": None}}
-    res = fly(mini, plan, FlightConfig.from_config(spec, mini, 0))
+    _, res = flown(mini, {**PUSHED_ALWAYS, "replanner": {**PUSHED_ALWAYS["replanner"], "accept": accept}})
     assert res.triggers
     margin = ReplannerConfig().accept_margin_m
     for tr in res.triggers:
