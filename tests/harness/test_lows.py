@@ -40,19 +40,22 @@ def test_ipopt_options_are_refused_before_anything_runs(tmp_path, override, mess
     ("scenario._target_=subprocess.call", "scenario._target_ 'subprocess.call' is no scenario builder"),
     ("scenario._target_=os.system", "scenario._target_ 'os.system' is no scenario builder"),
 ])
-def test_a_target_must_be_a_method_or_a_scenario_builder(tmp_path, override, message):
+def test_a_target_must_be_a_method_or_a_scenario_builder(tmp_path, override, message, capfd, monkeypatch):
     witness = tmp_path / "pwned"
-    proc = _py("towerbench", SHORT, override, f"+{override.split('.')[0]}.args=[touch,{witness}]",
-               f"runs_dir={tmp_path / 'runs'}")
-    assert proc.returncode == 2 and message in proc.stderr
+    # one case as a fresh process; the others through main() in this one
+    code, _, err = towerbench_cli(override == "method._target_=subprocess.call", capfd, monkeypatch, SHORT, override,
+                                  f"+{override.split('.')[0]}.args=[touch,{witness}]", f"runs_dir={tmp_path / 'runs'}")
+    assert code == 2 and message in err
     assert not witness.exists()  # the callable was never called
 
 
 @pytest.mark.parametrize("override", ["scenario.description='${oc.env:HOME}'", "method.linear_solver=${oc.env:HOME}",
                                       "flight=nominal flight.name='${oc.env:PATH}'"])
-def test_nothing_planned_is_read_from_the_environment(tmp_path, override):
-    proc = _py("towerbench", SHORT, *override.split(" "), f"runs_dir={tmp_path}")
-    assert proc.returncode == 2 and "may not read the environment" in proc.stderr
+def test_nothing_planned_is_read_from_the_environment(tmp_path, override, capfd, monkeypatch):
+    # one case as a fresh process; the others through main() in this one
+    code, _, err = towerbench_cli(override.startswith("flight="), capfd, monkeypatch, SHORT, *override.split(" "),
+                                  f"runs_dir={tmp_path}")
+    assert code == 2 and "may not read the environment" in err
     assert not list(tmp_path.rglob("config.yaml"))
 
 

@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from conftest import ROOT, TEST_CONF, find_run
+from conftest import ROOT, TEST_CONF, find_run, towerbench_cli
 
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
 SHORT = "scenario=power_tower_2d4t_short"
@@ -206,10 +206,10 @@ def test_an_unflown_run_takes_any_ts(tmp_path):
     assert proc.returncode == 3 and "Ts" not in proc.stderr, proc.stderr
 
 
-def test_an_unusable_runs_dir_is_a_clear_error(tmp_path):
+def test_an_unusable_runs_dir_is_a_clear_error(tmp_path, capfd, monkeypatch):
     (tmp_path / "file").write_text("x")
-    proc = _app(SHORT, f"runs_dir={tmp_path / 'file' / 'runs'}")
-    assert proc.returncode == 2 and "runs_dir" in proc.stderr and "Traceback" not in proc.stderr
+    code, _, err = towerbench_cli(False, capfd, monkeypatch, SHORT, f"runs_dir={tmp_path / 'file' / 'runs'}")
+    assert code == 2 and "runs_dir" in err and "Traceback" not in err  # the sweep's case below is a fresh process
     ro = tmp_path / "ro"
     ro.mkdir()
     ro.chmod(0o500)
@@ -277,15 +277,16 @@ def test_overlapping_collect_roots_give_each_run_once(runs, tmp_path):
     assert len(pd.read_csv(tmp_path / "t" / "runs.csv")) == 1
 
 
-def test_an_empty_mission_is_an_error_not_the_default(tmp_path):
+def test_an_empty_mission_is_an_error_not_the_default(tmp_path, capfd, monkeypatch):
     """Found 15: ``mission: {}`` in a scenario file planned the default mission."""
     conf = tmp_path / "conf" / "scenario"
     conf.mkdir(parents=True)
     text = (ROOT / "conf" / "scenario" / "power_tower_2d4t.yaml").read_text().split("\nmission:")[0]
     (conf / "nomission.yaml").write_text(text.replace("name: power_tower_2d4t", "name: nomission") + "\nmission: {}\n")
-    proc = _app("scenario=nomission", f"runs_dir={tmp_path / 'runs'}", conf=tmp_path / "conf")
-    assert proc.returncode == 2, (proc.stdout, proc.stderr)
-    assert "scenario.mission must be a non-empty mapping" in proc.stderr
+    code, out, err = towerbench_cli(False, capfd, monkeypatch, "--config-dir", str(tmp_path / "conf"),
+                                    "scenario=nomission", f"runs_dir={tmp_path / 'runs'}")
+    assert code == 2, (out, err)
+    assert "scenario.mission must be a non-empty mapping" in err
 
 
 def test_concurrent_sweeps_count_their_own_jobs(tmp_path):

@@ -100,9 +100,12 @@ def write_stage(cfg: DictConfig, stage: Path, scn: Scenario, result: PlanResult,
     return rundir.seal(stage, row, info)
 
 
-def execute(cfg: DictConfig, stage: Path, overrides: str = "") -> dict[str, Any]:
-    """Plan, check, fly and write the run into ``stage`` (the child process's whole job)."""
-    scn, method, fc = validate(cfg)
+def execute(cfg: DictConfig, stage: Path, overrides: str = "", validated=None) -> dict[str, Any]:
+    """Plan, check, fly and write the run into ``stage`` (the child process's whole job).
+
+    ``validated``: what ``validate(cfg)`` gave in this process (the run in the caller's own process,
+    ``harness.isolate=false``); a child validates its config itself."""
+    scn, method, fc = validate(cfg) if validated is None else validated
     result, runtime = _timed_plan(scn, method, int(cfg.seed))
     status, metrics = evaluate_plan(scn, result)
     flight = None

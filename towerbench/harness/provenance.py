@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime as _dt
+import functools
 import os
 import platform
 import subprocess
@@ -42,6 +43,14 @@ def provenance() -> dict:
         "python": platform.python_version(),
         "timestamp_utc": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
     }
+    return {**out, **_versions()}
+
+
+@functools.cache
+def _versions() -> dict:
+    """The installed versions of PACKAGES, read once per process (about 20 ms of metadata files a run): what a
+    process imported does not change under it, even when a package on disk is upgraded meanwhile."""
+    out = {}
     for pkg in PACKAGES:
         try:
             out[f"v_{pkg.replace('-', '_')}"] = metadata.version(pkg)

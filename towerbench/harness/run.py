@@ -83,7 +83,7 @@ def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None, ti
     ``timeout_why`` says what set ``harness.timeout_s`` when it is not the user's value (a Slurm
     job's time limit); a timeout row's message gives it.
     """
-    scn, _, fc = validate(cfg)
+    scn, method, fc = validate(cfg)
     check_stopped()
     h = harness_of(cfg)
     isolate = h.isolate if isolate is None else isolate
@@ -94,7 +94,7 @@ def run(cfg: DictConfig, *, overrides: str = "", isolate: bool | None = None, ti
         stage, row = execute_in_child(cfg, scn, fc, runs, h.timeout_s, overrides, timeout_why)
     else:
         with rundir.staged(runs) as stage:
-            row = execute(cfg, stage, overrides)
+            row = execute(cfg, stage, overrides, validated=(scn, method, fc))
     try:
         check_stopped()  # a stop asked for during the run: the attempt is abandoned, its stage removed
     except BaseException:

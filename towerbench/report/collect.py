@@ -17,7 +17,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from towerbench.harness import judge, rundir
+from towerbench.harness import rundir
 from towerbench.harness.io import atomic_write_text
 from towerbench.harness.schema import order, spec_of
 from towerbench.report.claims import compute
@@ -37,6 +37,8 @@ def gather(roots: list[Path], out: Path, rejudge: bool = False) -> tuple[pd.Data
     checks run again on every saved trajectory, and a run whose row they contradict (an edit,
     resealed) is skipped the same way, naming what it claims.
     """
+    if rejudge:  # the checks build each run's scenario (SciPy, FCL): imported only for them, not for every collect
+        from towerbench.harness import judge
     rows, warnings = [], []
     dirs: dict[Path, Path] = {}
     for root in roots:
