@@ -3,6 +3,7 @@ hands a run on (the CLI's cache, export, collect --rejudge, check_runs --rejudge
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -24,13 +25,28 @@ def _py(*args):
     return subprocess.run([sys.executable, "-m", *args], cwd=ROOT, capture_output=True, text=True, timeout=300)
 
 
-@pytest.fixture()
-def edited(tmp_path):
-    """A hover run (held at home: not a solution), then its row edited to claim success and resealed with the
-    project's own digest, as the attack of issue 28 did."""
-    runs = tmp_path / "runs"
+pytestmark = pytest.mark.xdist_group("rejudge")  # one worker plans the honest run once for the module
+
+
+@pytest.fixture(scope="module")
+def honest(tmp_path_factory):
+    """A hover run through the CLI (held at home: not a solution), planned once; each test edits a copy."""
+    runs = tmp_path_factory.mktemp("honest") / "runs"
     assert _app(f"runs_dir={runs}").returncode == 3
-    run = next(runs.glob("power_tower_2d4t_short/hover/seed0-*"))
+    return runs
+
+
+def _copy(honest, tmp_path):
+    runs = tmp_path / "runs"
+    shutil.copytree(honest, runs)
+    return runs, next(runs.glob("power_tower_2d4t_short/hover/seed0-*"))
+
+
+@pytest.fixture()
+def edited(honest, tmp_path):
+    """The honest run's copy, its row edited to claim success and resealed with the project's own digest, as the
+    attack of issue 28 did."""
+    runs, run = _copy(honest, tmp_path)
     assert judge.rejudge(run) == []  # honest: the judge agrees with the row
     doc = json.loads((run / "result.json").read_text())
     doc.update(success=True, stl_satisfied=True, robustness=0.5)
@@ -77,12 +93,11 @@ def test_collect_and_check_runs_rejudge_and_name_the_edited_run(edited, tmp_path
 
 @pytest.mark.parametrize("key, delta, caught", [("min_clearance_m", 3e-6, False), ("min_clearance_m", 2e-4, True),
                                                 ("min_separation_m", 1e-4, True)])
-def test_the_judge_allows_fcls_own_precision_on_clearance_and_no_more(tmp_path, key, delta, caught):
+def test_the_judge_allows_fcls_own_precision_on_clearance_and_no_more(honest, tmp_path, key, delta, caught):
     """FCL's distance is accurate to a few 1e-6 m (a 16-drone ladder run differs by 2.2e-6 from its CSV): within
     1e-5 m (relative beyond 1 m) a clearance is the same number; a larger edit is caught, as on every other number."""
-    runs = tmp_path / "runs"
-    assert _app(f"runs_dir={runs}").returncode == 3
-    run = next(runs.glob("power_tower_2d4t_short/hover/seed0-*"))
+    _, run = _copy(honest, tmp_path)
+    assert judge.rejudge(run) == []  # the copy is honest
     doc = json.loads((run / "result.json").read_text())
     doc[key] = doc[key] + delta
     doc["row_sha256"] = rundir._row_digest(doc)

@@ -84,20 +84,29 @@ def test_a_run_that_is_no_solution_is_refused_unless_forced(tmp_path):
     assert json.loads((tmp_path / "x" / "export.json").read_text())["forced"] is True
 
 
-def test_bad_options_and_foreign_folders_are_refused_with_nothing_written(tmp_path):
+def _export_here(capsys, *args):
+    """(exit code, stderr) of towerbench.export's main() called in this process: the same parsing and checks."""
+    from towerbench.export.mrs import main
+
+    capsys.readouterr()
+    code = main([str(a) for a in args])
+    return code, capsys.readouterr().err
+
+
+def test_bad_options_and_foreign_folders_are_refused_with_nothing_written(tmp_path, capsys):
     src = _run("stl", True)
-    proc = _export(src, "--format", "mrs", "--dt", "0", "--out", tmp_path / "x")
+    proc = _export(src, "--format", "mrs", "--dt", "0", "--out", tmp_path / "x")  # one case as a fresh process
     assert proc.returncode == 2 and "--dt" in proc.stderr and "0.0" in proc.stderr
     assert not (tmp_path / "x").exists()
     mine = tmp_path / "mine"
     mine.mkdir()
     (mine / "notes.txt").write_text("keep")
-    proc = _export(src, "--format", "csv", "--out", mine)
-    assert proc.returncode == 2 and "not an export folder" in proc.stderr
+    code, err = _export_here(capsys, src, "--format", "csv", "--out", mine)
+    assert code == 2 and "not an export folder" in err
     assert [p.name for p in mine.iterdir()] == ["notes.txt"]
     # an earlier export is replaced whole
-    assert _export(src, "--format", "mrs", "--dt", 0.5, "--out", tmp_path / "e").returncode == 0
-    assert _export(src, "--format", "csv", "--dt", 0.5, "--out", tmp_path / "e").returncode == 0
+    assert _export_here(capsys, src, "--format", "mrs", "--dt", 0.5, "--out", tmp_path / "e")[0] == 0
+    assert _export_here(capsys, src, "--format", "csv", "--dt", 0.5, "--out", tmp_path / "e")[0] == 0
     assert sorted(p.name for p in (tmp_path / "e").iterdir()) == ["drone1.csv", "drone2.csv", "export.json"]
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
