@@ -61,11 +61,17 @@ def distributions(rows: Rows):
     for ax, (c, label) in zip(axes[0], cols):
         data = [numeric(df[df["_group"] == g], c) for g in names]
         ax.boxplot([d.dropna() for d in data], positions=y, vert=False, widths=0.6, showfliers=False)
+        dots = {True: ([], []), False: ([], [])}  # every group's dots in one scatter per kind (not two per group)
         for yi, g, d in zip(y, names, data):
-            ok = df.loc[d.index, "_ok"]
+            ok = df.loc[d.index, "_ok"].to_numpy(bool)
             jitter = rng.uniform(-0.15, 0.15, len(d))
-            ax.scatter(d[ok], yi + jitter[ok.to_numpy()], s=6, color="tab:blue", zorder=3)
-            ax.scatter(d[~ok], yi + jitter[~ok.to_numpy()], s=14, color="tab:red", marker="x", zorder=3)
+            for kind in (True, False):
+                pick = ok == kind
+                dots[kind][0].append(d.to_numpy(float)[pick])
+                dots[kind][1].append(yi + jitter[pick])
+        ax.scatter(np.concatenate(dots[True][0]), np.concatenate(dots[True][1]), s=6, color="tab:blue", zorder=3)
+        ax.scatter(np.concatenate(dots[False][0]), np.concatenate(dots[False][1]), s=14, color="tab:red", marker="x",
+                   zorder=3)
         if c == "runtime_s" and (numeric(df, c) > 0).all():
             ax.set_xscale("log")
         ax.set_xlabel(label, fontsize=8)
