@@ -100,7 +100,7 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
     dt, stride, n = fleet.dt, fleet.stride, fleet.n
     for k in range(n + 1):
         t = k * dt
-        now = fleet.tracked(t)  # the reference each drone tracks at t
+        now = fleet.tracked(t, k)  # the reference each drone tracks at t
         if k % stride == 0:
             fleet.record(k // stride, t, now)
         if k == n:
@@ -125,6 +125,10 @@ class _Fleet:
         self.n = (n_grid - 1) * self.stride
         self.D = D = plan.n_drones
         self.ref = Reference(plan)
+        # the plan at every control step, sampled once per drone (vectorised; the per-step call costs about a tenth
+        # of a flight's time): tracked() lays any replanned segment over it
+        steps = np.array([k * dt for k in range(self.n + 1)])
+        self.plan_at = [self.ref.planned(d, steps) for d in range(plan.n_drones)]
         self.controllers = [SE3Control(F450) for _ in range(D)]
         self.replanner, self.prepare_s, self.check_every = None, 0.0, 0
         if cfg.replanner.enabled:
@@ -157,7 +161,7 @@ class _Fleet:
         # is clear) or "hold" (their return to the plan was beyond the vehicle: tried again at the next check)
         self.stopped: dict[int, str] = {}
 
-    def tracked(self, t: float) -> list:
+    def tracked(self, t: float, k: int) -> list:
         """The reference each drone tracks at t: its own, or, in a link dropout, the position it held when
         the link went, at rest (the autopilot hovers there)."""
         now = []
@@ -165,7 +169,7 @@ class _Fleet:
             drop = self.cfg.disturbances.dropout(d + 1, t)
             if drop is None:
                 self.hold_at.pop(d, None)
-                now.append(self.ref.at(d, t))
+                now.append(self.ref.at(d, t, planned={c: v[k:k + 1] for c, v in self.plan_at[d].items()}))
                 continue
             if d not in self.hold_at:
                 p = self.ref.at(d, drop.t)["p"]

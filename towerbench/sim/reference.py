@@ -71,10 +71,13 @@ class Reference:
         s = sample_piecewise(pl.t, pl.p[drone].T, pl.v[drone].T, pl.a[drone].T, t)
         return {k: v.T for k, v in s.items()}
 
-    def at(self, drone: int, t) -> dict[str, np.ndarray]:
-        """The reference being tracked at times t (a replanned segment where one is active)."""
+    def at(self, drone: int, t, planned: dict | None = None) -> dict[str, np.ndarray]:
+        """The reference being tracked at times t (a replanned segment where one is active).
+
+        ``planned``: ``self.planned(drone, t)`` when the caller has it already (a flight samples the plan at
+        every control step once, vectorised: the same numbers); it is copied, not changed."""
         t = np.atleast_1d(np.asarray(t, float))
-        out = self.planned(drone, t)
+        out = self.planned(drone, t) if planned is None else {k: v.copy() for k, v in planned.items()}
         segs = self.segments[drone]
         if not segs:
             return out
