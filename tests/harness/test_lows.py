@@ -66,13 +66,26 @@ def test_nothing_planned_is_read_from_the_environment(tmp_path, override, capfd,
     ["paper_figs.view", RUN, "--out", "{f}/x.html"],
     ["paper_figs.make_run_figs", RUN, "{f}/x"],
 ])
-def test_an_output_path_under_a_file_is_one_line(tmp_path, args):
+def test_an_output_path_under_a_file_is_one_line(tmp_path, args, capsys):
     f = tmp_path / "a_file"
     f.write_text("x")
-    proc = _py(*[str(a).replace("{f}", str(f)) for a in args])
-    assert proc.returncode == 2 and "Traceback" not in proc.stderr
-    assert f"{f} is a file, not a folder" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+    argv = [str(a).replace("{f}", str(f)) for a in args]
+    if argv[0] == "towerbench.collect":  # one tool as a fresh process; the others' main() in this one
+        proc = _py(*argv)
+        code, err = proc.returncode, proc.stderr
+    else:
+        import importlib
+
+        capsys.readouterr()
+        code = importlib.import_module(MAINS[argv[0]]).main(argv[1:])
+        err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err
+    assert f"{f} is a file, not a folder" in err and len(err.strip().splitlines()) == 1
     assert f.read_text() == "x"
+
+
+MAINS = {"towerbench.export": "towerbench.export.mrs", "towerbench.export_ompl": "towerbench.export.ompl",
+         "paper_figs.view": "paper_figs.view", "paper_figs.make_run_figs": "paper_figs.make_run_figs"}
 
 
 def test_a_line_break_in_a_variant_keeps_the_planner_arena_log_readable(tmp_path):
