@@ -26,6 +26,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
@@ -154,36 +155,115 @@ IN_HARNESS = (("Raising", "error", "a method that raises is an error row"),
 def start_in_harness(args: list[str], cfg: DictConfig, runs: str) -> list[Future]:
     """The three wrapped runs through the CLI (raise -> error, hang -> timeout, NaN -> invalid_output), started
     side by side into ``runs``: each is its own ``towerbench`` process, so they wait on each other for nothing,
-    and the hanging one's wait passes while the others (and the in-process checks) run."""
+    and the hanging one's wait passes while the others (and the in-process checks) run.
+
+    Each process is a fork of this one that calls the CLI's entry point (``towerbench.__main__.main``, as
+    ``towerbench ARGS``, its runs' children forks of it as the command's are): this process has planned nothing
+    yet and runs one thread, and the fork spares each the interpreter and imports a fresh one would spend
+    (about 1.3 s of CPU). Where this process cannot fork (or runs other threads), a fresh ``python -m towerbench``."""
     target = cfg.method.get("_target_")
+    started = [(_start_cli(args, target, runs, wrapper, want), want, name) for wrapper, want, name in IN_HARNESS]
     pool = ThreadPoolExecutor(max_workers=len(IN_HARNESS), thread_name_prefix="check_method")
     try:
-        return [pool.submit(_in_harness, args, target, runs, wrapper, want, name) for wrapper, want, name in IN_HARNESS]
+        return [pool.submit(_finish_cli, cli, want, name) for cli, want, name in started]
     finally:
         pool.shutdown(wait=False)
 
 
-def _in_harness(args: list[str], target: str, runs: str, wrapper: str, want: str, name: str) -> Check:
+@dataclass
+class _Cli:
+    """One started CLI run: its process (a fork's pid or a Popen), its runs folder and wrapper, when it started."""
+
+    runs: Path
+    wrapper: str
+    t0: float
+    pid: int | None = None
+    out: Path | None = None  # the fork's stdout and stderr
+    proc: subprocess.Popen | None = None
+
+
+def _start_cli(args: list[str], target: str, runs: str, wrapper: str, want: str) -> _Cli:
     # a runs folder of its own: its rows are read when its process has ended, while the other two may still be
     # committing theirs (a run's files pass through the folder's staging area, where they come and go)
-    runs = str(Path(runs) / wrapper.lower())
-    cmd = [sys.executable, "-m", "towerbench", *args, f"method._target_={__name__}.{wrapper}",
-           f"+method.inner_target={target}", f"runs_dir={runs}"]
+    folder = Path(runs) / wrapper.lower()
+    cli_args = [*args, f"method._target_={__name__}.{wrapper}", f"+method.inner_target={target}", f"runs_dir={folder}"]
     if want == "timeout":
-        cmd.append(f"harness.timeout_s={HARNESS_TIMEOUT_S:g}")
+        cli_args.append(f"harness.timeout_s={HARNESS_TIMEOUT_S:g}")
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=os.environ.copy(),
-                          timeout=HARNESS_TIMEOUT_S + 120 if want == "timeout" else None)
-    took = time.perf_counter() - t0
-    rows = _rows_of(Path(runs), wrapper)
+    if not hasattr(os, "fork") or threading.active_count() > 1:  # a fork copies the calling thread alone
+        proc = subprocess.Popen([sys.executable, "-m", "towerbench", *cli_args], stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, env=os.environ.copy())
+        return _Cli(folder, wrapper, t0, proc=proc)
+    out = Path(runs) / f"{wrapper.lower()}.log"
+    sys.stdout.flush()
+    sys.stderr.flush()
+    pid = os.fork()
+    if pid == 0:  # pragma: no cover - the child: towerbench ARGS, its output into the log
+        code = 1
+        try:
+            fd = os.open(out, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+            os.dup2(os.open(os.devnull, os.O_RDONLY), 0)
+            os.dup2(fd, 1)
+            os.dup2(fd, 2)
+            from hydra.core.global_hydra import GlobalHydra
+
+            import towerbench.__main__ as entry
+            from towerbench.harness.isolate import enable_forked_runs
+
+            GlobalHydra.instance().clear()
+            sys.argv = ["towerbench", *cli_args]
+            enable_forked_runs()
+            try:
+                entry.main()
+                code = 0
+            except SystemExit as e:
+                code = e.code if isinstance(e.code, int) else 1
+        except BaseException:
+            import traceback
+
+            traceback.print_exc()
+        finally:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(code)
+    return _Cli(folder, wrapper, t0, pid=pid, out=out)
+
+
+def _finish_cli(cli: _Cli, want: str, name: str) -> Check:
+    limit = HARNESS_TIMEOUT_S + 120 if want == "timeout" else None
+    if cli.proc is not None:
+        try:
+            _, stderr = cli.proc.communicate(timeout=limit)
+        except subprocess.TimeoutExpired:
+            cli.proc.kill()
+            _, stderr = cli.proc.communicate()
+        code = cli.proc.returncode
+    else:
+        code = _wait(cli.pid, limit)
+        stderr = cli.out.read_text(errors="replace") if cli.out.is_file() else ""
+    took = time.perf_counter() - cli.t0
+    rows = _rows_of(cli.runs, cli.wrapper)
     if len(rows) != 1:
-        tail = " | ".join(proc.stderr.strip().splitlines()[-2:])
-        return Check(name, "FAIL", f"{len(rows)} rows (exit {proc.returncode}; {tail})")
+        tail = " | ".join(stderr.strip().splitlines()[-2:])
+        return Check(name, "FAIL", f"{len(rows)} rows (exit {code}; {tail})")
     row = rows[0]
     ok = row["status"] == want and not row["success"] and (want != "timeout" or took < HARNESS_TIMEOUT_S + 60)
     return Check(name, "ok" if ok else "FAIL",
                  f"status {row['status']}" + (f", after {took:.0f} s" if want == "timeout" else "")
                  + ("" if ok else f" (wanted {want})"))
+
+
+def _wait(pid: int, limit: float | None) -> int:
+    """The exit code of the forked CLI run (negative: the signal that ended it), killed past ``limit`` seconds."""
+    deadline = None if limit is None else time.monotonic() + limit
+    while True:
+        done, status = os.waitpid(pid, 0 if deadline is None else os.WNOHANG)
+        if done:
+            return os.waitstatus_to_exitcode(status)
+        if time.monotonic() > deadline:
+            os.kill(pid, 9)
+            return os.waitstatus_to_exitcode(os.waitpid(pid, 0)[1])
+        time.sleep(0.05)
 
 
 def _rows_of(runs: Path, wrapper: str) -> list[dict]:
