@@ -263,7 +263,13 @@ def test_a_trigger_stops_trying_when_its_budget_is_spent(mini):
     ref = Reference(plan)
     rp = Replanner(mini, ref, ReplannerConfig(min_lead_s=0.5, lookahead=3, T_g=1.0, budget_ms=1.0))
     tr = rp.replan(0, 3.0, np.array([9.0, 1.0, 5.0]), np.zeros(3), np.zeros(3), 8.0)
-    assert tr.action == "hold" and tr.tried == 1 and "budget" in tr.solver_status  # the 8 m return is beyond it
+    # at most one candidate within 1 ms (none when building the detour, which the budget counts, takes longer on
+    # a loaded machine: seen once in make test); the 8 m return is beyond the vehicle
+    assert tr.action == "hold" and tr.tried <= 1 and "budget" in tr.solver_status, tr
+    free = Replanner(mini, Reference(leg_plan(mini)), ReplannerConfig(min_lead_s=0.5, lookahead=3, T_g=1.0,
+                                                                      budget_ms=1e4))
+    more = free.replan(0, 3.0, np.array([9.0, 1.0, 5.0]), np.zeros(3), np.zeros(3), 8.0)
+    assert more.tried > 1 and "budget" not in more.solver_status, more  # without the limit it tries every candidate
 
 
 def test_collect_summarizes_flown_runs_apart():
