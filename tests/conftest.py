@@ -97,6 +97,19 @@ def main_in_process(capfd, monkeypatch, *args):
     return code, out, err
 
 
+def tool_in_process(capsys, name: str, *args):
+    """(exit code, stderr) of ``python -m NAME ARGS``'s ``main(argv)`` called in this process: the module users type
+    (a package's ``__main__``), the same parsing, checks and messages, without a fresh interpreter's start-up."""
+    import importlib
+
+    module = importlib.import_module(name)
+    if not hasattr(module, "main"):
+        module = importlib.import_module(f"{name}.__main__")
+    capsys.readouterr()
+    code = module.main([str(a) for a in args])
+    return code, capsys.readouterr().err
+
+
 def towerbench_cli(fresh: bool, capfd, monkeypatch, *args, env=None, timeout: float = 300):
     """(exit code, stdout, stderr) of ``towerbench ARGS``: as a fresh ``python -m towerbench`` (run in ROOT, with
     ``env`` when given, killed past ``timeout``), or through the same entry point in this process (``main_in_process``)."""

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from conftest import ROOT
+from conftest import ROOT, tool_in_process
 
 RUN = ROOT / "results" / "runs" / "power_tower_2d4t" / "stl"
 
@@ -40,23 +40,14 @@ def test_a_gif_of_the_flight_moves_and_reports_its_progress(tmp_path):
     assert all(np.abs(a - b).mean() > 0.1 for a, b in zip(frames, frames[1:]))  # the drones move
 
 
-def _animate_here(capsys, *args):
-    """(exit code, stderr) of paper_figs.animate's main() called in this process: the same parsing and checks."""
-    from paper_figs import animate
-
-    capsys.readouterr()
-    code = animate.main([str(a) for a in args])
-    return code, capsys.readouterr().err
-
-
 def test_bad_output_is_refused_and_nothing_written(tmp_path, capsys):
     proc = _animate(_flown_run(), "--out", tmp_path / "fleet.avi")  # one case as a fresh process
     assert proc.returncode == 2 and "must end in .gif or .mp4" in proc.stderr
-    code, err = _animate_here(capsys, _flown_run(), "--out", tmp_path / "fleet.gif", "--fps", 0)
+    code, err = tool_in_process(capsys, "paper_figs.animate", _flown_run(), "--out", tmp_path / "fleet.gif", "--fps", 0)
     assert code == 2 and "--fps" in err
-    code, err = _animate_here(capsys, _flown_run(), "--out", tmp_path / "fleet.gif", "--dpi", 0)
+    code, err = tool_in_process(capsys, "paper_figs.animate", _flown_run(), "--out", tmp_path / "fleet.gif", "--dpi", 0)
     assert code == 2 and "--dpi must be > 0 (got 0)" in err
     if shutil.which("ffmpeg") is None:
-        code, err = _animate_here(capsys, _flown_run(), "--out", tmp_path / "fleet.mp4")
+        code, err = tool_in_process(capsys, "paper_figs.animate", _flown_run(), "--out", tmp_path / "fleet.mp4")
         assert code == 2 and "needs ffmpeg" in err
     assert list(tmp_path.iterdir()) == []

@@ -10,7 +10,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from conftest import ROOT, towerbench_cli
+from conftest import ROOT, tool_in_process, towerbench_cli
 
 SHORT = "scenario=power_tower_2d4t_short"
 RUN = next((ROOT / "results" / "runs" / "power_tower_2d4t" / "stl").glob("seed0-*"))
@@ -74,18 +74,10 @@ def test_an_output_path_under_a_file_is_one_line(tmp_path, args, capsys):
         proc = _py(*argv)
         code, err = proc.returncode, proc.stderr
     else:
-        import importlib
-
-        capsys.readouterr()
-        code = importlib.import_module(MAINS[argv[0]]).main(argv[1:])
-        err = capsys.readouterr().err
+        code, err = tool_in_process(capsys, *argv)
     assert code == 2 and "Traceback" not in err
     assert f"{f} is a file, not a folder" in err and len(err.strip().splitlines()) == 1
     assert f.read_text() == "x"
-
-
-MAINS = {"towerbench.export": "towerbench.export.mrs", "towerbench.export_ompl": "towerbench.export.ompl",
-         "paper_figs.view": "paper_figs.view", "paper_figs.make_run_figs": "paper_figs.make_run_figs"}
 
 
 def test_a_line_break_in_a_variant_keeps_the_planner_arena_log_readable(tmp_path):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.interpolate import CubicSpline
 
-from conftest import ROOT
+from conftest import ROOT, tool_in_process
 from towerbench.contract import PlanResult, Status, Trajectory
 from towerbench.export.mrs import read_mrs
 from towerbench.metrics import evaluate_plan
@@ -84,15 +84,6 @@ def test_a_run_that_is_no_solution_is_refused_unless_forced(tmp_path):
     assert json.loads((tmp_path / "x" / "export.json").read_text())["forced"] is True
 
 
-def _export_here(capsys, *args):
-    """(exit code, stderr) of towerbench.export's main() called in this process: the same parsing and checks."""
-    from towerbench.export.mrs import main
-
-    capsys.readouterr()
-    code = main([str(a) for a in args])
-    return code, capsys.readouterr().err
-
-
 def test_bad_options_and_foreign_folders_are_refused_with_nothing_written(tmp_path, capsys):
     src = _run("stl", True)
     proc = _export(src, "--format", "mrs", "--dt", "0", "--out", tmp_path / "x")  # one case as a fresh process
@@ -101,12 +92,12 @@ def test_bad_options_and_foreign_folders_are_refused_with_nothing_written(tmp_pa
     mine = tmp_path / "mine"
     mine.mkdir()
     (mine / "notes.txt").write_text("keep")
-    code, err = _export_here(capsys, src, "--format", "csv", "--out", mine)
+    code, err = tool_in_process(capsys, "towerbench.export", src, "--format", "csv", "--out", mine)
     assert code == 2 and "not an export folder" in err
     assert [p.name for p in mine.iterdir()] == ["notes.txt"]
     # an earlier export is replaced whole
-    assert _export_here(capsys, src, "--format", "mrs", "--dt", 0.5, "--out", tmp_path / "e")[0] == 0
-    assert _export_here(capsys, src, "--format", "csv", "--dt", 0.5, "--out", tmp_path / "e")[0] == 0
+    assert tool_in_process(capsys, "towerbench.export", src, "--format", "mrs", "--dt", 0.5, "--out", tmp_path / "e")[0] == 0
+    assert tool_in_process(capsys, "towerbench.export", src, "--format", "csv", "--dt", 0.5, "--out", tmp_path / "e")[0] == 0
     assert sorted(p.name for p in (tmp_path / "e").iterdir()) == ["drone1.csv", "drone2.csv", "export.json"]
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
 
