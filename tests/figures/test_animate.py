@@ -2,7 +2,6 @@
 
 import json
 import shutil
-import subprocess
 import sys
 
 import numpy as np
@@ -10,6 +9,7 @@ import pytest
 from PIL import Image
 
 from conftest import ROOT, tool_in_process
+from forked import run_py
 
 RUN = ROOT / "results" / "runs" / "power_tower_2d4t" / "stl"
 
@@ -22,8 +22,8 @@ def _flown_run():
 
 
 def _animate(*args):
-    return subprocess.run([sys.executable, "-m", "paper_figs.animate", *map(str, args)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=600)
+    return run_py([sys.executable, "-m", "paper_figs.animate", *map(str, args)], cwd=ROOT,
+                  capture_output=True, text=True, timeout=600)
 
 
 def test_a_gif_of_the_flight_moves_and_reports_its_progress(tmp_path):

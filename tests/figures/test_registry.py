@@ -2,12 +2,12 @@
 rows exist and names each one it skips with the reason."""
 
 import shutil
-import subprocess
 import sys
 
 import pandas as pd
 
 from conftest import ROOT
+from forked import run_py
 from paper_figs.registry import REGISTRY, Rows, discover, figure
 
 PAPER_FIGURES = {"fig03_scene_stl.png", "fig04_scene_stl_4d8t.png", "fig05_scene_stl_energy.png",
@@ -50,8 +50,8 @@ def test_a_figure_whose_rows_are_missing_is_skipped_with_its_reason(tmp_path):
     keep.to_csv(copy / "runs.csv", index=False)
     rows = Rows(keep, copy)
     assert rows.pick_run("power_tower_2d4t", "stl") is not None and rows.pick_run("power_tower_4d8t", "stl") is None
-    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(copy)], cwd=ROOT, capture_output=True,
-                          text=True, timeout=300)
+    proc = run_py([sys.executable, "-m", "paper_figs.make_all", str(copy)], cwd=ROOT, capture_output=True,
+                  text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     made = {p.name for p in (copy / "figures").iterdir()}
     assert made == {"fig03_scene_stl.png", "fig10_states_stl.png", "fig_distributions.png"} | SWEEP_FIGURES

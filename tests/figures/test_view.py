@@ -7,7 +7,6 @@ installs Debian's package where it runs as root).
 
 import json
 import re
-import subprocess
 import sys
 
 import numpy as np
@@ -15,6 +14,7 @@ import pytest
 
 from browser import RECORDER, chromium
 from conftest import ROOT
+from forked import run_py
 
 RUN = ROOT / "results" / "runs" / "power_tower_2d4t" / "stl"
 def _flown_run():
@@ -27,8 +27,8 @@ def _flown_run():
 
 def _view(tmp_path):
     out = tmp_path / "view.html"
-    proc = subprocess.run([sys.executable, "-m", "paper_figs.view", str(_flown_run()), "--out", str(out)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
+    proc = run_py([sys.executable, "-m", "paper_figs.view", str(_flown_run()), "--out", str(out)], cwd=ROOT,
+                  capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     return out
 

@@ -2,12 +2,12 @@
 
 import json
 import re
-import subprocess
 import sys
 
 import pytest
 
 from conftest import ROOT
+from forked import run_py
 
 pytestmark = pytest.mark.slow
 
@@ -22,8 +22,8 @@ def _readme_examples() -> list[str]:
 
 
 def test_the_readme_examples_run_and_save_the_run_the_cli_would_make(tmp_path):
-    proc = subprocess.run([sys.executable, "-c", _readme_examples()[0]], cwd=tmp_path, capture_output=True, text=True,
-                          timeout=600)
+    proc = run_py([sys.executable, "-c", _readme_examples()[0]], cwd=tmp_path, capture_output=True, text=True,
+                  timeout=600)
     assert proc.returncode == 0, proc.stderr
     assert "success=True" in proc.stdout
     assert "method.lazy must be true or false (got 'false')" in proc.stdout
@@ -33,17 +33,17 @@ def test_the_readme_examples_run_and_save_the_run_the_cli_would_make(tmp_path):
     assert row["p_scenario_delta_min"] == 3.0
     assert row["overrides"] == "flight=nominal,scenario.params.delta_min=3.0"
     # the CLI, given the same choices, finds that very run: same config hash, whole checksums
-    cli = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short", "method=stl", "seed=0",
-                          "scenario.params.delta_min=3.0", "flight=nominal", f"runs_dir={tmp_path / 'runs' / 'api'}"],
-                         cwd=ROOT, capture_output=True, text=True, timeout=600)
+    cli = run_py([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short", "method=stl", "seed=0",
+                  "scenario.params.delta_min=3.0", "flight=nominal", f"runs_dir={tmp_path / 'runs' / 'api'}"],
+                 cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert cli.returncode == 0, cli.stderr
     assert f"cached (same config, force=true to repeat): solved -> {result.parent}" in cli.stdout
-    collect = subprocess.run([sys.executable, "-m", "towerbench.collect", str(tmp_path / "runs"), "--out",
-                              str(tmp_path / "tables")], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    collect = run_py([sys.executable, "-m", "towerbench.collect", str(tmp_path / "runs"), "--out",
+                      str(tmp_path / "tables")], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert collect.returncode == 0 and "skip" not in collect.stderr.lower(), collect.stderr
     # the second example (a mission scored, a saved run loaded) runs beside the first one's runs, as a reader would
-    proc = subprocess.run([sys.executable, "-c", _readme_examples()[1]], cwd=tmp_path, capture_output=True, text=True,
-                          timeout=600)
+    proc = run_py([sys.executable, "-c", _readme_examples()[1]], cwd=tmp_path, capture_output=True, text=True,
+                  timeout=600)
     assert proc.returncode == 0, proc.stderr
     assert "Scenario('power_tower_2d4t_short': 2 drones, 4 targets, 6 obstacles" in proc.stdout
     assert "Score(robustness=+" in proc.stdout and "satisfied=True" in proc.stdout

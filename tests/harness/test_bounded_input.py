@@ -10,6 +10,7 @@ import time
 import pytest
 
 from conftest import ROOT, TEST_CONF
+from forked import run_py
 from towerbench.harness import limits
 
 
@@ -21,8 +22,8 @@ def _bomb(levels: int = 8, fan: int = 10) -> str:
 
 
 def _app(conf, *args, timeout=60):
-    return subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(conf), *args], cwd=ROOT,
-                          capture_output=True, text=True, timeout=timeout)
+    return run_py([sys.executable, "-m", "towerbench", "--config-dir", str(conf), *args], cwd=ROOT,
+                  capture_output=True, text=True, timeout=timeout)
 
 
 def test_an_alias_bomb_is_refused_in_seconds_with_one_line(tmp_path):

@@ -1,17 +1,17 @@
 """Bad input through the public entry points: a clear message, a non-zero exit, nothing lost."""
 
 import json
-import subprocess
 import sys
 
 import pytest
 
 from conftest import ROOT, towerbench_cli
+from forked import run_py
 
 
 def _app(*args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "towerbench", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=300)
+    return run_py([sys.executable, "-m", "towerbench", *args], cwd=cwd, capture_output=True, text=True,
+                  timeout=300)
 
 
 @pytest.fixture()
@@ -91,8 +91,8 @@ def test_unknown_scenario_is_a_hydra_error(tmp_path):
 
 
 def test_figure_script_without_a_run_says_what_to_run(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_run_figs", str(tmp_path / "none")], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
+    proc = run_py([sys.executable, "-m", "paper_figs.make_run_figs", str(tmp_path / "none")], cwd=ROOT,
+                  capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2
     assert "run `towerbench` (or `make run`) first" in proc.stderr
     assert not (tmp_path / "none").exists()

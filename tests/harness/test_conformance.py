@@ -2,12 +2,12 @@
 that break it are told which check failed."""
 
 import os
-import subprocess
 import sys
 
 import pytest
 
 from conftest import ROOT, TEST_CONF
+from forked import run_py
 
 EXAMPLE = ROOT / "examples" / "waypoints"
 # the built-in methods and the broken ones are checked on the tests' small scene (2 drones, one target each, T = 12 s):
@@ -17,8 +17,8 @@ MINI = [f"hydra.searchpath=[file://{TEST_CONF}]", "scenario=mini_flight"]
 
 def _check(*args, pythonpath=()):
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(map(str, pythonpath)))
-    return subprocess.run([sys.executable, "-m", "towerbench.check_method", *args], cwd=ROOT, capture_output=True,
-                          text=True, timeout=1200, env=env)
+    return run_py([sys.executable, "-m", "towerbench.check_method", *args], cwd=ROOT, capture_output=True,
+                  text=True, timeout=1200, env=env)
 
 
 def _lines(proc):
@@ -80,13 +80,13 @@ def test_the_example_planner_runs_in_a_sweep_beside_stl_and_is_judged_the_same_w
 
     runs = tmp_path / "runs"
     env = dict(os.environ, PYTHONPATH=str(EXAMPLE))
-    sweep = subprocess.run([sys.executable, "-m", "towerbench", "-m", f"hydra.searchpath=[file://{EXAMPLE / 'conf'}]",
-                            "scenario=power_tower_2d4t,power_tower_2d4t_short", "method=stl,waypoints", "seed=0",
-                            f"runs_dir={runs}"], cwd=tmp_path, capture_output=True, text=True, timeout=1200, env=env)
+    sweep = run_py([sys.executable, "-m", "towerbench", "-m", f"hydra.searchpath=[file://{EXAMPLE / 'conf'}]",
+                    "scenario=power_tower_2d4t,power_tower_2d4t_short", "method=stl,waypoints", "seed=0",
+                    f"runs_dir={runs}"], cwd=tmp_path, capture_output=True, text=True, timeout=1200, env=env)
     assert sweep.returncode == 0, sweep.stderr
     assert "sweep finished: 4 runs:" in sweep.stdout
-    collect = subprocess.run([sys.executable, "-m", "towerbench.collect", str(runs), "--out", str(tmp_path / "t")],
-                             cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    collect = run_py([sys.executable, "-m", "towerbench.collect", str(runs), "--out", str(tmp_path / "t")],
+                     cwd=tmp_path, capture_output=True, text=True, timeout=300)
     assert collect.returncode == 0, collect.stderr
     df = pd.read_csv(tmp_path / "t" / "runs.csv").set_index(["scenario", "method"])
     assert len(df) == 4

@@ -3,20 +3,20 @@ records them as the method's words, from these fields only, and judges the plan 
 
 import json
 import os
-import subprocess
 import sys
 
 import pandas as pd
 
 from conftest import ROOT
+from forked import run_py
 
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
 
 
 def test_claims_are_recorded_as_the_methods_words_and_never_trusted(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
-                           "scenario=power_tower_2d4t_short", "method=claiming_hover", f"runs_dir={tmp_path}"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=300, env=ENV)
+    proc = run_py([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
+                   "scenario=power_tower_2d4t_short", "method=claiming_hover", f"runs_dir={tmp_path}"],
+                  cwd=ROOT, capture_output=True, text=True, timeout=300, env=ENV)
     assert proc.returncode == 3, proc.stderr  # held at home: not a solution, whatever it claims
     run = next(tmp_path.glob("power_tower_2d4t_short/claiming_hover/seed0-*"))
     row = json.loads((run / "result.json").read_text())
@@ -35,9 +35,9 @@ def test_claims_are_recorded_as_the_methods_words_and_never_trusted(tmp_path):
 
 
 def test_a_method_that_claims_nothing_has_nan_claims_and_no_progress(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
-                           "scenario=power_tower_2d4t_short", "method=hover", f"runs_dir={tmp_path}"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=300, env=ENV)
+    proc = run_py([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
+                   "scenario=power_tower_2d4t_short", "method=hover", f"runs_dir={tmp_path}"],
+                  cwd=ROOT, capture_output=True, text=True, timeout=300, env=ENV)
     assert proc.returncode == 3, proc.stderr
     run = next(tmp_path.glob("power_tower_2d4t_short/hover/seed0-*"))
     row = json.loads((run / "result.json").read_text())

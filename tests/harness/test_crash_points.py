@@ -18,6 +18,7 @@ import pytest
 from omegaconf import OmegaConf, open_dict
 
 from conftest import TEST_CONF
+from forked import run_py
 from towerbench.harness import rundir
 from towerbench.harness.config import run_dir_of
 from towerbench.harness.run import cached_row, run
@@ -273,15 +274,14 @@ def test_cleanup_keeps_a_stage_whose_owner_lives_whatever_its_pid_says(tmp_path)
     p.start()
     assert ready.wait(30)
     # a run into the same runs_dir cleans stale stages first: pid 999999 is dead here, but the owner holds the lock
-    import subprocess
     import sys
 
     from conftest import ROOT
 
-    proc = subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
-                           "scenario=power_tower_2d4t_short", "method=hover", f"runs_dir={runs}"], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300,
-                          env=dict(os.environ, PYTHONPATH=str(ROOT / "tests")))
+    proc = run_py([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
+                   "scenario=power_tower_2d4t_short", "method=hover", f"runs_dir={runs}"], cwd=ROOT,
+                  capture_output=True, text=True, timeout=300,
+                  env=dict(os.environ, PYTHONPATH=str(ROOT / "tests")))
     assert proc.returncode == 3, proc.stderr
     assert len([d for d in (runs / rundir.STAGING).iterdir() if d.is_dir()]) == 1
     done.set()
@@ -291,7 +291,6 @@ def test_cleanup_keeps_a_stage_whose_owner_lives_whatever_its_pid_says(tmp_path)
 
 
 def test_the_automatic_rerun_of_a_damaged_run_keeps_what_tools_wrote_into_it(tmp_path):
-    import subprocess
     import sys
 
     from conftest import ROOT
@@ -299,13 +298,13 @@ def test_the_automatic_rerun_of_a_damaged_run_keeps_what_tools_wrote_into_it(tmp
     args = [sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"),
             "scenario=power_tower_2d4t_short", "method=hover", f"runs_dir={tmp_path}"]
     env = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
-    assert subprocess.run(args, cwd=ROOT, capture_output=True, env=env, timeout=300).returncode == 3
+    assert run_py(args, cwd=ROOT, capture_output=True, env=env, timeout=300).returncode == 3
     run_dir = next(tmp_path.glob("power_tower_2d4t_short/hover/seed0-*"))
     (run_dir / "figures").mkdir()
     (run_dir / "figures" / "view.html").write_text("<html></html>")
     with open(run_dir / "trajectory.csv", "a") as f:
         f.write("damage\n")
-    proc = subprocess.run(args, cwd=ROOT, capture_output=True, text=True, env=env, timeout=300)
+    proc = run_py(args, cwd=ROOT, capture_output=True, text=True, env=env, timeout=300)
     assert proc.returncode == 3 and "running it again" in proc.stderr
     assert "figures/ carried over from the run it replaced" in proc.stderr
     assert rundir.read_row(run_dir)["status"] == "solved"

@@ -4,12 +4,12 @@ hands a run on (the CLI's cache, export, collect --rejudge, check_runs --rejudge
 import json
 import os
 import shutil
-import subprocess
 import sys
 
 import pytest
 
 from conftest import ROOT
+from forked import run_py
 from towerbench.harness import judge, rundir
 
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
@@ -17,12 +17,12 @@ ARGS = ["--config-dir", str(ROOT / "tests" / "conf"), "scenario=power_tower_2d4t
 
 
 def _app(*args):
-    return subprocess.run([sys.executable, "-m", "towerbench", *ARGS, *args], cwd=ROOT, capture_output=True,
-                          text=True, timeout=300, env=ENV)
+    return run_py([sys.executable, "-m", "towerbench", *ARGS, *args], cwd=ROOT, capture_output=True,
+                  text=True, timeout=300, env=ENV)
 
 
 def _py(*args):
-    return subprocess.run([sys.executable, "-m", *args], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    return run_py([sys.executable, "-m", *args], cwd=ROOT, capture_output=True, text=True, timeout=300)
 
 
 pytestmark = pytest.mark.xdist_group("rejudge")  # one worker plans the honest run once for the module

@@ -10,13 +10,14 @@ import time
 import pytest
 
 from conftest import ROOT, TEST_CONF, find_run, towerbench_cli
+from forked import run_py
 
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
 
 
-def _app(*args, timeout=600, env=None):
-    return subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF), *args], cwd=ROOT,
-                          capture_output=True, text=True, timeout=timeout, env={**ENV, **(env or {})})
+def _app(*args, timeout=600, env=None, fresh=False):
+    return run_py([sys.executable, "-m", "towerbench", "--config-dir", str(TEST_CONF), *args], cwd=ROOT,
+                  capture_output=True, text=True, timeout=timeout, env={**ENV, **(env or {})}, fresh=fresh)
 
 
 def _cli(fresh: bool, capfd, monkeypatch, *args):
@@ -165,8 +166,8 @@ def test_signals_exit_with_their_code_and_the_sweep_resumes(tmp_path, sig, code)
     assert not (runs / "power_tower_2d4t_short" / "napping_hover").exists()  # nothing half-written in place
     json.loads(first.read_text())  # whole, parseable
     # the resumed sweep plans the interrupted job again, without its nap this time (it has been interrupted)
-    again = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600,
-                           env=dict(ENV, TOWERBENCH_TEST_NAP_S="0"))
+    again = run_py(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600,
+                   env=dict(ENV, TOWERBENCH_TEST_NAP_S="0"))
     assert "2 runs: 1 cached, 1 to run" in again.stdout, again.stdout
     assert again.returncode == 0 and (runs / "power_tower_2d4t_short" / "napping_hover").exists(), again.stderr
 
@@ -208,7 +209,7 @@ def test_a_forked_run_child_plans_what_a_fresh_interpreter_plans(tmp_path, metho
     for fork in ("1", "0"):
         runs = tmp_path / f"fork{fork}"
         proc = _app("scenario=mini_flight", *f"method={method}".split(), "seed=2,1", f"runs_dir={runs}", "-m",
-                    env={"TOWERBENCH_FORK_RUNS": fork})
+                    env={"TOWERBENCH_FORK_RUNS": fork}, fresh=True)  # the parent plans nothing: a fresh one
         assert proc.returncode == 0, proc.stderr
         for seed in (1, 2):
             run = find_run(runs, "mini_flight", method.split()[0], seed, " ".join(method.split()[1:]))

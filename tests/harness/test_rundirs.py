@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT, TEST_CONF, find_run, towerbench_cli
+from forked import run_py
 
 ENV = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
 SHORT = "scenario=power_tower_2d4t_short"
@@ -22,13 +23,13 @@ CACHED = "cached (same config"
 
 def _app(*args, conf=None, timeout=600, preexec=None):
     extra = ["--config-dir", str(conf)] if conf else []
-    return subprocess.run([sys.executable, "-m", "towerbench", *extra, *args], cwd=ROOT, capture_output=True,
-                          text=True, timeout=timeout, env=ENV, preexec_fn=preexec)
+    return run_py([sys.executable, "-m", "towerbench", *extra, *args], cwd=ROOT, capture_output=True,
+                  text=True, timeout=timeout, env=ENV, preexec_fn=preexec)
 
 
 def _collect(*roots, out):
-    return subprocess.run([sys.executable, "-m", "towerbench.collect", *map(str, roots), "--out", str(out)],
-                          cwd=ROOT, capture_output=True, text=True, timeout=120)
+    return run_py([sys.executable, "-m", "towerbench.collect", *map(str, roots), "--out", str(out)],
+                  cwd=ROOT, capture_output=True, text=True, timeout=120)
 
 
 def _snapshot(run):
@@ -159,8 +160,8 @@ def test_damaged_files_are_never_trusted(runs, tmp_path):
     traj.write_bytes(traj.read_bytes()[:3000])
     out = _collect(runs, out=tmp_path / "t")
     assert out.returncode == 1 and "trajectory.csv differs from what result.json vouches for" in out.stderr
-    figs = subprocess.run([sys.executable, "-m", "paper_figs.make_run_figs", str(run), str(tmp_path / "f")],
-                          cwd=ROOT, capture_output=True, text=True, timeout=120)
+    figs = run_py([sys.executable, "-m", "paper_figs.make_run_figs", str(run), str(tmp_path / "f")],
+                  cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert figs.returncode == 2 and "trajectory.csv differs" in figs.stderr and not (tmp_path / "f").exists()
     again = _app(SHORT, f"runs_dir={runs}")
     assert again.returncode == 0 and CACHED not in again.stdout and "running it again" in again.stderr
@@ -181,8 +182,8 @@ def test_one_bad_run_does_not_stop_make_all(runs, tmp_path):
     assert _collect(runs, out=runs.parent).returncode == 0
     run = find_run(runs, "power_tower_2d4t_short", "stl")
     (run / "result.json").write_text("{corrupt")
-    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(runs.parent)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
+    proc = run_py([sys.executable, "-m", "paper_figs.make_all", str(runs.parent)], cwd=ROOT,
+                  capture_output=True, text=True, timeout=300)
     # the sweep's own figures are drawn from the rows and need no run directory: exit 0 (documented: 1 only
     # when a figure that needs a run could not read it), and the tables are written
     assert proc.returncode == 0 and "Traceback" not in proc.stderr, proc.stderr
@@ -237,13 +238,13 @@ def test_header_only_csv_and_empty_tables_are_clear_errors(runs, tmp_path):
     for k in ("files", "row_sha256", "solver_info"):
         doc.pop(k)
     rundir.seal(run, doc)  # vouched for, and still no data
-    figs = subprocess.run([sys.executable, "-m", "paper_figs.make_run_figs", str(run)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
+    figs = run_py([sys.executable, "-m", "paper_figs.make_run_figs", str(run)], cwd=ROOT,
+                  capture_output=True, text=True, timeout=120)
     assert figs.returncode == 2 and "trajectory.csv has a header and no rows" in figs.stderr
     (tmp_path / "empty").mkdir()
     (tmp_path / "empty" / "runs.csv").write_text("")
-    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(tmp_path / "empty")], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
+    proc = run_py([sys.executable, "-m", "paper_figs.make_all", str(tmp_path / "empty")], cwd=ROOT,
+                  capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "is not a runs table" in proc.stderr and "Traceback" not in proc.stderr
 
 

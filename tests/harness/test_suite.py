@@ -4,7 +4,6 @@ when its files do not match the manifest; spec errors name the key and the value
 import hashlib
 import json
 import os
-import subprocess
 import sys
 
 import pandas as pd
@@ -12,6 +11,7 @@ import pytest
 import yaml
 
 from conftest import ROOT
+from forked import run_py
 
 EXAMPLE = ROOT / "examples" / "waypoints"
 SPEC = {"name": "mini", "seeds": "0-1", "cases": [{"n_drones": 1, "tightness": 2.0},
@@ -20,8 +20,8 @@ SPEC = {"name": "mini", "seeds": "0-1", "cases": [{"n_drones": 1, "tightness": 2
 
 
 def _py(*args, cwd, env=None, timeout=900):
-    return subprocess.run([sys.executable, "-m", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                          env=dict(os.environ, **(env or {})))
+    return run_py([sys.executable, "-m", *args], cwd=cwd, capture_output=True, text=True, timeout=timeout,
+                  env=dict(os.environ, **(env or {})))
 
 
 def _make(tmp_path, spec=SPEC, *extra):

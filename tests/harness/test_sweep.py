@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT
+from forked import run_py
 from towerbench.harness.schema import readme_text, spec_of
 
 pytestmark = pytest.mark.slow
@@ -18,8 +19,8 @@ pytestmark = pytest.mark.slow
 
 def _app(*args, env_extra=None, timeout=600):
     env = dict(os.environ, **(env_extra or {}))
-    return subprocess.run([sys.executable, "-m", "towerbench", *args], cwd=ROOT, capture_output=True, text=True,
-                          timeout=timeout, env=env)
+    return run_py([sys.executable, "-m", "towerbench", *args], cwd=ROOT, capture_output=True, text=True,
+                  timeout=timeout, env=env)
 
 
 def _rows(runs):
@@ -129,8 +130,8 @@ def test_committed_results_follow_the_schema_and_rebuild_the_figures(tmp_path):
     copy = tmp_path / "results"  # the paper sweep's rows and runs (the ladder and the seeded flights draw no figure)
     shutil.copytree(ROOT / "results", copy, ignore=lambda d, names: ["figures", "ladder", "disturbance_seeds"]
                     if os.path.samefile(d, ROOT / "results") else [])
-    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(copy)], cwd=ROOT, capture_output=True,
-                          text=True, timeout=300)
+    proc = run_py([sys.executable, "-m", "paper_figs.make_all", str(copy)], cwd=ROOT, capture_output=True,
+                  text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert (copy / "figures" / "fig03_scene_stl.png").stat().st_size > 10_000
     assert (copy / "figures" / "fig10_states_stl.png").stat().st_size > 10_000
@@ -150,8 +151,8 @@ def test_collect_warns_on_corrupt_and_partial_and_fails_when_empty(tmp_path):
     part = tmp_path / "runs" / "b" / "stl" / "seed0"
     part.mkdir(parents=True)
     (part / "trajectory.csv").write_text("t\n")
-    proc = subprocess.run([sys.executable, "-m", "towerbench.collect", str(tmp_path / "runs"), "--out",
-                           str(tmp_path / "out")], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    proc = run_py([sys.executable, "-m", "towerbench.collect", str(tmp_path / "runs"), "--out",
+                   str(tmp_path / "out")], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert proc.returncode != 0
     assert f"{bad}: result.json is not readable JSON" in proc.stderr
     assert f"{part}: no result.json" in proc.stderr
@@ -159,8 +160,8 @@ def test_collect_warns_on_corrupt_and_partial_and_fails_when_empty(tmp_path):
 
 
 def test_make_all_without_results_says_what_to_run(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "paper_figs.make_all", str(tmp_path)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=120)
+    proc = run_py([sys.executable, "-m", "paper_figs.make_all", str(tmp_path)], cwd=ROOT,
+                  capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2
     assert "towerbench experiment=paper" in proc.stderr
     assert not (tmp_path / "figures").exists()

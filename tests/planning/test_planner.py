@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT, find_run, load_scenario
+from forked import run_py
 from towerbench.contract import Status
 from towerbench.methods.stl_planner import STLPlanner
 from towerbench.metrics.checks import evaluate_plan
@@ -140,8 +141,8 @@ def test_app_writes_a_consistent_run_directory(tmp_path):
     assert df[["vx", "vy", "vz"]].abs().to_numpy().max() == pytest.approx(
         max(row[f"max_abs_v{a}_mps"] for a in "xyz"), abs=1e-6)
     # the figures rebuild from the saved run without planning
-    figs = subprocess.run([sys.executable, "-m", "paper_figs.make_run_figs", str(run)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
+    figs = run_py([sys.executable, "-m", "paper_figs.make_run_figs", str(run)], cwd=ROOT,
+                  capture_output=True, text=True, timeout=300)
     assert figs.returncode == 0, figs.stderr
     for name in ("scene.png", "states.png"):
         assert (run / "figures" / name).stat().st_size > 10_000
@@ -162,8 +163,8 @@ def test_iteration_limit_is_its_own_status_and_not_a_solution(short):
 ])
 def test_a_param_changed_at_the_entry_point_moves_the_plan_and_the_score(tmp_path, override, check):
     """Issue 12: the mission is a function of the scenario, so one override changes what is planned and judged."""
-    proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t", override,
-                           f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    proc = run_py([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t", override,
+                   f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     row = json.loads(next(tmp_path.rglob("result.json")).read_text())
     scn = scenario_from_json(json.loads(next(tmp_path.rglob("scenario.json")).read_text()))

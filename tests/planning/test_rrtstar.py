@@ -1,12 +1,12 @@
 """The kinodynamic RRT* baseline: steering in closed form, determinism per seed, harness checks."""
 
-import subprocess
 import sys
 
 import numpy as np
 import pytest
 
 from conftest import ROOT
+from forked import run_py
 from towerbench.dynamics import double_integrator as di
 
 P0, V0, P1, V1 = np.array([0.0, 1, 2]), np.array([0.5, 0, -0.3]), np.array([4.0, -1, 3]), np.array([0.0, 0.2, 0])
@@ -46,9 +46,9 @@ def test_extrema_are_exact():
 
 
 def _run(tmp, seed, extra=()):
-    proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short", "method=rrtstar",
-                           f"seed={seed}", "method.motion_checks_per_leg=300", f"runs_dir={tmp}", *extra],
-                          cwd=ROOT, capture_output=True, text=True, timeout=600)
+    proc = run_py([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short", "method=rrtstar",
+                   f"seed={seed}", "method.motion_checks_per_leg=300", f"runs_dir={tmp}", *extra],
+                  cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode in (0, 3), proc.stderr[-2000:]
     run = next((tmp / "power_tower_2d4t_short" / "rrtstar").glob(f"seed{seed}-*/trajectory.csv"))
     return run.read_text(), run.parent
@@ -128,9 +128,9 @@ def test_the_fleet_of_four_is_coordinated_and_every_leg_keeps_its_ompl_outcome(t
     # a third of the default budget: the coordination is the same, the legs cheaper (the committed paper rows
     # have this run at the default budget, re-judged by check_runs --rejudge); 300 checks per leg leave d4's
     # first leg approximate and the mission unmet
-    proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_4d8t", "method=rrtstar", "seed=0",
-                           "method.motion_checks_per_leg=500", f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True,
-                          text=True, timeout=900)
+    proc = run_py([sys.executable, "-m", "towerbench", "scenario=power_tower_4d8t", "method=rrtstar", "seed=0",
+                   "method.motion_checks_per_leg=500", f"runs_dir={tmp_path}"], cwd=ROOT, capture_output=True,
+                  text=True, timeout=900)
     assert proc.returncode == 0, proc.stderr[-2000:]
     row = json.loads(next(tmp_path.glob("power_tower_4d8t/rrtstar/seed0-*/result.json")).read_text())
     assert row["success"] is True and row["status"] == "solved"  # judged by the harness, 4 drones, 8 targets

@@ -2,13 +2,13 @@
 
 import json
 import math
-import subprocess
 import sys
 
 import numpy as np
 import pytest
 
 from conftest import ROOT, TEST_CONF, load_scenario
+from forked import run_py
 from towerbench.methods.stl_milp import STLMILPPlanner, _Encoder
 
 MAST_ONLY = {"obstacles": [{"name": "mast", "box": {"lo": [3.0, 3.5, 0.0], "hi": [4.0, 4.5, 12.0]}}]}
@@ -199,9 +199,9 @@ def test_the_stl_plan_starts_every_round_and_the_optimum_is_the_same():
 
 @pytest.mark.slow
 def test_a_time_limit_is_a_timeout_row_with_highs_words(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t", "method=stl_milp",
-                           "method.time_limit_s=3", f"runs_dir={tmp_path}"],
-                          cwd=ROOT, capture_output=True, text=True, timeout=600)
+    proc = run_py([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t", "method=stl_milp",
+                   "method.time_limit_s=3", f"runs_dir={tmp_path}"],
+                  cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 3, proc.stderr[-2000:]  # a run that is not a solution
     row = json.loads(next(tmp_path.glob("power_tower_2d4t/stl_milp/seed0-*/result.json")).read_text())
     assert row["status"] == "timeout" and row["success"] is False

@@ -5,14 +5,14 @@ def test_collect_needs_out_and_replaces_other_rows_only_with_force(tmp_path):
     holds rows of runs these do not is replaced only with --force (nothing is written otherwise); a sweep that
     grew loses nothing and is collected again without it."""
     import shutil
-    import subprocess
     import sys
 
     from conftest import ROOT
+    from forked import run_py
 
     def collect(*args):
-        return subprocess.run([sys.executable, "-m", "towerbench.collect", *args], cwd=tmp_path,
-                              capture_output=True, text=True, timeout=300)
+        return run_py([sys.executable, "-m", "towerbench.collect", *args], cwd=tmp_path,
+                      capture_output=True, text=True, timeout=300)
 
     runs = tmp_path / "runs"
     shutil.copytree(ROOT / "results" / "runs" / "power_tower_2d4t" / "stl", runs / "power_tower_2d4t" / "stl")

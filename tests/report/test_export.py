@@ -1,7 +1,6 @@
 """towerbench.export: plans in the MRS trajectory loader's layout and as plain CSV, read back and re-scored."""
 
 import json
-import subprocess
 import sys
 
 import numpy as np
@@ -9,6 +8,7 @@ import pytest
 from scipy.interpolate import CubicSpline
 
 from conftest import ROOT, tool_in_process
+from forked import run_py
 from towerbench.contract import PlanResult, Status, Trajectory
 from towerbench.export.mrs import read_mrs
 from towerbench.metrics import evaluate_plan
@@ -26,8 +26,8 @@ def _run(method: str, success: bool, scenario: str = "power_tower_2d4t"):
 
 
 def _export(*args):
-    return subprocess.run([sys.executable, "-m", "towerbench.export", *map(str, args)], cwd=ROOT, capture_output=True,
-                          text=True, timeout=120)
+    return run_py([sys.executable, "-m", "towerbench.export", *map(str, args)], cwd=ROOT, capture_output=True,
+                  text=True, timeout=120)
 
 
 def _score(scn, t, p, v, a):

@@ -1,7 +1,6 @@
 """towerbench.export.ompl: sweeps in OMPL's benchmark log format, read by OMPL's own tool into Planner Arena's database."""
 
 import sqlite3
-import subprocess
 import sys
 from pathlib import Path
 
@@ -9,14 +8,15 @@ import pandas as pd
 import pytest
 
 from conftest import ROOT
+from forked import run_py
 from towerbench.report.frame import replicates, variants
 
 TOOL = Path(sys.executable).parent / "ompl_benchmark_statistics"  # shipped in the ompl wheel
 
 
 def _export(*args):
-    return subprocess.run([sys.executable, "-m", "towerbench.export_ompl", *map(str, args)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
+    return run_py([sys.executable, "-m", "towerbench.export_ompl", *map(str, args)], cwd=ROOT,
+                  capture_output=True, text=True, timeout=300)
 
 
 def test_ompls_tool_reads_the_export_into_the_database_planner_arena_loads(tmp_path):
@@ -28,8 +28,8 @@ def test_ompls_tool_reads_the_export_into_the_database_planner_arena_loads(tmp_p
     df = pd.read_csv(ROOT / "results" / "runs.csv")
     assert [p.name for p in logs] == [f"tb.{s}.log" for s in sorted(df["scenario"].unique())]
     db = tmp_path / "tb.db"
-    tool = subprocess.run([sys.executable, str(TOOL), *map(str, logs), "-d", str(db)], capture_output=True,
-                          text=True, timeout=300)
+    tool = run_py([sys.executable, str(TOOL), *map(str, logs), "-d", str(db)], capture_output=True,
+                  text=True, timeout=300)
     assert tool.returncode == 0, tool.stderr
     con = sqlite3.connect(db)
     got = pd.read_sql_query(
@@ -73,9 +73,9 @@ def test_anytime_data_fills_the_progress_table(tmp_path):
     runs = tmp_path / "runs"
     env = dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
     for method in ("claiming_hover", "hover"):
-        proc = subprocess.run([sys.executable, "-m", "towerbench", "-m", "--config-dir", str(ROOT / "tests" / "conf"),
-                               "scenario=power_tower_2d4t_short", f"method={method}", "seed=0,1",
-                               f"runs_dir={runs}"], cwd=ROOT, capture_output=True, text=True, timeout=300, env=env)
+        proc = run_py([sys.executable, "-m", "towerbench", "-m", "--config-dir", str(ROOT / "tests" / "conf"),
+                       "scenario=power_tower_2d4t_short", f"method={method}", "seed=0,1",
+                       f"runs_dir={runs}"], cwd=ROOT, capture_output=True, text=True, timeout=300, env=env)
         assert proc.returncode == 0, proc.stderr
     proc = _export(runs, "--out", tmp_path / "tb.log")
     assert proc.returncode == 0, proc.stderr
@@ -85,8 +85,8 @@ def test_anytime_data_fills_the_progress_table(tmp_path):
     assert "5 progress properties for each run\ntime REAL\nclaimed robustness REAL\nbest cost REAL\nbound REAL\n" \
         "infeasibility REAL\n" in log
     db = tmp_path / "tb.db"
-    tool = subprocess.run([sys.executable, str(TOOL), str(tmp_path / "tb.log"), "-d", str(db)], capture_output=True,
-                          text=True, timeout=300)
+    tool = run_py([sys.executable, str(TOOL), str(tmp_path / "tb.log"), "-d", str(db)], capture_output=True,
+                  text=True, timeout=300)
     assert tool.returncode == 0, tool.stderr
     got = pd.read_sql_query("SELECT p.name AS planner, g.time, g.claimed_robustness, g.best_cost, g.bound "
                             "FROM progress g JOIN runs r ON r.id = g.runid JOIN plannerConfigs p ON p.id = r.plannerid "

@@ -2,21 +2,21 @@
 
 import json
 import re
-import subprocess
 import sys
 
 import pytest
 
 from browser import RECORDER, chromium
 from conftest import ROOT, TEST_CONF
+from forked import run_py
 
 
 
 def _run(*args, cwd=ROOT, env=None):
     import os
 
-    return subprocess.run([sys.executable, *args], cwd=cwd, capture_output=True, text=True, timeout=600,
-                          env={**os.environ, **(env or {})})
+    return run_py([sys.executable, *args], cwd=cwd, capture_output=True, text=True, timeout=600,
+                  env={**os.environ, **(env or {})})
 
 
 def _rows(page: str) -> list[dict]:

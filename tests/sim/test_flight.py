@@ -2,13 +2,13 @@
 
 import json
 import math
-import subprocess
 import sys
 
 import numpy as np
 import pytest
 
 from conftest import ROOT, TEST_CONF, find_run, load_scenario, scenario_cfg
+from forked import run_py
 from towerbench.dynamics import sample_piecewise
 from towerbench.contract import Trajectory
 from towerbench.metrics.energy import QuadrotorEnergyModel
@@ -224,8 +224,8 @@ def test_unreachable_waypoint_sends_the_drone_back_to_the_plan(mini):
 
 
 def _app(*args):
-    return subprocess.run([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"), *args],
-                          capture_output=True, text=True, cwd=ROOT, timeout=600)
+    return run_py([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"), *args],
+                  capture_output=True, text=True, cwd=ROOT, timeout=600)
 
 
 def test_cli_flight_run_writes_flight_columns_and_files(tmp_path):
@@ -237,8 +237,8 @@ def test_cli_flight_run_writes_flight_columns_and_files(tmp_path):
     assert row["flight"] == "nominal" and row["flight_status"] == "flown"
     assert 0 < row["track_rms_m"] < 0.2 and isinstance(row["flown_robustness"], float)
     assert (run / "flight.json").is_file()
-    figs = subprocess.run([sys.executable, "-m", "paper_figs.make_run_figs", str(run), str(tmp_path / "figs")],
-                          capture_output=True, text=True, cwd=ROOT, timeout=300)
+    figs = run_py([sys.executable, "-m", "paper_figs.make_run_figs", str(run), str(tmp_path / "figs")],
+                  capture_output=True, text=True, cwd=ROOT, timeout=300)
     assert figs.returncode == 0, figs.stderr
     assert all((tmp_path / "figs" / f"{n}.png").stat().st_size > 10_000 for n in ("flight", "tracking"))
     from towerbench.harness.schema import spec_of
