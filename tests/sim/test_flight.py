@@ -1,5 +1,6 @@
 """Closed-loop flight (towerbench/sim): vehicle, disturbances, reference, tracking, replanner, harness."""
 
+import functools
 import json
 import math
 import sys
@@ -25,6 +26,22 @@ def mini():
     return load_scenario("mini_flight", TEST_CONF)
 
 
+@functools.lru_cache(maxsize=None)
+def mini_until(T: float):
+    """mini_flight with its horizon cut to ``T`` s (its windows within it): a test whose events are over by then
+    flies T/12 of the whole flight (a flight costs about half a second of CPU per simulated second)."""
+    from towerbench.scenarios import build_scenario
+
+    cfg = scenario_cfg("mini_flight", TEST_CONF)
+    cfg.pop("_target_")
+    cfg["params"]["T"] = T
+    for tgt in cfg["targets"]:
+        tgt["window_s"] = [0.0, min(tgt["window_s"][1], T)]
+    for home in cfg["homes"]:
+        home["window_s"] = [T - 1.0, T]
+    return build_scenario(**cfg)
+
+
 def leg_plan(scn, stops_t=(0.0, 4.0, 6.0, 10.0, 12.0)) -> Trajectory:
     """Home -> target centre (hold) -> home for each drone, rest to rest, on the Ts grid."""
     t = np.linspace(0.0, scn.params.T, scn.params.n_steps)
@@ -47,9 +64,16 @@ PUSHED_ALWAYS = {"enabled": True,
 _FLOWN: dict = {}
 
 
+@pytest.fixture(scope="module")
+def pushed():
+    """mini_flight to 8 s, where the pushed flights are flown: their triggers are over by 4 s, their segments rejoin
+    the plan by 6 s."""
+    return mini_until(8.0)
+
+
 def flown(scn, spec: dict):
     """``fly(scn, leg_plan(scn), spec)``, once per spec in this process; (plan, result)."""
-    key = json.dumps(spec, sort_keys=True)
+    key = scn.params.T, json.dumps(spec, sort_keys=True)
     if key not in _FLOWN:
         plan = leg_plan(scn)
         _FLOWN[key] = plan, fly(scn, plan, FlightConfig.from_config(spec, scn, 0))
@@ -112,9 +136,10 @@ def test_random_dropouts_follow_the_seed_and_leave_the_pushes_alone():
     assert c["dropouts"] != b["dropouts"]
 
 
-def test_a_dropout_holds_the_drone_where_its_link_went_and_the_replanner_waits(mini):
+def test_a_dropout_holds_the_drone_where_its_link_went_and_the_replanner_waits():
     """In a dropout the drone hovers at the reference it had when the link went (no trigger reaches it);
     once the link is back it is far off its reference and the replanner is triggered."""
+    mini = mini_until(4.0)  # the link is back at 3 s
     plan = leg_plan(mini)
     spec = {"enabled": True, "disturbances": {"dropouts": [{"t": 1.0, "duration": 2.0, "drone": 1}]},
             "replanner": {"enabled": True}}
@@ -174,7 +199,8 @@ def test_nominal_flight_tracks_a_smooth_plan_closely(mini):
     assert 0 < m["flown_rotor_energy_J"] and m["flown_max_rotor_speed_frac"] < 1
 
 
-def test_push_deviates_the_drone_and_flight_is_reproducible(mini):
+def test_push_deviates_the_drone_and_flight_is_reproducible():
+    mini = mini_until(4.0)  # the push is over at 2.8 s
     plan = leg_plan(mini)
     spec = {"enabled": True, "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [10, 0, 0],
                                                           "drone": 1}]}}
@@ -187,17 +213,17 @@ def test_push_deviates_the_drone_and_flight_is_reproducible(mini):
 
 
 @pytest.mark.xdist_group("pushed_always")
-def test_replanner_triggers_replans_within_bounds_and_rejoins(mini):
-    cfg = FlightConfig.from_config(PUSHED_ALWAYS, mini, 0)
+def test_replanner_triggers_replans_within_bounds_and_rejoins(pushed):
+    cfg = FlightConfig.from_config(PUSHED_ALWAYS, pushed, 0)
     assert (cfg.replanner.T_e, cfg.replanner.T_g, cfg.replanner.start) == (0.25, 2.0, "measured")  # the defaults
-    plan, res = flown(mini, PUSHED_ALWAYS)  # Sec. IV-B's replanner: every checked segment is flown
+    plan, res = flown(pushed, PUSHED_ALWAYS)  # Sec. IV-B's replanner: every checked segment is flown
     trig = res.triggers
     assert trig and all(tr.drone == 1 and 2.0 <= tr.t <= 4.0 for tr in trig)
     assert all(tr.deviation_m > 0.4 for tr in trig)
     done = [tr for tr in trig if tr.replanned]
     assert done and all(tr.latency_ms < 1000 for tr in trig)
     segs = [s for s in res.reference_ref.segments[0] if s.knots is not None]
-    prm = mini.params
+    prm = pushed.params
     for s in segs:
         dense = s.sample(np.linspace(s.t0, s.t1, 200))
         assert np.abs(dense["v"]).max() <= prm.v_max + 1e-6 and np.abs(dense["a"]).max() <= prm.a_max + 1e-6
@@ -205,7 +231,7 @@ def test_replanner_triggers_replans_within_bounds_and_rejoins(mini):
         assert np.allclose(dense["p"][-1], end["p"][0], atol=1e-6)  # rejoins the plan's state
         assert np.allclose(dense["v"][-1], end["v"][0], atol=1e-6)
     assert done[-1].rejoined is True and done[-1].rejoin_error_m <= 0.4
-    m = flight_metrics(mini, plan, res)
+    m = flight_metrics(pushed, plan, res)
     assert m["n_replanned"] == len(done) and m["replan_latency_max_ms"] == max(tr.latency_ms for tr in trig)
 
 
@@ -291,21 +317,22 @@ def test_collect_summarizes_flown_runs_apart():
 
 @pytest.mark.xdist_group("pushed_always")
 @pytest.mark.parametrize("start", ["measured", "position"])
-def test_replanned_segment_starts_where_the_option_says(mini, start):
+def test_replanned_segment_starts_where_the_option_says(pushed, start):
     spec = {**PUSHED_ALWAYS, "replanner": {**PUSHED_ALWAYS["replanner"], "start": start}}
-    plan, res = flown(mini, PUSHED_ALWAYS if start == "measured" else spec)  # measured: the default
+    plan, res = flown(pushed, PUSHED_ALWAYS if start == "measured" else spec)  # measured: the default
     first = next(tr for tr in res.triggers if tr.replanned)
     seg = next(s for s in res.reference_ref.segments[0] if s.knots is not None)
-    i = int(round(first.t / mini.params.Ts))
+    i = int(round(first.t / pushed.params.Ts))
     assert seg.t0 == pytest.approx(first.t)
     assert np.allclose(seg.knots[:, 0, 0], res.flown.p[0, i])  # always the measured position
     v_ref = Reference(plan).planned(0, [first.t])["v"][0]
-    v_meas = np.clip(res.flown.v[0, i], -0.999 * mini.params.v_max, 0.999 * mini.params.v_max)
+    v_meas = np.clip(res.flown.v[0, i], -0.999 * pushed.params.v_max, 0.999 * pushed.params.v_max)
     assert np.allclose(seg.knots[:, 1, 0], v_meas if start == "measured" else v_ref)
     assert not np.allclose(v_meas, v_ref, atol=0.1)  # the two options differ here
 
 
-def test_hold_force_waits_for_the_push_to_end(mini):
+def test_hold_force_waits_for_the_push_to_end():
+    mini = mini_until(6.0)  # the push is over at 2.8 s, the first trigger after it at 3 s
     plan = leg_plan(mini)
     spec = {"enabled": True,
             "disturbances": {"pushes": [{"t": 2.0, "duration": 0.8, "force": [0, -10, 0], "drone": 1}]},
@@ -339,8 +366,8 @@ def test_the_reference_at_many_times_is_the_reference_at_each(mini):
 
 @pytest.mark.xdist_group("pushed_always")
 @pytest.mark.parametrize("accept", ["better", "always"])
-def test_a_segment_is_flown_only_when_it_is_predicted_to_beat_the_controller(mini, accept):
-    _, res = flown(mini, {**PUSHED_ALWAYS, "replanner": {**PUSHED_ALWAYS["replanner"], "accept": accept}})
+def test_a_segment_is_flown_only_when_it_is_predicted_to_beat_the_controller(pushed, accept):
+    _, res = flown(pushed, {**PUSHED_ALWAYS, "replanner": {**PUSHED_ALWAYS["replanner"], "accept": accept}})
     assert res.triggers
     margin = ReplannerConfig().accept_margin_m
     for tr in res.triggers:
@@ -454,7 +481,8 @@ def test_a_linked_drone_gives_way_to_a_silent_one(mini):
 
 
 @pytest.mark.parametrize("give_way", [True, False])
-def test_a_flight_keeps_its_separation_from_a_silent_drone_only_by_giving_way(mini, give_way):
+def test_a_flight_keeps_its_separation_from_a_silent_drone_only_by_giving_way(give_way):
+    mini = mini_until(8.0)  # the link is back at 7 s
     plan = crossing_plan(mini)
     spec = {"enabled": True, "disturbances": {"dropouts": [{"t": 1.0, "duration": 6.0, "drone": 1}]},
             "replanner": {"enabled": True, "yield_to_silent": give_way}}
@@ -490,11 +518,12 @@ def test_a_return_beyond_the_vehicle_with_nothing_checked_stops_and_holds(mini):
     assert paper.replan(0, t, p, rest, rest, 5.0).action == "back_to_plan"
 
 
-def test_a_held_drone_is_tried_again_at_the_next_check(mini):
+def test_a_held_drone_is_tried_again_at_the_next_check():
     """Drone 1's link is down from 1 s to 4 s; back, it is over 5 m off a plan that reached its target. With no
     budget it holds, and every check tries it again (one trigger per check) until the plan comes back near."""
     spec = {"enabled": True, "disturbances": {"dropouts": [{"t": 1.0, "duration": 3.0, "drone": 1}]},
             "replanner": {"enabled": True, "budget_ms": 1e-3}}
+    mini = mini_until(8.0)  # the link is back at 4 s; the checks looked at end at 4.75 s, with waypoints ahead
     res = fly(mini, leg_plan(mini), FlightConfig.from_config(spec, mini, 0))
     mine = [tr for tr in res.triggers if tr.drone == 1]
     assert [tr.t for tr in mine[:3]] == [4.0, 4.25, 4.5] and all(tr.action == "hold" for tr in mine[:3]), mine[:3]
