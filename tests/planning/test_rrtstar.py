@@ -46,9 +46,10 @@ def test_extrema_are_exact():
 
 
 def _run(tmp, seed, extra=()):
+    # fresh interpreters: forks of one process would share OMPL's random state, and hide a seed not passed on
     proc = run_py([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t_short", "method=rrtstar",
                    f"seed={seed}", "method.motion_checks_per_leg=300", f"runs_dir={tmp}", *extra],
-                  cwd=ROOT, capture_output=True, text=True, timeout=600)
+                  cwd=ROOT, capture_output=True, text=True, timeout=600, fresh=True)
     assert proc.returncode in (0, 3), proc.stderr[-2000:]
     run = next((tmp / "power_tower_2d4t_short" / "rrtstar").glob(f"seed{seed}-*/trajectory.csv"))
     return run.read_text(), run.parent
