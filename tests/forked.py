@@ -2,19 +2,22 @@
 ``subprocess.run`` takes and gives what it gives.
 
 A fresh interpreter spends about 1.5 s of CPU on start-up and imports (SciPy, Hydra, pandas) before it does
-anything, and the suite starts well over a hundred. A fork of the test's process has them already. The child is
-made to look like a fresh ``python``: its own cwd, environment, ``sys.argv``, ``sys.path`` (cwd and PYTHONPATH
-first), standard streams on the given files, default SIGINT and SIGTERM, the warning filters and logging of a
-fresh start, no Hydra instance, its own atexit functions (run at its end); the module runs as ``__main__``
-(``runpy``), as ``-m`` runs it. What it keeps is what a fork keeps: modules already imported and their caches.
-Tests of a process as such (its signals, a fresh interpreter's imports, the plugins found from another folder)
-call ``subprocess`` themselves. ``TOWERBENCH_TEST_FRESH=1`` makes ``run_py`` start fresh interpreters throughout,
-and so does a process that runs other threads (a fork copies the calling thread alone).
+anything, and the suite starts well over a hundred. A fork of the test's process has them already. The child is made
+to look like a fresh ``python``: its own cwd, environment, ``sys.argv``, ``sys.path`` (cwd and PYTHONPATH first),
+standard streams on the given files, default SIGINT and SIGTERM, no fault handler (unless PYTHONFAULTHANDLER), the
+warning filters and logging of a fresh start, no Hydra instance, its own atexit functions; the module runs as
+``__main__`` (``runpy``), as ``-m`` runs it, and at its end the threads are shut down and then the atexit functions
+run, as the interpreter does (a joblib sweep's loky workers are told to stop there, or its end waits on them for
+ever). What it keeps is what a fork keeps: modules already imported and their caches. Tests of a process as such
+(its signals, a fresh interpreter's imports, the plugins found from another folder) call ``subprocess`` themselves.
+``TOWERBENCH_TEST_FRESH=1`` makes ``run_py`` start fresh interpreters throughout, and so does a process that runs
+other threads (a fork copies the calling thread alone).
 """
 
 from __future__ import annotations
 
 import atexit
+import faulthandler
 import logging
 import os
 import select
@@ -136,6 +139,10 @@ def _child(cmd, cwd, env, out, err, inp, preexec_fn):  # pragma: no cover - runs
         extra = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
         sys.path[:0] = [os.getcwd() if cmd[1] == "-m" else "", *extra]
         signal.signal(signal.SIGINT, signal.default_int_handler)
+        if os.environ.get("PYTHONFAULTHANDLER"):  # pytest's handler writes to a copy of its own stderr
+            faulthandler.enable()
+        else:
+            faulthandler.disable()
         signal.signal(signal.SIGTERM, signal.SIG_DFL)
         _fresh_warnings()
         root = logging.getLogger()
@@ -177,6 +184,7 @@ def _child(cmd, cwd, env, out, err, inp, preexec_fn):  # pragma: no cover - runs
 
             traceback.print_exc()
             code = 1
+        threading._shutdown()  # as the interpreter ends: executors told to stop, threads joined
         atexit._run_exitfuncs()
     except BaseException:
         import traceback

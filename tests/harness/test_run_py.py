@@ -55,3 +55,12 @@ def test_a_child_past_its_timeout_is_killed_and_raises_as_subprocess_does():
         run_py([sys.executable, "-c", "import time; time.sleep(30)"], timeout=0.5)
     with pytest.raises(subprocess.CalledProcessError):
         run_py([sys.executable, "-c", "import sys; sys.exit(5)"], check=True)
+
+
+def test_a_child_with_process_workers_ends_when_its_work_does():
+    """joblib's loky workers are told to stop when the interpreter ends its threads, before the atexit functions
+    that wait for them: a fork that skipped that step would wait for ever (the joblib sweep did)."""
+    code = ("from joblib import Parallel, delayed; "
+            "print(Parallel(n_jobs=2, backend='loky')(delayed(abs)(-i) for i in range(4)))")
+    forked = run_py([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert forked.returncode == 0 and forked.stdout == "[0, 1, 2, 3]\n", forked
