@@ -194,3 +194,40 @@ def test_the_closing_line_counts_successes_and_names_the_failed_checks():
     assert closing_line(done) == ("sweep finished: 4 runs: 1 success, 3 not solutions (stl_satisfied 2, no plan 1, "
                                   "separated 1); statuses: 1 cached:solved, 2 solved, 1 timeout")
     assert closing_line(done[:1]) == "sweep finished: 1 runs: 1 success; statuses: 1 solved"
+
+
+def test_jobs_that_differ_in_values_share_a_compose_and_get_the_config_a_compose_gives(monkeypatch):
+    """The sweep's pre-count composes each combination of group choices once and applies each job's values to a
+    copy: every job gets what hydra.compose gives it, a failing job the same error."""
+    import hydra
+    from hydra import initialize_config_dir
+    from omegaconf import OmegaConf
+
+    from towerbench.harness.sweep import job_configs
+
+    jobs = [["seed=0"], ["seed=3", "method.tol=1e-5"], ["method=rrtstar", "seed=1", "method.motion_checks_per_leg=300"],
+            ["scenario=power_tower_2d4t_short", "+method.note=x", "seed=2"], ["scenario.params.T=45", "seed=1"],
+            ["method.no_such_key=1"], ["~method.tol", "force=true"], ["scenario=no_such_tower"]]
+    composed = []
+    real = hydra.compose
+
+    def counted(config_name=None, overrides=()):
+        composed.append(tuple(overrides))
+        return real(config_name=config_name, overrides=list(overrides))
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        master = real(config_name="config")
+        monkeypatch.setattr(hydra, "compose", counted)
+        got = list(job_configs(master, jobs))
+        monkeypatch.setattr(hydra, "compose", real)
+        assert sorted(composed) == [(), ("method=rrtstar",), ("scenario=no_such_tower",),
+                                    ("scenario=power_tower_2d4t_short",)]
+        for job, cfg in zip(jobs, got):
+            try:
+                want = real(config_name="config", overrides=job)
+            except Exception as e:  # noqa: BLE001
+                assert isinstance(cfg, Exception) and str(cfg) == str(e), (job, cfg, e)
+                continue
+            assert not isinstance(cfg, Exception), (job, cfg)
+            assert OmegaConf.to_container(cfg) == OmegaConf.to_container(want), job
+            assert OmegaConf.is_struct(cfg) == OmegaConf.is_struct(want)
+    assert got[1].method.tol == 1e-5 and got[2].method.name == "rrtstar" and got[4].scenario.params.T == 45

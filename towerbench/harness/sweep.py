@@ -45,22 +45,66 @@ def expand_jobs(config: DictConfig) -> list[list[str]]:
     return [job for batch in BasicSweeper.split_arguments(parsed, None) for job in batch]
 
 
-def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
-    from hydra import compose
+def job_configs(config: DictConfig, jobs: list[list[str]], extra: list[str] = ()):
+    """Each job's config as ``hydra.compose(overrides=[*job, *extra])`` composes it, in order; an exception in
+    place of a config that does not compose.
 
+    A compose (about a quarter of a second) builds the defaults list from the group choices and then applies
+    the value overrides (``ConfigLoaderImpl._apply_overrides_to_config``). Jobs that differ only in values (a
+    sweep over seeds, ``method.tol=...``) share the first part: each combination of group choices is composed
+    once, and each job's values applied to a copy, by the function compose applies them with. A value override
+    here is one of a dotted key (``scenario.params.T=45``) or of a top-level key that is a plain value in the
+    sweep's config (``seed=3``), neither of Hydra's nodes nor a package (``@``) or group path (``/``).
+    """
+    import copy
+
+    from hydra import compose
+    from hydra._internal.config_loader_impl import ConfigLoaderImpl
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    parser = OverridesParser.create()
+
+    def is_value(o) -> bool:
+        key = o.key_or_group
+        if key.startswith("hydra") or "/" in key or o.package is not None:
+            return False
+        return "." in key or (key in config and not OmegaConf.is_config(config.get(key)))
+
+    bases: dict[tuple, Any] = {}
+    for job in jobs:
+        try:
+            parsed = parser.parse_overrides(list(job))
+            groups = tuple(o.input_line for o in parsed if not is_value(o))
+            if groups not in bases:
+                try:
+                    bases[groups] = compose(config_name="config", overrides=[*groups, *extra])
+                except Exception as e:  # noqa: BLE001 - every job of these choices fails so
+                    bases[groups] = e
+            if isinstance(bases[groups], Exception):
+                yield bases[groups]
+                continue
+            cfg = copy.deepcopy(bases[groups])
+            ConfigLoaderImpl._apply_overrides_to_config([o for o in parsed if is_value(o)], cfg)
+            yield cfg
+        except Exception as e:  # noqa: BLE001 - the job says why when it runs
+            yield e
+
+
+def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
     from towerbench.harness.run import cached_row
     from towerbench.harness.config import config_hash, harness_of, run_dir_of
 
     # the configs the command line added (hydra.searchpath: a planner or scenario of one's own) compose here too
     search = [o for o in config.hydra.overrides.hydra if o.split("=", 1)[0].lstrip("+~") == "hydra.searchpath"]
     cached = 0
-    for job in jobs:
+    for cfg in job_configs(config, jobs, search):
+        if isinstance(cfg, Exception):  # a job whose config does not compose will say why when it runs
+            continue
         try:
-            cfg = compose(config_name="config", overrides=[*job, *search])
             chash = config_hash(cfg)
             if not cfg.get("force") and cached_row(run_dir_of(cfg, chash), chash, harness_of(cfg).timeout_s):
                 cached += 1
-        except Exception:  # a job whose config does not compose will say why when it runs
+        except Exception:  # nor one whose values do not build
             pass
     return cached, len(jobs) - cached
 
