@@ -1,6 +1,7 @@
 """tests/forked.run_py: a fork of the test's process stands in for a fresh ``python -m``/``-c`` (the suite's CLI runs
 go through it), so both must give the same exit code, output, cwd, environment, argv, warnings and logging."""
 
+import os
 import subprocess
 import sys
 import warnings
@@ -27,6 +28,8 @@ def _both(cmd, **kw):
 
 
 def test_a_fork_gives_what_a_fresh_interpreter_gives(tmp_path, monkeypatch):
+    if os.environ.get("TOWERBENCH_TEST_FRESH"):
+        pytest.skip("TOWERBENCH_TEST_FRESH: every run_py call is a fresh interpreter, and there is no fork to compare")
     assert forkable([sys.executable, "-c", "1"])  # the suite's worker runs one thread: the fork is taken
     warnings.simplefilter("error")  # the test's own filters never reach the child
     env = {"PROBE": "yes", "PATH": "/usr/bin:/bin", "PYTHONPATH": str(tmp_path)}
