@@ -127,7 +127,7 @@ class _Fleet:
         self.ref = Reference(plan)
         # the plan at every control step, sampled once per drone (vectorised; the per-step call costs about a tenth
         # of a flight's time): tracked() lays any replanned segment over it
-        steps = np.array([k * dt for k in range(self.n + 1)])
+        steps = np.arange(self.n + 1) * dt  # k * dt, as fly() takes t
         self.plan_at = [self.ref.planned(d, steps) for d in range(plan.n_drones)]
         self.controllers = [SE3Control(F450) for _ in range(D)]
         self.replanner, self.prepare_s, self.check_every = None, 0.0, 0
