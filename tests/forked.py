@@ -31,8 +31,8 @@ import warnings
 from pathlib import Path
 
 
-
 def forkable(cmd) -> bool:
+    """Whether ``run_py`` forks for ``cmd`` (the rest go to ``subprocess.run``)."""
     return (not os.environ.get("TOWERBENCH_TEST_FRESH") and hasattr(os, "fork") and threading.active_count() == 1
             and len(cmd) >= 3 and cmd[0] == sys.executable and cmd[1] in ("-m", "-c"))
 

@@ -16,7 +16,7 @@ import logging, os, sys, warnings
 print(__name__, sys.argv, os.getcwd(), os.environ.get("PROBE"), sys.path[0] == "", sys.stdin.read() or "-")
 print("first on the path:", os.environ.get("PYTHONPATH", "").split(os.pathsep)[0] in sys.path[:3])
 warnings.warn("a user warning")           # a fresh interpreter prints it to stderr
-warnings.warn("hidden", DeprecationWarning)  # and not this one (outside __main__ ... but -c code is __main__)
+warnings.warn("shown", DeprecationWarning)  # this too: -c code is __main__, where they are shown
 logging.warning("a log line")
 import atexit; atexit.register(lambda: print("at exit"))
 sys.exit(3)

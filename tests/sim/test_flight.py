@@ -72,7 +72,7 @@ def pushed():
 
 
 def flown(scn, spec: dict):
-    """``fly(scn, leg_plan(scn), spec)``, once per spec in this process; (plan, result)."""
+    """``fly(scn, leg_plan(scn), spec)``, once per (horizon, spec) in this process; (plan, result)."""
     key = scn.params.T, json.dumps(spec, sort_keys=True)
     if key not in _FLOWN:
         plan = leg_plan(scn)
