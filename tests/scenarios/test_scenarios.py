@@ -5,7 +5,7 @@ import copy
 import numpy as np
 import pytest
 
-from conftest import scenario_cfg
+from conftest import load_scenario, scenario_cfg
 from towerbench.scenarios import GeometryError, Region, ScenarioError, build_scenario, scenario_from_json
 
 CUBE = {"A": [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], "b": [1, 1, 1, 1, 1, 1]}
@@ -78,6 +78,29 @@ def test_fcl_objects_are_volumetric_and_exact(region):
     want = np.array([_exact_distance(region, p) for p in pts])
     assert got[0] < -0.5  # deep inside
     assert np.allclose(got, want, atol=2e-3)
+
+
+@pytest.mark.parametrize("name", ["power_tower_4d8t", "power_tower_2d4t"])
+def test_the_least_clearance_is_fcls_least_answer_over_every_point(name):
+    """fcl_min_clearance queries FCL only where the half-spaces allow a smaller distance: its minima are the
+    very floats of the full sweep (fcl_clearance), on paths through the obstacles, along their faces at a
+    constant offset (many near-ties) and through their corners."""
+    from towerbench.metrics.checks import fcl_clearance, fcl_min_clearance
+
+    scn = load_scenario(name)
+    rng = np.random.default_rng(7)
+    lo, hi = scn.workspace.vertices.min(axis=0), scn.workspace.vertices.max(axis=0)
+    paths = [rng.uniform(lo, hi, size=(3, 80, 3))]  # anywhere, inside obstacles too
+    for o in scn.obstacles:
+        c, r = o.center, np.ptp(o.vertices, axis=0) / 2
+        ang = np.linspace(0, 2 * np.pi, 90)
+        ring = c + np.stack([(r[0] + 0.7) * np.cos(ang), (r[1] + 0.7) * np.sin(ang), np.zeros_like(ang)], axis=1)
+        corners = o.vertices[rng.integers(len(o.vertices), size=90)] + rng.normal(0, 0.05, size=(90, 3))
+        paths.append(np.stack([ring, corners, np.repeat(c[None], 90, axis=0) + rng.normal(0, 0.3, (90, 3))]))
+    for p in paths:
+        assert np.array_equal(fcl_min_clearance(scn, p), fcl_clearance(scn, p).min(axis=(0, 2)))
+    with pytest.raises(ValueError, match="finite positions"):
+        fcl_min_clearance(scn, np.full((1, 2, 3), np.nan))
 
 
 def _cfg():

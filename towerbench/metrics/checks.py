@@ -67,6 +67,43 @@ def fcl_clearance(scn: Scenario, p: np.ndarray) -> np.ndarray:
     return out
 
 
+# FCL's signed distance is accurate to a few 1e-6 m (TOL_OF in harness/judge.py) and the FCL objects are built from
+# the vertices of the half-spaces, which carry their rounding (1e-9 m): a point whose half-space bound exceeds the least
+# FCL distance found by more than this cannot hold the minimum
+PRUNE_MARGIN_M = 1e-3
+
+
+def fcl_min_clearance(scn: Scenario, p: np.ndarray) -> np.ndarray:
+    """The least FCL signed distance to each obstacle over every drone and step: (n_obstacles,).
+
+    The same numbers as ``fcl_clearance(scn, p).min(axis=(0, 2))``, from FCL queries at fewer points. For a
+    convex obstacle {x : A x <= b} with unit rows, ``max_i (a_i.x - b_i)`` is a lower bound of the signed
+    distance (exact inside, at most the distance outside). The points are queried in the order of that bound
+    and the rest skipped once it exceeds the least distance found by ``PRUNE_MARGIN_M``: each minimum is an
+    FCL answer at one of the trajectory's points, never the bound.
+    """
+    import fcl
+
+    if not np.all(np.isfinite(p)):
+        raise ValueError("fcl_min_clearance needs finite positions (got NaN or inf)")
+    radius = 1e-3  # as in fcl_clearance: the point sits at the centre of a sphere of this radius
+    req = fcl.DistanceRequest(enable_signed_distance=True)
+    sphere = fcl.Sphere(radius)
+    pts = p.reshape(-1, 3)
+    out = np.empty(len(scn.obstacles))
+    for i, o in enumerate(scn.obstacles):
+        obj = o.fcl_object()
+        bound = np.max(pts @ o.A.T - o.b[None, :], axis=1)
+        best = math.inf
+        for j in np.argsort(bound, kind="stable"):
+            if bound[j] > best + PRUNE_MARGIN_M:
+                break
+            probe = fcl.CollisionObject(sphere, fcl.Transform(pts[j]))
+            best = min(best, fcl.distance(obj, probe, req, fcl.DistanceResult()) + radius)
+        out[i] = best
+    return out
+
+
 def _mission_time(scn: Scenario, p: np.ndarray, t: np.ndarray) -> float:
     """Time by which every drone has visited its last target and is back inside its home region."""
     finish = []
@@ -117,9 +154,9 @@ def evaluate_trajectory(scn: Scenario, traj: Trajectory) -> dict:
         for j in range(i + 1, scn.n_drones):
             sep = min(sep, float(np.linalg.norm(p[i] - p[j], axis=1).min()))
     m["min_separation_m"] = sep if scn.n_drones > 1 else math.nan
-    clear = fcl_clearance(scn, p) if scn.obstacles else np.full((scn.n_drones, 0, p.shape[1]), np.inf)
+    clear = fcl_min_clearance(scn, p)
     for i, o in enumerate(scn.obstacles):
-        m[f"clearance_{o.name}_m"] = float(clear[:, i].min())
+        m[f"clearance_{o.name}_m"] = float(clear[i])
     m["min_clearance_m"] = float(clear.min()) if scn.obstacles else math.nan
     ws = min(float(scn.workspace.signed_distance_faces(p[d]).min()) for d in range(scn.n_drones))
     m["min_workspace_margin_m"] = ws
