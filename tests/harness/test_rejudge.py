@@ -91,6 +91,25 @@ def test_collect_and_check_runs_rejudge_and_name_the_edited_run(edited, tmp_path
     assert f"{run}: its row disagrees" in judged.stderr and "skipped" in judged.stderr
 
 
+def test_check_runs_rejudges_on_worker_processes_as_in_one(edited, tmp_path):
+    """--jobs 2 names the same problems, in the rows' order, as --jobs 1; a bad --jobs is refused by name."""
+    import pandas as pd
+
+    runs, run = edited
+    out = tmp_path / "tables"
+    assert _py("towerbench.collect", str(runs), "--out", str(out)).returncode == 0
+    df = pd.read_csv(out / "runs.csv")
+    gone = df.iloc[[0]].assign(run_dir=df["run_dir"][0] + "-gone")
+    pd.concat([df, gone, df], ignore_index=True).to_csv(out / "runs.csv", index=False)
+    one, two = (_py("towerbench.check_runs", str(out / "runs.csv"), "--rejudge", "--jobs", j) for j in ("1", "2"))
+    assert one.returncode == two.returncode == 1 and one.stderr == two.stderr
+    lines = one.stderr.splitlines()
+    assert len(lines) == 3 and "edited after it was written" in lines[0] and lines[2] == lines[0]
+    assert "-gone" in lines[1]
+    bad = _py("towerbench.check_runs", str(out / "runs.csv"), "--rejudge", "--jobs", "0")
+    assert bad.returncode == 2 and "--jobs must be a whole number >= 1 (got '0')" in bad.stderr
+
+
 @pytest.mark.parametrize("key, delta, caught", [("min_clearance_m", 3e-6, False), ("min_clearance_m", 2e-4, True),
                                                 ("min_separation_m", 1e-4, True)])
 def test_the_judge_allows_fcls_own_precision_on_clearance_and_no_more(honest, tmp_path, key, delta, caught):

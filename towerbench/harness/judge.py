@@ -64,3 +64,25 @@ def check(run_dir: str | Path) -> dict:
         raise EditedRunError(f"{run_dir}: its row disagrees with the harness's checks of its saved trajectory "
                              f"({'; '.join(wrong)}): edited after it was written")
     return rundir.read_row(run_dir)
+
+
+def _verdict(run_dir: Path) -> str | None:
+    try:
+        check(run_dir)
+    except (rundir.DamagedRunError, rundir.MissingRunError) as e:
+        return str(e)
+    return None
+
+
+def verdicts(run_dirs: list[Path], jobs: int = 1) -> list[str | None]:
+    """``check`` of each run directory, in their order: None where the judge agrees with the row, else why not.
+
+    ``jobs`` > 1 judges them in that many worker processes (each run's checks are independent, and CPU-bound).
+    """
+    if jobs <= 1 or len(run_dirs) < 2:
+        return [_verdict(d) for d in run_dirs]
+    from concurrent.futures import ProcessPoolExecutor
+
+    jobs = min(jobs, len(run_dirs))
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        return list(pool.map(_verdict, run_dirs, chunksize=max(1, len(run_dirs) // (4 * jobs))))

@@ -6,6 +6,7 @@ checks that the committed file matches. Missing values are NaN (empty in CSV, nu
 
 from __future__ import annotations
 
+import functools
 import re
 import sys
 
@@ -123,6 +124,7 @@ _PATTERNS = [(re.compile("^" + re.escape(n).replace(re.escape("<"), "<").replace
              for n, _, _ in COLUMNS]
 
 
+@functools.lru_cache(maxsize=4096)  # a pure function of the name: every row read asks it of each of its columns
 def spec_of(column: str) -> str | None:
     """The schema entry (name or pattern) a column belongs to, or None if it is unknown."""
     for rx, name in _PATTERNS:

@@ -4,12 +4,14 @@ Fails (exit 1, one line per problem) if the row count differs, a column is not i
 schema, a key is missing, or a status is ``crashed``/``error``; with --all-success any row,
 with --must-succeed M1,M2 any row of those methods, that is not a checked success; with
 --clean (or --clean-at SHA) any row not made by one commit (SHA) from a clean tree. Used by CI
-on the smoke sweep and on the committed results, and by ``make paper``.
+on the smoke sweep and on the committed results, and by ``make paper``. --rejudge judges each row's
+saved trajectory again, on --jobs worker processes (default: every core this process may use).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -68,17 +70,21 @@ def problems(df: pd.DataFrame, expect: int | None, all_success: bool, must_succe
     return out
 
 
-def rejudge_problems(df: pd.DataFrame, root: Path) -> list[str]:
+def rejudge_problems(df: pd.DataFrame, root: Path, jobs: int = 1) -> list[str]:
     """Rows whose run directory (relative to ``root``) the judge contradicts, or that cannot be read."""
-    from towerbench.harness import judge, rundir
+    from towerbench.harness import judge
 
-    out = []
-    for _, r in df.iterrows():
-        try:
-            judge.check(root / str(r["run_dir"]))
-        except (rundir.DamagedRunError, rundir.MissingRunError) as e:
-            out.append(str(e))
-    return out
+    return [v for v in judge.verdicts([root / str(d) for d in df["run_dir"]], jobs) if v is not None]
+
+
+def _jobs(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"--jobs must be a whole number >= 1 (got {text!r})")
+    return n
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -91,11 +97,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--clean-at", default=None, metavar="SHA", help="--clean, and that commit is SHA")
     ap.add_argument("--rejudge", action="store_true",
                     help="run the harness's checks again on each row's saved trajectory and compare the verdicts")
+    ap.add_argument("--jobs", type=_jobs, default=len(os.sched_getaffinity(0)), metavar="N",
+                    help="worker processes for --rejudge (default: the cores this process may use)")
     a = ap.parse_args(argv)
     df = pd.read_csv(a.csv)
     found = problems(df, a.expect, a.all_success, tuple(m for m in a.must_succeed.split(",") if m))
     if a.rejudge:
-        found += rejudge_problems(df, Path(a.csv).parent)
+        found += rejudge_problems(df, Path(a.csv).parent, a.jobs)
     if a.clean or a.clean_at:
         found += provenance_problems(df, a.clean_at)
     for p in found:
