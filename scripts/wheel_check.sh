@@ -58,7 +58,9 @@ python -m paper_figs.make_run_figs "$RUN_DIR" figs
 python -m paper_figs.animate "$RUN_DIR" --out fleet.gif --fps 4 --dpi 40 --no-progress
 step "python -m towerbench.export|export_ompl|collect|claims"
 python -m towerbench.export "$RUN_DIR" --format mrs --out mrs
-rc=0; towerbench scenario=power_tower_2d4t_short method=rrtstar seed=3 >/dev/null || rc=$?
+# OMPL from the wheel, on a fifth of rrtstar's default budget (as the tests' rrtstar_quick): the same code, in
+# about 3 s instead of 25
+rc=0; towerbench scenario=power_tower_2d4t_short method=rrtstar seed=3 method.motion_checks_per_leg=300 >/dev/null || rc=$?
 [ "$rc" = 0 ] || [ "$rc" = 3 ] || { echo "wheel-check: towerbench method=rrtstar exited $rc" >&2; exit 1; }
 python -m towerbench.collect runs --out tables
 python -m towerbench.export_ompl tables/runs.csv --out tb.log
