@@ -21,6 +21,9 @@ from conftest import ROOT, TEST_CONF, find_run
 pytestmark = pytest.mark.slurm
 
 SHORT = "scenario=power_tower_2d4t_short"
+# a nap of 10 s (slow_hover's default is 20): interrupted within a few seconds of its start, and slept again in full
+# by the job that Slurm or submitit requeues from its batch script
+NAP = "method.nap_s=10"
 
 
 def _cluster_reason() -> str:
@@ -41,8 +44,8 @@ def cluster():
         pytest.skip(reason)
 
 
-def _env():
-    return dict(os.environ, PYTHONPATH=str(ROOT / "tests"))
+def _env(**extra):
+    return dict(os.environ, PYTHONPATH=str(ROOT / "tests"), **extra)
 
 
 def _sweep_cmd(runs, *overrides):
@@ -50,8 +53,8 @@ def _sweep_cmd(runs, *overrides):
             "hydra/launcher=slurm", f"runs_dir={runs}", *overrides]
 
 
-def _sweep(runs, *overrides, timeout=600):
-    return subprocess.run(_sweep_cmd(runs, *overrides), cwd=ROOT, env=_env(), capture_output=True, text=True,
+def _sweep(runs, *overrides, timeout=600, env=None):
+    return subprocess.run(_sweep_cmd(runs, *overrides), cwd=ROOT, env=env or _env(), capture_output=True, text=True,
                           timeout=timeout)
 
 
@@ -128,7 +131,7 @@ def test_a_cancelled_job_leaves_no_run_and_the_rerun_makes_only_it(tmp_path):
 
     hover = find_run(runs, "power_tower_2d4t_short", "hover")
     before = (hover / "result.json").stat()
-    again = _sweep(runs, *args)
+    again = _sweep(runs, *args, env=_env(TOWERBENCH_TEST_NAP_S="0"))  # the same config; its nap is over at once
     assert again.returncode == 0, again.stderr
     assert "1 cached, 1 to run" in again.stdout
     after = (hover / "result.json").stat()
@@ -153,7 +156,8 @@ def test_a_run_that_would_outlast_its_job_is_a_timeout_row(tmp_path):
 
 def test_a_preempted_job_is_requeued_and_its_run_made_whole(tmp_path):
     runs = tmp_path / "runs"
-    proc = _start(runs, "method=slow_hover", "hydra.launcher.cpus_per_task=2", "hydra.launcher.timeout_min=20")
+    proc = _start(runs, "method=slow_hover", NAP, "hydra.launcher.cpus_per_task=2",
+                  "hydra.launcher.timeout_min=20")
     _until("slow_hover mid-plan", lambda: _planning(runs) and _running(runs), proc=proc)
     (job,) = _running(runs)
     # a job in the partition that preempts the default one, needing every CPU of the node
@@ -163,7 +167,7 @@ def test_a_preempted_job_is_requeued_and_its_run_made_whole(tmp_path):
     out, err = proc.communicate(timeout=300)
     assert proc.returncode == 0, err
     assert _final_states(job) == ["PREEMPTED", "COMPLETED"]
-    assert _row(find_run(runs, "power_tower_2d4t_short", "slow_hover"))["status"] == "solved"
+    assert _row(find_run(runs, "power_tower_2d4t_short", "slow_hover", overrides=NAP))["status"] == "solved"
     assert _stages(runs) == []
     assert "1 solved" in out
 
@@ -171,7 +175,7 @@ def test_a_preempted_job_is_requeued_and_its_run_made_whole(tmp_path):
 def test_submitit_requeues_a_job_on_its_warning_signal(tmp_path):
     """What a cluster that signals before preempting (or an operator's scancel --signal) does."""
     runs = tmp_path / "runs"
-    proc = _start(runs, "method=slow_hover", "hydra.launcher.timeout_min=20")
+    proc = _start(runs, "method=slow_hover", NAP, "hydra.launcher.timeout_min=20")
     _until("slow_hover mid-plan", lambda: _planning(runs) and _running(runs), proc=proc)
     (job,) = _running(runs)
     subprocess.run(["scancel", "--signal=USR2", job], check=True)
@@ -180,5 +184,5 @@ def test_submitit_requeues_a_job_on_its_warning_signal(tmp_path):
     assert _final_states(job) == ["REQUEUED", "COMPLETED"]
     log = "".join(p.read_text() for p in (runs / ".submitit" / job).glob("*_log.err"))
     assert "this job is preempted" in log
-    assert _row(find_run(runs, "power_tower_2d4t_short", "slow_hover"))["status"] == "solved"
+    assert _row(find_run(runs, "power_tower_2d4t_short", "slow_hover", overrides=NAP))["status"] == "solved"
     assert _stages(runs) == []
