@@ -29,6 +29,32 @@ def test_bad_regions_name_the_region_and_reason(spec, match):
     assert "'tr9'" in str(e.value)
 
 
+def test_boundedness_without_an_lp_is_never_wrong():
+    """_bounded (six NNLS) may say True only where the six LPs find every axis bounded; it must say so for the
+    scenes' boxes and prisms, or validation costs its LPs again."""
+    from scipy.optimize import linprog
+
+    from towerbench.scenarios.geometry import _bounded
+
+    rng = np.random.default_rng(3)
+    said = {True: 0, False: 0}
+    for _ in range(300):
+        m = int(rng.integers(3, 10))
+        A = rng.normal(size=(m, 3))
+        if rng.random() < 0.5:  # every normal in one half-space: often unbounded
+            A[:, 2] = np.abs(A[:, 2])
+        A /= np.linalg.norm(A, axis=1)[:, None]
+        b = rng.uniform(0.5, 3.0, m)  # the origin inside: never empty
+        lps = [linprog(c, A_ub=A, b_ub=b, bounds=[(None, None)] * 3, method="highs").status
+               for c in np.vstack([np.eye(3), -np.eye(3)])]
+        fast = _bounded(A)
+        said[fast] += 1
+        assert not fast or lps == [0] * 6, (A, b, lps)
+    assert said[True] > 50 and said[False] > 50, said
+    for r in (Region.from_box("box", [0, 0, 0], [2, 4, 6]), Region.from_prism("p", [7, 9], 3.0, 8, [0, 20])):
+        assert _bounded(r.A)
+
+
 def test_prism_and_vertices():
     r = Region.from_prism("tower", [7, 9], 3.0, 8, [0, 20])
     assert len(r.vertices) == 16

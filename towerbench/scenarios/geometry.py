@@ -63,13 +63,17 @@ class Region:
             raise GeometryError(f"region {name!r} is empty (its half-spaces have no common point)")
         if radius <= 1e-6:
             raise GeometryError(f"region {name!r} is flat: it has no volume (inscribed radius {radius:.3g} m)")
-        for axis in range(3):
-            for sign in (1.0, -1.0):
-                cost = np.zeros(3)
-                cost[axis] = -sign
-                res = linprog(cost, A_ub=A, b_ub=b, bounds=[(None, None)] * 3, method="highs")
-                if res.status == 3:
-                    raise GeometryError(f"region {name!r} is unbounded along {'+-'[sign < 0]}{'xyz'[axis]}")
+        if len(_CENTERS) >= 4096:  # as many as the caches below hold
+            _CENTERS.clear()
+        _CENTERS[(A.shape, A.tobytes(), b.tobytes())] = center  # Region.center's LP, already solved
+        if not _bounded(A):  # then one LP per axis and sign says which way it is unbounded
+            for axis in range(3):
+                for sign in (1.0, -1.0):
+                    cost = np.zeros(3)
+                    cost[axis] = -sign
+                    res = linprog(cost, A_ub=A, b_ub=b, bounds=[(None, None)] * 3, method="highs")
+                    if res.status == 3:
+                        raise GeometryError(f"region {name!r} is unbounded along {'+-'[sign < 0]}{'xyz'[axis]}")
         try:
             hs = HalfspaceIntersection(np.hstack([A, -b[:, None]]), center)
         except QhullError as e:  # pragma: no cover - guarded by the checks above
@@ -222,9 +226,31 @@ def _validated(name: str, shape: tuple, A_bytes: bytes, b_bytes: bytes):
     return Region._validate(name, A, b)
 
 
+# the Chebyshev centre of each (A, b) validated in this process: the LP that Region.center would solve again
+_CENTERS: dict = {}
+
+
 @functools.lru_cache(maxsize=4096)
 def _center(shape: tuple, A_bytes: bytes, b_bytes: bytes) -> np.ndarray | None:
+    done = _CENTERS.get((shape, A_bytes, b_bytes))
+    if done is not None:
+        return done
     return chebyshev_center(np.frombuffer(A_bytes, dtype=float).reshape(shape), np.frombuffer(b_bytes, dtype=float))[0]
+
+
+def _bounded(A: np.ndarray) -> bool:
+    """True when every {x : A x <= b} is bounded, shown without an LP: each axis direction c = +-e_i is within 0.5
+    of the cone of A's rows (NNLS: c = A^T y + r, y >= 0, |r| < 0.5). A direction d with A d <= 0 would then have
+    |d_i| = |c.d| <= |r| |d| on every axis, so |d| <= sqrt(3)/2 |d|: d = 0. False: an LP per direction decides."""
+    from scipy.optimize import nnls
+
+    for axis in range(3):
+        for sign in (1.0, -1.0):
+            c = np.zeros(3)
+            c[axis] = sign
+            if nnls(A.T, c)[1] >= 0.5:
+                return False
+    return True
 
 
 def chebyshev_center(A: np.ndarray, b: np.ndarray) -> tuple[np.ndarray | None, float]:
