@@ -54,6 +54,11 @@ def distance(p, q) -> float:
     same length, targets on a lattice are equally far apart. The last bit breaks those ties, so with ``norm`` one
     seed gave two scenarios, depending on the CPU (on an AVX-512 machine, 8 of the ladder's 39 instances and
     tower_family(16, seed=1) came out different from the ones the committed rows were planned on)."""
+    if len(p) == 3 == len(q):  # the scenes' points, written out: the same operations in the same order
+        a0, a1, a2 = map(float, p)
+        b0, b1, b2 = map(float, q)
+        d0, d1, d2 = a0 - b0, a1 - b1, a2 - b2
+        return math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)  # 0.0 + d0 * d0 is d0 * d0: a square is never -0.0
     s = 0.0
     for a, b in zip(map(float, p), map(float, q)):
         s = s + (a - b) * (a - b)
