@@ -45,25 +45,39 @@ def consistency(traj: Trajectory, a_max: float) -> dict:
     return out
 
 
+def _point_distance(who: str, p: np.ndarray):
+    """FCL's signed distance from an obstacle's FCL object to a point, as ``dist(obj, point)`` (m), for ``who``.
+
+    ``p`` must be finite: FCL crashes on NaN. FCL needs a volume for the drone: the point sits at the centre of
+    a sphere of 1 mm, which is added back.
+    """
+    import fcl
+
+    if not np.all(np.isfinite(p)):
+        raise ValueError(f"{who} needs finite positions (got NaN or inf)")
+    radius = 1e-3
+    req = fcl.DistanceRequest(enable_signed_distance=True)
+    sphere = fcl.Sphere(radius)
+
+    def dist(obj, point) -> float:
+        probe = fcl.CollisionObject(sphere, fcl.Transform(point))
+        return fcl.distance(obj, probe, req, fcl.DistanceResult()) + radius
+
+    return dist
+
+
 def fcl_clearance(scn: Scenario, p: np.ndarray) -> np.ndarray:
     """FCL signed distance of each drone (a point) to each obstacle: (n_drones, n_obstacles, n_steps).
 
     Negative inside an obstacle (penetration depth). ``p`` must be finite: FCL crashes on NaN.
     """
-    import fcl
-
-    if not np.all(np.isfinite(p)):
-        raise ValueError("fcl_clearance needs finite positions (got NaN or inf)")
-    radius = 1e-3  # FCL needs a volume for the drone; the point sits at the sphere's centre
-    req = fcl.DistanceRequest(enable_signed_distance=True)
+    dist = _point_distance("fcl_clearance", p)
     objs = [o.fcl_object() for o in scn.obstacles]
-    sphere = fcl.Sphere(radius)
     out = np.empty((p.shape[0], len(objs), p.shape[1]))
     for d in range(p.shape[0]):
         for k in range(p.shape[1]):
-            probe = fcl.CollisionObject(sphere, fcl.Transform(p[d, k]))
             for i, o in enumerate(objs):
-                out[d, i, k] = fcl.distance(o, probe, req, fcl.DistanceResult()) + radius
+                out[d, i, k] = dist(o, p[d, k])
     return out
 
 
@@ -82,13 +96,7 @@ def fcl_min_clearance(scn: Scenario, p: np.ndarray) -> np.ndarray:
     and the rest skipped once it exceeds the least distance found by ``PRUNE_MARGIN_M``: each minimum is an
     FCL answer at one of the trajectory's points, never the bound.
     """
-    import fcl
-
-    if not np.all(np.isfinite(p)):
-        raise ValueError("fcl_min_clearance needs finite positions (got NaN or inf)")
-    radius = 1e-3  # as in fcl_clearance: the point sits at the centre of a sphere of this radius
-    req = fcl.DistanceRequest(enable_signed_distance=True)
-    sphere = fcl.Sphere(radius)
+    dist = _point_distance("fcl_min_clearance", p)
     pts = p.reshape(-1, 3)
     out = np.empty(len(scn.obstacles))
     for i, o in enumerate(scn.obstacles):
@@ -98,8 +106,7 @@ def fcl_min_clearance(scn: Scenario, p: np.ndarray) -> np.ndarray:
         for j in np.argsort(bound, kind="stable"):
             if bound[j] > best + PRUNE_MARGIN_M:
                 break
-            probe = fcl.CollisionObject(sphere, fcl.Transform(pts[j]))
-            best = min(best, fcl.distance(obj, probe, req, fcl.DistanceResult()) + radius)
+            best = min(best, dist(obj, pts[j]))
         out[i] = best
     return out
 
