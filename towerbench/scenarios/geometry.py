@@ -58,14 +58,11 @@ class Region:
         if np.max(np.abs(b)) > MAX_COORD_M:
             raise GeometryError(f"region {name!r}: every face must lie within {MAX_COORD_M:g} m of the origin "
                                 f"(got {np.max(np.abs(b)):.3g} m)")
-        center, radius = chebyshev_center(A, b)
+        center, radius = _chebyshev(A.shape, A.tobytes(), b.tobytes())  # the LP Region.center asks again
         if center is None:
             raise GeometryError(f"region {name!r} is empty (its half-spaces have no common point)")
         if radius <= 1e-6:
             raise GeometryError(f"region {name!r} is flat: it has no volume (inscribed radius {radius:.3g} m)")
-        if len(_CENTERS) >= 4096:  # as many as the caches below hold
-            _CENTERS.clear()
-        _CENTERS[(A.shape, A.tobytes(), b.tobytes())] = center  # Region.center's LP, already solved
         if not _bounded(A):  # then one LP per axis and sign says which way it is unbounded
             for axis in range(3):
                 for sign in (1.0, -1.0):
@@ -175,7 +172,7 @@ class Region:
     @functools.cached_property
     def center(self) -> np.ndarray:
         """The Chebyshev centre (one linear program, computed once per polytope and process)."""
-        c = _center(self.A.shape, self.A.tobytes(), self.b.tobytes())
+        c = _chebyshev(self.A.shape, self.A.tobytes(), self.b.tobytes())[0]
         if c is not None:
             c = c.copy()
             c.setflags(write=False)
@@ -226,16 +223,10 @@ def _validated(name: str, shape: tuple, A_bytes: bytes, b_bytes: bytes):
     return Region._validate(name, A, b)
 
 
-# the Chebyshev centre of each (A, b) validated in this process: the LP that Region.center would solve again
-_CENTERS: dict = {}
-
-
 @functools.lru_cache(maxsize=4096)
-def _center(shape: tuple, A_bytes: bytes, b_bytes: bytes) -> np.ndarray | None:
-    done = _CENTERS.get((shape, A_bytes, b_bytes))
-    if done is not None:
-        return done
-    return chebyshev_center(np.frombuffer(A_bytes, dtype=float).reshape(shape), np.frombuffer(b_bytes, dtype=float))[0]
+def _chebyshev(shape: tuple, A_bytes: bytes, b_bytes: bytes) -> tuple[np.ndarray | None, float]:
+    """``chebyshev_center`` of one (A, b), solved once per process: by validation, then by Region.center."""
+    return chebyshev_center(np.frombuffer(A_bytes, dtype=float).reshape(shape), np.frombuffer(b_bytes, dtype=float))
 
 
 def _bounded(A: np.ndarray) -> bool:
