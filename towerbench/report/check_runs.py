@@ -77,6 +77,14 @@ def rejudge_problems(df: pd.DataFrame, root: Path, jobs: int = 1) -> list[str]:
     return [v for v in judge.verdicts([root / str(d) for d in df["run_dir"]], jobs) if v is not None]
 
 
+def _usable_cores() -> int:
+    """The cores this process may run on (its affinity where the OS has one, as on Linux; else every core)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # macOS, Windows
+        return os.cpu_count() or 1
+
+
 def _jobs(text: str) -> int:
     try:
         n = int(text)
@@ -97,7 +105,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--clean-at", default=None, metavar="SHA", help="--clean, and that commit is SHA")
     ap.add_argument("--rejudge", action="store_true",
                     help="run the harness's checks again on each row's saved trajectory and compare the verdicts")
-    ap.add_argument("--jobs", type=_jobs, default=len(os.sched_getaffinity(0)), metavar="N",
+    ap.add_argument("--jobs", type=_jobs, default=_usable_cores(), metavar="N",
                     help="worker processes for --rejudge (default: the cores this process may use)")
     a = ap.parse_args(argv)
     df = pd.read_csv(a.csv)
