@@ -6,7 +6,7 @@
 # timeout row: where a method breaks is what the ladder shows), in a detached worktree of the
 # commit, so every row names that commit and a clean tree. check_runs then requires exactly that,
 # and only then is results/ladder replaced whole: runs/, runs.csv, the tables and the figures.
-# stl_milp is not run: at 2 drones it already needs its 300 s limit (README, "The exact optimum").
+# stl_milp is not run: it proves 2d4t in seconds, but 4d8t can run to its 300 s limit (README, "The exact optimum").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${JOBS:-2}

@@ -11,7 +11,7 @@ time_limit_s: 300.0   # HiGHS's time limit, all lazy rounds together; then statu
 mip_rel_gap: 1.0e-3
 big_m: null           # null: per row, the least M that is sound over the workspace box
 rho_floor: 20.0
-rho_cap: 5.0          # rho <= rho_cap, then <= the last optimal round's bound
+rho_cap: 5.0          # rho <= rho_cap and <= the mission's a-priori bound (its targets' depth), then <= the last optimal round's bound
 lazy_margin_m: 0.5    # left-out rows within this of rho enter the next round
 lazy_window_s: 5.0    # atoms under a G longer than this are lazy
 lazy_rounds: 12
@@ -24,3 +24,6 @@ mip_seed: true        # the run's seed is HiGHS's random_seed
 carry_incumbent: true   # each lazy round starts from the last one's solution, repaired into a complete start
 carry_time_s: 20.0    # the time the completion of a carried start may take (then the LP repair)
 stl_start: true       # the stl plan (same seed, within time_limit_s) moved onto this chain is a start of every round
+polish: true          # stl_start: the completed stl chain improved by a neighbourhood search in the whole model (every lazy row in)
+polish_time_s: 60.0   # the time that search may take, within time_limit_s
+polish_starts: 3       # at most this many stl plans polished: the run's seed's, then initial routes seeded from it, while short of the bound

@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import ROOT, TEST_CONF, load_scenario
+from conftest import ROOT, TEST_CONF, load_scenario, scenario_cfg
 from forked import run_py
 from towerbench.methods.stl_milp import STLMILPPlanner, _Encoder
 
@@ -197,10 +197,103 @@ def test_the_stl_plan_starts_every_round_and_the_optimum_is_the_same():
     assert info["solver_robustness"] == pytest.approx(plain.info["solver_robustness"], rel=2e-3)
 
 
+def test_the_a_priori_bound_is_the_depth_of_what_the_mission_must_be_inside():
+    """rho_bound: an inside atom bounds rho by its polytope's depth (a 2 m box: 1 m; a 2 m by 6 m box: 1 m), a
+    conjunction by the least of its operands, a disjunction by the largest; an outside atom, a separation and a G
+    whose window is past the horizon (which asks nothing) bound nothing. The paper scenes' bound is their 2 m
+    targets' 1 m, and the mini scene's optimum is the same with the bound as with rho_cap alone."""
+    import highspy
+
+    import towerbench.api as tb
+    from towerbench.methods.stl_milp import _UpperBound
+    from towerbench.stl.formula import And, F, G, Or, inside, outside, separated
+
+    def box(lo, hi):
+        return np.vstack([np.eye(3), -np.eye(3)]), np.r_[hi, -np.asarray(lo, float)]
+
+    scn = tb.scenario("power_tower_2d4t")
+    enc = _Encoder(scn, STLMILPPlanner())
+    assert enc.rho_bound == pytest.approx(1.0) and enc.rho_hi == pytest.approx(1.0)
+    small, flat = inside("s", *box([0, 0, 0], [2, 2, 2]), 0), inside("f", *box([0, 0, 0], [6, 2, 6]), 0)
+    big = inside("b", *box([0, 0, 0], [4, 4, 4]), 0)
+    ub = _UpperBound(enc)
+    assert ub.visit(small, 0) == pytest.approx(1.0) and ub.visit(flat, 0) == pytest.approx(1.0)
+    assert ub.visit(And(big, small), 0) == pytest.approx(1.0) and ub.visit(Or(big, small), 0) == pytest.approx(2.0)
+    assert ub.visit(F(G(small, 0, 1), 0, 5), 0) == pytest.approx(1.0)
+    assert ub.visit(outside("o", *box([0, 0, 0], [2, 2, 2]), 0), 0) == np.inf
+    assert ub.visit(separated(0, 1, 3.0), 0) == np.inf
+    assert ub.visit(G(small, 0, 1), enc.N) == np.inf  # nothing asked at or past the horizon
+    mini = load_scenario("mini_flight", TEST_CONF)
+    optimum = {}
+    for bounded in (True, False):
+        e = _Encoder(mini, STLMILPPlanner())
+        if not bounded:
+            e.rho_hi = e.cfg.rho_cap
+        assert e.rho_hi < e.cfg.rho_cap or not bounded
+        h = e.model(highspy)
+        h.setOptionValue("output_flag", False)
+        h.setOptionValue("threads", 1)
+        h.run()
+        optimum[bounded] = h.getInfo().objective_function_value
+    assert optimum[True] == pytest.approx(optimum[False], abs=2e-3)
+
+
+def test_the_polished_stl_chain_meets_every_row_and_proves_the_full_2d4t():
+    """polish: the stl chain, improved in the whole model, meets every row there (the lazy ones included) at the
+    rho the search reports, no lower than the chain's own; on the full 2d4t that rho is the a-priori bound, so
+    the first round is proven optimal from that start (the issue-27 bar: a gap <= 1e-3 within 300 s, one thread)
+    and the plan passes the harness with an exact robustness no lower than the MILP's rho."""
+    import highspy
+
+    from towerbench.metrics.checks import evaluate_plan
+    from towerbench.methods.stl_planner import STLPlanner
+
+    scn = load_scenario("power_tower_2d4t")
+    enc = _Encoder(scn, STLMILPPlanner())
+    chain = enc.project(highspy, enc.knots_of(STLPlanner().plan(scn, seed=1).trajectory), 60.0)
+    enc._encode()
+    polished, rho, info = enc.polished(highspy, chain, 60.0)
+    assert rho >= info["from"] - 1e-4 and info["to"] == round(rho, 4)
+    enc.active = {(key, seg) for key, segs in enc._atom_segs.items() for seg in segs}
+    x = enc.completed(highspy, polished, 60.0)
+    A, lo_r, hi_r, _ = enc._arrays
+    ax = A @ x
+    assert np.all(ax >= lo_r - 1e-6) and np.all(ax <= hi_r + 1e-6) and enc.violated_count(x) == 0
+    assert x[enc.rho] >= rho - 1e-6
+    res = STLMILPPlanner().plan(scn, seed=1)
+    assert res.solver_status == "Optimal" and res.gap <= 1e-3, res.message
+    assert res.info["stl_start"]["polish"][0]["to"] >= 1.0 - 1e-3 and len(res.info["stl_start"]["polish"]) == 1
+    status, m = evaluate_plan(scn, res)
+    assert status.value == "solved" and m["success"] and m["robustness"] >= res.info["solver_robustness"] - 1e-6
+
+
+def test_short_of_the_bound_more_stl_plans_are_polished_and_each_replicate_has_its_own():
+    """polish_starts: while the polished chain stays short of rho's bound, the stl plans of more initial routes are
+    polished in turn, up to polish_starts, seeded from the run's seed (so two replicates share none of them); each
+    polish ends no lower than it began. Here t1's window (1 s) is too short to reach it: no chain meets the bound."""
+    from towerbench.scenarios import build_scenario
+
+    cfg = scenario_cfg("mini_flight", TEST_CONF)
+    cfg.pop("_target_", None)
+    cfg["targets"][0]["window_s"] = [0.0, 1.0]
+    scn = build_scenario(**cfg)
+    seeds = {}
+    for seed in (0, 1):
+        res = STLMILPPlanner(carry_incumbent=False).plan(scn, seed=seed)
+        tries = res.info["stl_start"]["polish"]
+        assert [t["status"] for t in tries] and len(tries) == 3 and tries[0]["seed"] == seed
+        assert all(t["to"] >= t["from"] - 1e-4 and t["to"] < 0 for t in tries)
+        seeds[seed] = {t["seed"] for t in tries}
+    assert len(seeds[0]) == len(seeds[1]) == 3 and not seeds[0] & seeds[1]
+    one = STLMILPPlanner(carry_incumbent=False, polish_starts=1).plan(scn, seed=0)
+    assert len(one.info["stl_start"]["polish"]) == 1
+
+
 @pytest.mark.slow
 def test_a_time_limit_is_a_timeout_row_with_highs_words(tmp_path):
+    # without the stl start (polished, it proves 2d4t in a few seconds) HiGHS searches from nothing
     proc = run_py([sys.executable, "-m", "towerbench", "scenario=power_tower_2d4t", "method=stl_milp",
-                   "method.time_limit_s=3", f"runs_dir={tmp_path}"],
+                   "method.time_limit_s=3", "method.stl_start=false", f"runs_dir={tmp_path}"],
                   cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 3, proc.stderr[-2000:]  # a run that is not a solution
     row = json.loads(next(tmp_path.glob("power_tower_2d4t/stl_milp/seed0-*/result.json")).read_text())

@@ -76,8 +76,8 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("runtime_s", "float", "wall time of plan(), measured by the harness (s)"),
     ("build_time_s", "float", "time the method spent building its problem (s)"),
     ("solve_time_s", "float", "time the method spent in its solver (s)"),
-    ("mip_gap", "float", "the method's own relative optimality gap, PlanResult.gap (stl_milp: HiGHS's mip_gap; "
-                         "NaN for a method that reports none)"),
+    ("mip_gap", "float", "the method's own relative optimality gap, PlanResult.gap (stl_milp: of the returned "
+                         "plan's rho to the last round's dual bound; NaN for a method that reports none)"),
     ("solver_robustness", "float", "the robustness the method's own model claims, PlanResult.claimed_robustness "
                                    "(stl_milp: the MILP's rho, a lower bound of the exact robustness; NaN for a method "
                                    "that claims none); `robustness` is what counts"),

@@ -30,9 +30,9 @@ Lazy rows: those long-G atoms enter per (atom, segment), only where a solution c
 ``lazy_margin_m`` of rho (with ``lazy_neighbours`` segments on each side). Leaving rows out
 relaxes the problem, so each round's optimum bounds the next from above (rho's upper bound
 shrinks to it, and the big-M values with it); the rounds stop when the solution satisfies every
-left-out row, and then it is the full problem's solution. HiGHS's status, MIP gap and dual bound
-of the last round are reported verbatim; the harness judges the plan with the exact robustness
-like any other.
+left-out row, and then it is the full problem's solution. HiGHS's status and dual bound of the
+last round are reported verbatim, and the gap is the returned plan's to that bound; the harness
+judges the plan with the exact robustness like any other.
 
 Starts (each round is a fresh MILP, which HiGHS would otherwise search from nothing):
 
@@ -43,6 +43,16 @@ Starts (each round is a fresh MILP, which HiGHS would otherwise search from noth
   times, moved by an LP to the nearest chain that meets this motion model, and completed in each
   round by a MIP over the binaries with the chain fixed. The lazy rows that bind near it are in
   from the first round.
+
+* ``polish`` (with ``stl_start``): before the first round, the completed stl chain is improved in the whole
+  model, every lazy row in (``_Encoder.polish``): an LP over the continuous columns with every binary fixed, then
+  a MIP over the disjunctions whose rows share a drone and knot with the LP's binding rows (a nonzero dual),
+  widened while it gains nothing. Short of rho's bound, the stl plans of up to ``polish_starts`` initial routes
+  are polished in turn (``polish_time_s``), and the best chain is the stl start: a plan that meets every row.
+
+rho's upper bound in the model starts at the mission's a-priori bound (``_UpperBound``: what an inside atom can
+give at most is its polytope's depth, 1 m for the paper's 2 m targets), so a start within ``mip_rel_gap`` of it
+is proven optimal at once, and every big M is smaller by the difference to ``rho_cap``.
 
 HiGHS gets the more robust of the starts. A plan cut short by the time limit is the more robust,
 over every row (the left-out lazy ones included, ``_Encoder.full_rho``), of HiGHS's incumbent and
@@ -130,6 +140,12 @@ class STLMILPPlanner:
     # best of it and the incumbent by their robustness over every row (lazy ones included)
     stl_start: bool = True
     carry_time_s: float = option(20.0, gt=0)  # carry_incumbent: the time the completion of a carried start may take
+    # stl_start: before the first round, the completed stl chain is improved in the whole model (every lazy row in)
+    # by a neighbourhood search (_Encoder.polish): an LP over the continuous columns with the binaries fixed, then a
+    # MIP over the binaries that share a drone and knot with the LP's binding rows, for up to polish_time_s
+    polish: bool = True
+    polish_time_s: float = option(60.0, gt=0)
+    polish_starts: int = option(3, ge=1)  # the stl plans polished at most: the run's seed's, then routes seeded from it
 
     def __post_init__(self):
         check_instance(self, "method")
@@ -158,14 +174,15 @@ class STLMILPPlanner:
         if out.exhausted and enc.violated_count(run.x):
             raw += f"; lazy rows still violated after {self.lazy_rounds} rounds"
         x, rho, source = run.final()
+        gap = run.gap(rho)
         traj = enc.trajectory(x) if x is not None else None
-        msg = (f"HiGHS: {raw}; MILP robustness {rho:+.4f} ({source}), gap {info.get('mip_gap')}, dual bound "
+        msg = (f"HiGHS: {raw}; MILP robustness {rho:+.4f} ({source}), gap {gap}, dual bound "
                f"{info.get('mip_dual_bound'):.4f}" if x is not None else f"HiGHS: {raw}")
         return PlanResult(run.status, traj, raw, sum(r.get("mip_nodes", 0) for r in run.rounds), run.solve_s,
                           run.build_s, msg, {"rounds": run.rounds, "solver_robustness": rho, "plan_from": source,
                                              **info, **({"stl_start": run.stl_info} if self.stl_start else {}),
                                              "binaries": enc.n_bin, "lazy_rounds": len(run.rounds)},
-                          claimed_robustness=rho, gap=info.get("mip_gap"))
+                          claimed_robustness=rho, gap=gap)
 
 
 class _Rounds:
@@ -182,18 +199,41 @@ class _Rounds:
 
     def start_from_stl(self, scenario: Scenario) -> None:
         """stl_start: plan with stl (within the time budget, counted in it) and keep its chain, moved onto this
-        one's knots and motion model, as ``anchor``."""
+        one's knots and motion model, as ``anchor``; with ``polish``, that chain improved in the whole model, and
+        while the improved chain stays short of rho's bound (by more than mip_rel_gap) and polish_time_s lasts,
+        the chains of up to polish_starts - 1 more stl plans (initial routes seeded from the run's seed) in turn:
+        the anchor is the best of them."""
         from towerbench.methods.stl_planner import STLPlanner
 
-        t = time.perf_counter()
-        budget = max(1.0, self.cfg.time_limit_s - self.solve_s)
-        res = STLPlanner(anytime=False, max_wall_time_s=budget).plan(scenario, seed=self.seed)
-        info = {"status": res.status.value, "time_s": round(time.perf_counter() - t, 3)}
-        if res.trajectory is not None:
-            read = self.enc.knots_of(res.trajectory)
-            self.anchor = self.enc.project(self.highspy, read, max(1.0, budget - (time.perf_counter() - t)))
-            info["moved_m"] = (None if self.anchor is None else
-                               round(float(np.abs(self.anchor - read)[self.enc.x0:self.enc.x0 + self.enc.n_knots].max()), 4))
+        cfg, t = self.cfg, time.perf_counter()
+        budget = max(1.0, cfg.time_limit_s - self.solve_s)
+        info, tries = {}, []
+        seeds = [self.seed] + [int(s) for s in np.random.SeedSequence([self.seed]).generate_state(
+            max(0, cfg.polish_starts - 1) if cfg.polish else 0)]
+        for n, seed in enumerate(seeds):
+            if n and (time.perf_counter() - t > cfg.polish_time_s or (tries and self.enc.proven(max(tries)[0]))):
+                break
+            left = budget - (time.perf_counter() - t)
+            res = STLPlanner(anytime=False, max_wall_time_s=max(1.0, left)).plan(scenario, seed=seed)
+            one = {"seed": seed, "status": res.status.value, "time_s": round(time.perf_counter() - t, 3)}
+            chain = None
+            if res.trajectory is not None:
+                read = self.enc.knots_of(res.trajectory)
+                chain = self.enc.project(self.highspy, read, max(1.0, budget - (time.perf_counter() - t)))
+                one["moved_m"] = (None if chain is None else
+                                  round(float(np.abs(chain - read)[self.enc.x0:self.enc.x0 + self.enc.n_knots].max()), 4))
+            if n == 0:
+                info.update(status=one["status"], time_s=one["time_s"], moved_m=one.get("moved_m"))
+            if chain is None:
+                continue
+            if cfg.polish:
+                left = min(cfg.polish_time_s - (time.perf_counter() - t), budget - (time.perf_counter() - t))
+                chain, rho, polished = self.enc.polished(self.highspy, chain, max(1.0, left))
+                one.update(polished)
+                info.setdefault("polish", []).append(one)
+            tries.append((rho if cfg.polish else -np.inf, n, chain))
+        if tries:
+            self.anchor = max(tries, key=lambda c: (c[0], -c[1]))[2]  # a tie keeps the earlier
         if self.anchor is not None:  # the lazy rows that bind near it are in from the first round: those within
             # lazy_margin_m of its robustness without them (the lazy rows, the infinity norm above all, may give it
             # less, and rows within the margin of that would leave out the ones a plan this good needs)
@@ -216,8 +256,14 @@ class _Rounds:
         self.build_s += time.perf_counter() - t1
         carried, repair, starts = 0, None, []
         t_rep = time.perf_counter()  # the starts' LPs and MIPs are solving time, within the budget
-        if cfg.carry_incumbent and self.last is not None:
-            left = max(1.0, cfg.time_limit_s - self.solve_s)
+        if self.anchor is not None:
+            left = max(1.0, cfg.time_limit_s - self.solve_s - (time.perf_counter() - t_rep))
+            self.anchor_x = enc.completed(self.highspy, self.anchor, left)
+            if self.anchor_x is not None:
+                starts.append((float(self.anchor_x[enc.rho]), "stl", self.anchor_x))
+        # the carried start is not made where the stl start is already within mip_rel_gap of rho's bound
+        if cfg.carry_incumbent and self.last is not None and not (starts and enc.proven(starts[0][0])):
+            left = max(1.0, cfg.time_limit_s - self.solve_s - (time.perf_counter() - t_rep))
             start = enc.repaired_start(self.highspy, self.last, self.x, left)
             left = max(1.0, cfg.time_limit_s - self.solve_s - (time.perf_counter() - t_rep))
             better = enc.carried_start(self.highspy, self.last, min(left, cfg.carry_time_s), start)
@@ -225,11 +271,6 @@ class _Rounds:
             if start is not None:
                 starts.append((float(start[enc.rho]), "carried", start))
                 carried = len(self.last)
-        if self.anchor is not None:
-            left = max(1.0, cfg.time_limit_s - self.solve_s - (time.perf_counter() - t_rep))
-            self.anchor_x = enc.completed(self.highspy, self.anchor, left)
-            if self.anchor_x is not None:
-                starts.append((float(self.anchor_x[enc.rho]), "stl", self.anchor_x))
         self.solve_s += time.perf_counter() - t_rep
         if starts:
             repair, origin, start = max(starts, key=lambda c: c[0])
@@ -283,6 +324,16 @@ class _Rounds:
             return None, None, "none"
         rho, source, x = max(cands, key=lambda c: c[0])  # a tie keeps HiGHS's
         return x, rho, source
+
+    def gap(self, rho: float | None) -> float | None:
+        """The relative gap of the returned plan's rho (over every row) to the last round's dual bound, or to rho's
+        bound in the model where lower: each round's model leaves rows out, so its bound is one of the whole
+        problem. With reg_weight, HiGHS's own (its objective is not rho alone)."""
+        if rho is None or self.cfg.reg_weight > 0:
+            return self.info.get("mip_gap") if rho is not None else None
+        dual = self.info.get("mip_dual_bound")
+        bound = self._bound(dual if dual is not None and np.isfinite(dual) else np.inf)
+        return float(abs(bound - rho) / abs(rho)) if rho != 0 else float("inf")
 
     def _bound(self, dual_bound: float) -> float | None:
         """HiGHS's dual bound of the objective, which bounds rho only when rho is the whole objective, or rho's
@@ -386,6 +437,58 @@ class _LowerBound(Visitor):
     visit_eventually = visit_not = visit_always
 
 
+class _UpperBound(Visitor):
+    """An upper bound of r(node, k) that holds for every trajectory, in the MILP's semantics: the robustness of an
+    inside atom is at most the depth of the polytope's deepest point, max over p of min_i (b_i - a_i . p) (one LP
+    per polytope, over all of space); an outside atom or a separation bounds nothing (+inf). ``visit(node, k)``
+    follows the encoder's windows, so a G whose window is empty at k (which asks nothing) bounds nothing either."""
+
+    def __init__(self, encoder: "_Encoder"):
+        self.enc, self._memo, self._depth = encoder, {}, {}
+
+    def visit(self, node, *args):
+        key = (id(node), *args)
+        if key not in self._memo:  # the node is kept beside its value, so that its id is not another's meanwhile
+            self._memo[key] = (node, super().visit(node, *args))
+        return self._memo[key][1]
+
+    def visit_polytope(self, node, k: int) -> float:
+        if not node.inside:
+            return np.inf
+        key = (node.A.tobytes(), node.b.tobytes())
+        if key not in self._depth:
+            self._depth[key] = _depth(node.A, node.b)
+        return self._depth[key]
+
+    def visit_separation(self, node, k: int) -> float:
+        return np.inf
+
+    def visit_and(self, node, k: int) -> float:
+        return min((self.visit(c, k) for c in node.phis), default=np.inf)
+
+    def visit_or(self, node, k: int) -> float:
+        return max((self.visit(c, k) for c in node.phis), default=np.inf)
+
+    def visit_always(self, node, k: int) -> float:
+        return min((self.visit(node.phi, kk) for kk in self.enc._window(node, k)), default=np.inf)
+
+    def visit_eventually(self, node, k: int) -> float:
+        return max((self.visit(node.phi, kk) for kk in self.enc._f_times(node, k)), default=np.inf)
+
+
+def _depth(A: np.ndarray, b: np.ndarray) -> float:
+    """max t such that some p has a_i . p + t <= b_i for every face i (+inf if unbounded)."""
+    import scipy.optimize
+
+    res = scipy.optimize.linprog(np.r_[0.0, 0.0, 0.0, -1.0], A_ub=np.hstack([A, np.ones((A.shape[0], 1))]), b_ub=b,
+                                 bounds=[(None, None)] * 4, method="highs")
+    if res.status == 3:
+        return np.inf
+    if res.status != 0:
+        raise RuntimeError(f"stl_milp: the depth LP of a polytope failed ({res.message})")
+    return float(-res.fun)
+
+
 class _Encoder(Visitor):
     """Columns: rho, the knot chain [drone][axis][p(K), v(K), a(K)], the L1 slacks, then binaries."""
 
@@ -418,6 +521,10 @@ class _Encoder(Visitor):
         cpw[np.abs(cpw) < 1e-12] = 0.0
         self.cp_W = cpw  # (splits * 6, 6) over (p0, v0, a0, p1, v1, a1)
         self.rho_hi = cfg.rho_cap
+        # the a-priori bound (the deepest point of the polytopes the mission must be inside): a round whose
+        # incumbent comes within mip_rel_gap of it is proven optimal, and every big M is smaller by the difference
+        self.rho_bound = _UpperBound(self).visit(self.formula, 0)
+        self.rho_hi = float(max(-cfg.rho_floor, min(cfg.rho_cap, self.rho_bound)))
         self.fixed = _Rows()
         self._dynamics(lo, hi)
         self.active: set = set()  # (id(atom), segment) of the lazy atoms in the model
@@ -498,6 +605,7 @@ class _Encoder(Visitor):
         self._atoms: dict = {}
         self._atom_segs: dict = {}  # per lazy atom, the segments on which the mission asks for it
         self._shared: dict = {}
+        self._groups: list = []  # the binary columns of each disjunction (at least one of them 1)
         self._emitted: set = set()
         self._bound(self.formula, 0, {self.rho: 1.0}, 0.0)
         self.col_hi[self.rho] = self.rho_hi
@@ -613,6 +721,90 @@ class _Encoder(Visitor):
         out[self.n_cont:] = np.round(out[self.n_cont:])
         return out
 
+    def polished(self, highspy, chain: np.ndarray, time_limit: float) -> tuple[np.ndarray, float, dict]:
+        """``chain`` (continuous columns) improved by ``polish`` in the whole model, every lazy row in: a chain
+        that meets every row at the returned rho (-inf if it could not be completed), and what the search did. The
+        model's active rows are as before."""
+        t0 = time.perf_counter()
+        active = set(self.active)
+        self._encode()
+        self.active = {(key, seg) for key, segs in self._atom_segs.items() for seg in segs}
+        self._encode()
+        x = self.completed(highspy, chain, time_limit)
+        info, rho = {"rows": self.n_rows, "binaries": self.n_bin}, -np.inf
+        if x is not None:
+            info["from"] = round(float(x[self.rho]), 4)
+            x, info["steps"] = self.polish(highspy, x, max(1.0, time_limit - (time.perf_counter() - t0)))
+            rho = float(x[self.rho])
+            info["to"] = round(rho, 4)
+            chain = x[:self.n_cont].copy()
+        self.active = active
+        self._encode()
+        info["polish_s"] = round(time.perf_counter() - t0, 3)
+        return chain, rho, info
+
+    def polish(self, highspy, x: np.ndarray, time_limit: float, max_width: int = 8) -> tuple[np.ndarray, int]:
+        """A better solution of the current model near ``x`` (a complete one), and the number of MIPs solved.
+
+        Each step fixes every binary of ``x`` and maximises rho over the continuous columns (an LP: rho can only
+        rise); the rows that bind at its optimum (a nonzero dual) name the drones and knots where rho is lost. A
+        MIP then frees every disjunction whose rows touch those drones within ``width`` knots of them, the other
+        binaries fixed, from the LP's solution. A MIP that gains sets the width back to 1; one that does not
+        doubles it, and the search ends past ``max_width``, at rho_hi (within mip_rel_gap), or at the time limit."""
+        t_end = time.perf_counter() + time_limit
+        A = self._arrays[0].tocsr()
+        K, nc = self.K, self.n_cont
+        NZ = A.copy()
+        NZ.data[:] = 1.0
+        knot = np.arange(self.n_knots)
+        cell = (knot // (9 * K)) * K + knot % K  # the (drone, knot) of each knot column
+        to_cell = scipy.sparse.csr_matrix((np.ones(self.n_knots), (self.x0 + knot, cell)), shape=(A.shape[1], self.D * K))
+        row_cells = (NZ @ to_cell).tocsr()
+        bin_cells = (NZ[:, nc:].T @ row_cells).tocsr()
+        group = np.empty(self.n_bin, int)
+        for g, cols in enumerate(self._groups):
+            group[np.asarray(cols) - nc] = g
+        width, mips = 1, 0
+        while (left := t_end - time.perf_counter()) > 0:
+            y, binding = self._fixed_lp(highspy, x, left)
+            if y is None:
+                break
+            x = y
+            if self.proven(x[self.rho]):
+                break
+            hit = np.zeros((self.D, K), bool)
+            for c in np.flatnonzero(np.asarray(row_cells[binding].sum(axis=0)).ravel()):
+                d, k = divmod(int(c), K)
+                hit[d, max(0, k - width):k + width + 1] = True
+            touched = np.flatnonzero(bin_cells @ hit.ravel().astype(float))
+            free = np.isin(group, np.unique(group[touched]))
+            fix = {nc + int(i): x[nc + i] for i in np.flatnonzero(~free)}
+            z = self._restricted(highspy, fix, max(1.0, t_end - time.perf_counter()), start=x)
+            mips += 1
+            if z is not None and z[self.rho] > x[self.rho] + 1e-6:
+                x, width = z, 1
+                report_anytime(robustness=float(x[self.rho]), bound=float(self.rho_hi), phase="stl start polish")
+            elif (width := 2 * width) > max_width:
+                break
+        return x, mips
+
+    def proven(self, rho: float) -> bool:
+        """Whether rho is within mip_rel_gap of rho's upper bound in the model (then optimal, if every row holds)."""
+        return bool(np.isfinite(rho) and self.rho_hi - rho <= self.cfg.mip_rel_gap * abs(rho))
+
+    def _fixed_lp(self, highspy, x: np.ndarray, time_limit: float) -> tuple[np.ndarray | None, np.ndarray]:
+        """The LP with every binary fixed at its value in ``x``: its optimum (binaries as in ``x``) and the rows
+        with a nonzero dual there; (None, []) if it gave no optimum within ``time_limit``."""
+        h = self._highs(highspy, time_limit)
+        h.passModel(self._lp(highspy, fixed=x[self.n_cont:]))
+        h.run()
+        if h.modelStatusToString(h.getModelStatus()) not in _SOLVED:
+            return None, np.zeros(0, int)
+        sol = h.getSolution()
+        y = np.asarray(sol.col_value, float)
+        y[self.n_cont:] = x[self.n_cont:]
+        return y, np.flatnonzero(np.abs(np.asarray(sol.row_dual)) > 1e-9)
+
     def _highs(self, highspy, time_limit: float):
         h = highspy.Highs()
         h.setOptionValue("output_flag", False)
@@ -683,11 +875,14 @@ class _Encoder(Visitor):
         for kk in self._window(node, k):
             self._bound(node.phi, kk, expr, const)
 
-    def visit_eventually(self, node, k: int, expr: dict, const: float) -> None:
+    def _f_times(self, node, k: int) -> list[int]:
+        """The samples an F at k may pick: those of its window on the f grid (the window's first if none is)."""
         ks = self._window(node, k)
-        step = max(1, round(self.cfg.f_grid_s / self.Ts))  # start times on the f grid
-        ks = [kk for kk in ks if kk % step == 0] or ks[:1]
-        self._disjunction([(node.phi, kk) for kk in ks], expr, const)
+        step = max(1, round(self.cfg.f_grid_s / self.Ts))
+        return [kk for kk in ks if kk % step == 0] or ks[:1]
+
+    def visit_eventually(self, node, k: int, expr: dict, const: float) -> None:
+        self._disjunction([(node.phi, kk) for kk in self._f_times(node, k)], expr, const)
 
     def _disjunction(self, items, expr, const) -> None:
         if len(items) == 1:
@@ -697,6 +892,7 @@ class _Encoder(Visitor):
         # binaries are named by their rank
         betas = [self._binary(("or", self._n_disj + i)) for i in range(len(items))]
         self._n_disj += len(items)
+        self._groups.append(betas)
         self.rows.add({b: 1.0 for b in betas}, 1.0, np.inf)
         for (c, kk), b in zip(items, betas):
             M = self._big_m(self._lower(c))
@@ -754,6 +950,7 @@ class _Encoder(Visitor):
         if key not in self._shared:
             betas = [self._binary(("atom", key, i)) for i in range(n)]
             self.rows.add({bb: 1.0 for bb in betas}, 1.0, np.inf)
+            self._groups.append(betas)
             self._shared[key] = betas
         return self._shared[key]
 
