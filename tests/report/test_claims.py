@@ -51,6 +51,9 @@ def test_a_slow_seed_is_named_as_a_tail_and_milp_rows_state_their_gap_and_checke
     assert cells[7] == "Optimal (gap 2.0e-04); Time limit reached"
     assert cells[8] == "1 of 2"  # seed 0's incumbent passes every check, seed 1's does not
     assert "exact robustness is below the MILP's rho by up to 5.0e-07 m" in text
+    # the proven optimum (seed 2's rho, its bound rho (1 + gap)) against stl's median exact robustness (0.985)
+    assert "stl_milp proves the optimum of its restricted problem in 1 of 3 row(s): +1.0000 (no plan of that " \
+           "problem above +1.0002, its dual bound). stl's median exact robustness is +0.9850, -1.5e-02 from it." in text
     # without a slow seed, the claims say so
     assert "No slowest seed takes over 3x its median" in compute(pd.DataFrame(rows[:3]))
 

@@ -42,7 +42,7 @@ def test_the_committed_sweep_is_one_page_with_every_run_and_its_failed_checks(tm
         assert f"<h2>{title}" in page, title
     groups = dict(re.findall(r"<tr class='[a-z]*'><td class='l'>([^<]+)</td><td>\d+</td><td>([^<]+)</td>", page))
     assert groups["power_tower_2d4t / stl"] == "10/10 (100 %)" and groups["power_tower_2d4t / rrtstar"] == "20/20 (100 %)"
-    assert groups["power_tower_4d8t / stl_milp"].startswith("0/2")  # the time-limit runs: counted, never a gap
+    assert groups["power_tower_4d8t / stl_milp"] == "1/2 (50 %)"  # the time-limit run: counted, never a gap
 
 
 def test_a_sweep_of_your_own_gets_anytime_curves_and_linked_views(tmp_path):

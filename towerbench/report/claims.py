@@ -193,6 +193,14 @@ def _milp(df: pd.DataFrame) -> list[str]:
                         f"tolerance (mip_feasibility_tolerance, 1e-6 by default; its tolerances were not tightened), not exactly."
                         if worst > 0 else
                         f"On {scn}, in the {len(below)} solved row(s), the exact robustness is at least the MILP's rho.")
+                stl = numeric(_group(df, scn, "stl"), "robustness").dropna()
+                if len(solved) and len(stl):  # the proven optimum against the smooth planner
+                    rho, gap = numeric(solved, "solver_robustness"), numeric(solved, "mip_gap")
+                    best, top = float(rho.max()), float((rho + gap * rho.abs()).max())
+                    notes.append(
+                        f"On {scn}, stl_milp proves the optimum of its restricted problem in {len(solved)} of {len(g)} "
+                        f"row(s): {best:+.4f} (no plan of that problem above {top:+.4f}, its dual bound). stl's median "
+                        f"exact robustness is {float(stl.median()):+.4f}, {float(stl.median()) - best:+.1e} from it.")
             rows.append([scn, meth, f"{int(succeeded(g).sum())}/{len(g)}", _med(g, "runtime_s"),
                          _med(g, "robustness", "{:+.3f}"), _med(g, "solver_robustness", "{:+.3f}"),
                          _med(g, "mip_gap", "{:.2g}"), words, limit])
@@ -202,7 +210,7 @@ def _milp(df: pd.DataFrame) -> list[str]:
                 "lower bound of the exact robustness when every lazy row holds (within HiGHS's tolerances, below). "
                 f"\"Optimal\" is HiGHS's word for a relative gap within `mip_rel_gap` ({', '.join(sorted(rel_gaps)) or 'n/a'}), "
                 "stated with the "
-                "largest gap it stopped at. \"Checked at the limit\" counts the time-limit rows whose incumbent "
+                "largest gap it stopped at; the MIP gap is the returned plan's, to the last round's dual bound. \"Checked at the limit\" counts the time-limit rows whose incumbent "
                 "passes every check of ours: a plan, though the row stays a timeout. `stl` rows of 2d4t and 4d8t "
                 "are the paper sweep's.", ""]
         out += _table(["scenario", "method", "successes / replicates", "plan time (s)", "exact robustness",
