@@ -73,6 +73,7 @@ from towerbench.dynamics.knots import (bernstein_weights, hull_weights, per_segm
 from towerbench.optim.lazy import solve_lazily
 from towerbench.options import check_instance, option
 from towerbench.scenarios import Scenario
+from towerbench.scenarios.geometry import chebyshev_center
 from towerbench.stl.encoding import EncodingError, nnf
 from towerbench.stl.formula import to_steps
 from towerbench.stl.visitor import Visitor
@@ -329,8 +330,10 @@ class _Rounds:
         """The relative gap of the returned plan's rho (over every row) to the last round's dual bound, or to rho's
         bound in the model where lower: each round's model leaves rows out, so its bound is one of the whole
         problem. With reg_weight, HiGHS's own (its objective is not rho alone)."""
-        if rho is None or self.cfg.reg_weight > 0:
-            return self.info.get("mip_gap") if rho is not None else None
+        if rho is None:
+            return None
+        if self.cfg.reg_weight > 0:
+            return self.info.get("mip_gap")
         dual = self.info.get("mip_dual_bound")
         bound = self._bound(dual if dual is not None and np.isfinite(dual) else np.inf)
         return float(abs(bound - rho) / abs(rho)) if rho != 0 else float("inf")
@@ -456,8 +459,11 @@ class _UpperBound(Visitor):
         if not node.inside:
             return np.inf
         key = (node.A.tobytes(), node.b.tobytes())
-        if key not in self._depth:
-            self._depth[key] = _depth(node.A, node.b)
+        if key not in self._depth:  # the rows are unit (Polytope normalises them): the depth is the Chebyshev radius
+            radius = chebyshev_center(node.A, node.b)[1]
+            if np.isnan(radius):
+                raise RuntimeError(f"stl_milp: the Chebyshev LP of {node} failed")
+            self._depth[key] = radius if radius > -np.inf else np.inf  # empty: bound nothing rather than guess
         return self._depth[key]
 
     def visit_separation(self, node, k: int) -> float:
@@ -474,19 +480,6 @@ class _UpperBound(Visitor):
 
     def visit_eventually(self, node, k: int) -> float:
         return max((self.visit(node.phi, kk) for kk in self.enc._f_times(node, k)), default=np.inf)
-
-
-def _depth(A: np.ndarray, b: np.ndarray) -> float:
-    """max t such that some p has a_i . p + t <= b_i for every face i (+inf if unbounded)."""
-    import scipy.optimize
-
-    res = scipy.optimize.linprog(np.r_[0.0, 0.0, 0.0, -1.0], A_ub=np.hstack([A, np.ones((A.shape[0], 1))]), b_ub=b,
-                                 bounds=[(None, None)] * 4, method="highs")
-    if res.status == 3:
-        return np.inf
-    if res.status != 0:
-        raise RuntimeError(f"stl_milp: the depth LP of a polytope failed ({res.message})")
-    return float(-res.fun)
 
 
 class _Encoder(Visitor):
@@ -652,14 +645,7 @@ class _Encoder(Visitor):
         vals = np.empty(self.n_bin)
         for i, key in enumerate(self.bin_keys):
             vals[i] = last[key] if key in last else self._choice(key, CP)
-        h = self._highs(highspy, time_limit)
-        h.passModel(self._lp(highspy, fixed=vals))
-        h.run()
-        if h.modelStatusToString(h.getModelStatus()) not in _SOLVED:
-            return None
-        out = np.asarray(h.getSolution().col_value, float)
-        out[self.n_cont:] = vals
-        return out
+        return self._fixed_lp(highspy, np.concatenate([x[:self.n_cont], vals]), time_limit)[0]
 
     def knots_of(self, traj: Trajectory) -> np.ndarray:
         """The continuous columns (rho 0) of ``traj``'s positions, velocities and accelerations at the knot times."""
