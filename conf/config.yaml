@@ -8,6 +8,7 @@ defaults:
   - experiment: null   # experiment=smoke|paper|... sets a sweep (after _self_, so it wins)
   - override hydra/job_logging: stdout
   - override hydra/hydra_logging: none
+  - override hydra/sweeper: towerbench   # launches only the runs runs_dir does not have (conf/hydra/sweeper)
 
 seed: 0
 # where runs go; one directory per (scenario, method, seed)

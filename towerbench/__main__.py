@@ -27,15 +27,8 @@ from towerbench.harness.config import CONF_DIR, ConfigError, check_top, config_h
 from towerbench.harness.isolate import Stopped, _stop, check_stopped, enable_forked_runs, stop_requested  # noqa: E402
 from towerbench.harness.run import cached_row, error_row, run  # noqa: E402
 from towerbench.harness.rows import summary  # noqa: E402
+from towerbench.harness.sweep import cached_line, outcome  # noqa: E402
 from towerbench.scenarios import ScenarioError  # noqa: E402
-
-
-def _outcome(status: str, row: dict | None) -> dict:
-    """A job's return value, which the sweep's closing line counts: its status, success and failed checks."""
-    from towerbench.metrics.checks import failed_checks
-
-    row = row or {}
-    return {"status": status, "success": bool(row.get("success")), "failed": failed_checks(row)}
 
 
 @hydra.main(version_base="1.3", config_path=CONF_DIR, config_name="config")
@@ -51,11 +44,10 @@ def app(cfg: DictConfig) -> dict:
         if not cfg.force:
             row = cached_row(run_dir, chash, harness_of(cfg).timeout_s)
             if row is not None:
-                print(f"cached (same config, force=true to repeat): {row['status']}"
-                      f"{'' if row.get('success') else ' (not a checked solution)'} -> {run_dir}")
+                print(cached_line(row, run_dir))
                 if not multirun and not row.get("success"):
                     sys.exit(3)
-                return _outcome(f"cached:{row['status']}", row)
+                return outcome(f"cached:{row['status']}", row)
         check_stopped()
         out = run(cfg, overrides=overrides, timeout_why=timeout_why)
     except (ScenarioError, ConfigError, ValueError, OverflowError, RecursionError) as e:
@@ -64,7 +56,7 @@ def app(cfg: DictConfig) -> dict:
         if multirun:
             _, where = error_row(cfg, msg, overrides)
             print(f"towerbench: error (row written to {where}): {msg}", file=sys.stderr)
-            return _outcome("error", None)
+            return outcome("error", None)
         print(f"towerbench: error: {msg}", file=sys.stderr)
         sys.exit(2)
     except OSError as e:  # a full disk, a vanished directory: what was on disk is whole, this run is not written
@@ -72,7 +64,7 @@ def app(cfg: DictConfig) -> dict:
         print(f"towerbench: error: the run could not be written ({e}); runs already on disk are unchanged",
               file=sys.stderr)
         if multirun:
-            return _outcome("error", None)
+            return outcome("error", None)
         sys.exit(1)
     row = out.row
     print(summary(row, out.run_dir), flush=True)
@@ -81,7 +73,7 @@ def app(cfg: DictConfig) -> dict:
               file=sys.stderr)
     if not multirun and not row.get("success"):
         sys.exit(3)
-    return _outcome(str(row["status"]), row)
+    return outcome(str(row["status"]), row)
 
 
 def _within_slurm_job(cfg: DictConfig, hc) -> tuple[DictConfig, str]:

@@ -38,21 +38,27 @@ SMOKE_METHODS = "method=stl,stl_energy,rrtstar_quick"
 
 
 def test_joblib_sweep_then_cached_then_changed(tmp_path):
-    runs = tmp_path / "runs"
+    runs, log = tmp_path / "runs", tmp_path / "launched.txt"
+    arg, env = _logging(log)
     first = _app("experiment=smoke", *MINI, SMOKE_METHODS, f"runs_dir={runs}", "hydra/launcher=joblib",
-                 "hydra.launcher.n_jobs=2")
+                 "hydra.launcher.n_jobs=2", *arg, env_extra=env)
     assert first.returncode == 0, first.stderr
-    assert "6 runs: 0 cached, 6 to run" in first.stdout
+    assert "6 runs: 0 cached, 6 to run" in first.stdout and _launches(log) == ["0", "0", "0", "1", "1", "1"]
     assert "sweep finished: 6 runs:" in first.stdout
     df = _rows(runs)
     stl = df[df.method != "rrtstar"]
     assert len(df) == 6 and sorted(stl["seed"]) == [0, 0, 1, 1] and set(stl["status"]) == {"solved"} and stl["success"].all()
     assert set(df["scenario"]) == {"mini_flight"}
-    again = _app("experiment=smoke", *MINI, SMOKE_METHODS, f"runs_dir={runs}", "hydra/launcher=joblib")
+    again = _app("experiment=smoke", *MINI, SMOKE_METHODS, f"runs_dir={runs}", "hydra/launcher=joblib", *arg,
+                 env_extra=env)
     assert "6 runs: 6 cached, 0 to run" in again.stdout, again.stdout
     assert "SUCCESS" not in again.stdout  # nothing planned
-    changed = _app("experiment=smoke", *MINI, f"runs_dir={runs}", "method=stl", "seed=0", "method.reg_weight=2e-4")
-    assert "1 runs: 0 cached, 1 to run" in changed.stdout, changed.stdout
+    assert again.stdout.count("cached (same config") == 6 and "[6/6]" in again.stdout
+    assert "statuses: 6 cached:solved" in again.stdout
+    assert _launches(log) == []  # towerbench's sweeper: no job, no worker, for a run on disk
+    changed = _app("experiment=smoke", *MINI, f"runs_dir={runs}", "method=stl", "seed=0", "method.reg_weight=2e-4",
+                   *arg, env_extra=env)
+    assert "1 runs: 0 cached, 1 to run" in changed.stdout and _launches(log) == ["0"], changed.stdout
     df2 = _rows(runs)
     assert len(df2) == 7  # the changed run has a directory of its own; the others are kept
     changed_row = df2[df2["overrides"].fillna("").str.contains("reg_weight")].iloc[0]
@@ -117,6 +123,41 @@ def test_interrupted_sweep_resumes_without_repeating(tmp_path):
     assert again.returncode == 0, again.stderr
     assert f"3 runs: {len(done_before)} cached, {3 - len(done_before)} to run" in again.stdout
     assert len(_rows(runs)) == 3
+
+
+def _launches(log):
+    """The seeds of the jobs a launcher started since the last look (tests/launch_log.py), and the log emptied."""
+    seeds = sorted(line.split("seed=")[1].split()[0] for line in log.read_text().splitlines())
+    log.write_text("")
+    return seeds
+
+
+def _logging(log):
+    log.write_text("")
+    return (("+hydra.callbacks.launch_log._target_=launch_log.LaunchLog",),
+            {"PYTHONPATH": str(ROOT / "tests"), "TOWERBENCH_TEST_LAUNCH_LOG": str(log)})
+
+
+def test_hydras_basic_sweeper_launches_every_job_and_each_finds_its_run_itself(tmp_path):
+    """hydra/sweeper=basic: the jobs with a run are launched too (towerbench's sweeper does not launch them: the
+    joblib test above), and each job tells it is cached, as it would with towerbench's sweeper."""
+    runs, log = tmp_path / "runs", tmp_path / "launched.txt"
+    arg, env = _logging(log)
+    sweep = ("-m", *MINI, "method=hover", f"runs_dir={runs}", *arg)  # a plan in no time: the launches are the test
+    first = _app(*sweep, "seed=0,1", env_extra=env)
+    assert first.returncode == 0 and _launches(log) == ["0", "1"], first.stderr
+    basic = _app(*sweep, "seed=0,1,2", "hydra/sweeper=basic", env_extra=env)
+    assert basic.returncode == 0 and _launches(log) == ["0", "1", "2"], basic.stderr
+    assert "3 runs: 2 cached, 1 to run" in basic.stdout and "statuses: 2 cached:solved, 1 solved" in basic.stdout
+    assert len(_rows(runs)) == 3
+
+
+def test_a_sweep_job_that_does_not_compose_stops_the_sweep_before_any_launch(tmp_path):
+    log = tmp_path / "launched.txt"
+    arg, env = _logging(log)
+    proc = _app("-m", *MINI, "method=stl,nosuch", f"runs_dir={tmp_path / 'runs'}", *arg, env_extra=env)
+    assert proc.returncode == 2 and "method=nosuch: no such method" in proc.stderr, proc.stderr
+    assert _launches(log) == []
 
 
 def test_results_readme_matches_the_schema():

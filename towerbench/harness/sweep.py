@@ -90,23 +90,101 @@ def job_configs(config: DictConfig, jobs: list[list[str]], extra: list[str] = ()
             yield e
 
 
-def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
-    from towerbench.harness.run import cached_row
-    from towerbench.harness.config import config_hash, harness_of, run_dir_of
+def _search(config: DictConfig) -> list[str]:
+    """The command line's ``hydra.searchpath`` overrides (a planner or scenario of one's own), which compose here too."""
+    return [o for o in config.hydra.overrides.hydra if o.split("=", 1)[0].lstrip("+~") == "hydra.searchpath"]
 
-    # the configs the command line added (hydra.searchpath: a planner or scenario of one's own) compose here too
-    search = [o for o in config.hydra.overrides.hydra if o.split("=", 1)[0].lstrip("+~") == "hydra.searchpath"]
-    cached = 0
-    for cfg in job_configs(config, jobs, search):
-        if isinstance(cfg, Exception):  # a job whose config does not compose will say why when it runs
-            continue
-        try:
-            chash = config_hash(cfg)
-            if not cfg.get("force") and cached_row(run_dir_of(cfg, chash), chash, harness_of(cfg).timeout_s):
-                cached += 1
-        except Exception:  # nor one whose values do not build
-            pass
+
+def survey(config: DictConfig, jobs: list[list[str]]):
+    """Each job's ``(config or exception, cached row or None)``: its config as ``job_configs`` composes it, and the
+    saved row a run of that config would reuse (``cached_row``: whole, same hash, not to be retried)."""
+    from towerbench.harness.config import check_top, config_hash, harness_of, run_dir_of
+    from towerbench.harness.run import cached_row
+
+    for cfg in job_configs(config, jobs, _search(config)):
+        row = None
+        if not isinstance(cfg, Exception):  # a job whose config does not compose will say why when it runs
+            try:
+                check_top(cfg)
+                chash = config_hash(cfg)
+                if not cfg.get("force"):
+                    row = cached_row(run_dir_of(cfg, chash), chash, harness_of(cfg).timeout_s)
+            except Exception:  # nor one whose values do not build
+                row = None
+        yield cfg, row
+
+
+def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
+    cached = sum(row is not None for _, row in survey(config, jobs))
     return cached, len(jobs) - cached
+
+
+def cached_line(row: dict, run_dir) -> str:
+    """What a run prints when it finds itself already done."""
+    return (f"cached (same config, force=true to repeat): {row['status']}"
+            f"{'' if row.get('success') else ' (not a checked solution)'} -> {run_dir}")
+
+
+def outcome(status: str, row: dict | None) -> dict:
+    """A job's return value, which the sweep's closing line counts: its status, success and failed checks."""
+    from towerbench.metrics.checks import failed_checks
+
+    row = row or {}
+    return {"status": status, "success": bool(row.get("success")), "failed": failed_checks(row)}
+
+
+def record(root: Path, value: dict) -> None:
+    """One ended job in this sweep's progress file, and the ``[done/total] elapsed, ETA`` line."""
+    progress, start_f = _files(root, os.environ[SWEEP_ID])
+    line = json.dumps({**value, "t": time.time()}) + "\n"
+    fd = os.open(progress, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    try:
+        os.write(fd, line.encode())
+    finally:
+        os.close(fd)
+    start = json.loads(start_f.read_text())
+    done = [json.loads(x) for x in progress.read_text().splitlines() if x.strip()]
+    ran = [d for d in done if not d["status"].startswith("cached")]
+    elapsed = time.time() - start["t0"]
+    total, to_run = start["total"], start["total"] - start["cached"]
+    eta = elapsed / len(ran) * max(0, to_run - len(ran)) if ran else float("nan")
+    eta_s = _fmt(eta) if ran else "n/a"
+    print(f"[{len(done)}/{total or '?'}] elapsed {_fmt(elapsed)}, ETA {eta_s}", flush=True)
+
+
+class SkipCached:
+    """What ``hydra/sweeper=towerbench`` adds to Hydra's basic sweeper (``hydra_plugins.towerbench_launcher.sweeper``):
+    a job whose run is already in runs_dir is not launched, and a batch is checked with a compose per group choice.
+
+    Each batch is surveyed before it is launched (``survey``: one compose per combination of group choices, each
+    job's values applied to a copy). A job whose saved run its config would reuse prints the line that run would
+    print and counts as ended; only the others go to the launcher, so a resumed sweep starts no worker process,
+    and submits no Slurm job, for the runs it already has. A batch is legal when every job composes, as Hydra's
+    basic sweeper checks by composing every job once more before its launcher composes it again; a job that does
+    not compose here is handed to Hydra's own check, which says why.
+    """
+
+    def survey_batch(self, config: DictConfig, batch) -> dict:
+        jobs = [list(j) for j in batch]
+        return {tuple(job): found for job, found in zip(jobs, survey(config, jobs))}
+
+    @staticmethod
+    def launch_missing(launcher, surveyed: dict, root: Path, batch, initial_job_idx: int):
+        todo = []
+        for job in batch:
+            cfg, row = surveyed.get(tuple(job), (None, None))
+            if row is None:
+                todo.append(job)
+                continue
+            from towerbench.harness.config import run_dir_of
+
+            print(cached_line(row, run_dir_of(cfg)), flush=True)
+            if SWEEP_ID in os.environ:  # the sweep's progress callback is configured
+                try:
+                    record(root, outcome(f"cached:{row['status']}", row))
+                except Exception:  # progress is a courtesy
+                    pass
+        return launcher.launch(todo, initial_job_idx=initial_job_idx) if todo else []
 
 
 class SweepProgress(Callback):
@@ -144,28 +222,13 @@ class SweepProgress(Callback):
         try:
             if HydraConfig.get().mode != RunMode.MULTIRUN:
                 return
-            root = Path(HydraConfig.get().sweep.dir)
-            progress, start_f = _files(root, os.environ[SWEEP_ID])
             try:
                 value = job_return.return_value
             except Exception as e:  # the job raised: Hydra keeps the exception
                 value = {"status": f"crashed:{type(e).__name__}", "success": False, "failed": ["no plan"]}
             if not isinstance(value, dict):
                 value = {"status": str(value), "success": False, "failed": ["no plan"]}
-            line = json.dumps({**value, "t": time.time()}) + "\n"
-            fd = os.open(progress, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
-            try:
-                os.write(fd, line.encode())
-            finally:
-                os.close(fd)
-            start = json.loads(start_f.read_text())
-            done = [json.loads(x) for x in progress.read_text().splitlines() if x.strip()]
-            ran = [d for d in done if not d["status"].startswith("cached")]
-            elapsed = time.time() - start["t0"]
-            total, to_run = start["total"], start["total"] - start["cached"]
-            eta = elapsed / len(ran) * max(0, to_run - len(ran)) if ran else float("nan")
-            eta_s = _fmt(eta) if ran else "n/a"
-            print(f"[{len(done)}/{total or '?'}] elapsed {_fmt(elapsed)}, ETA {eta_s}", flush=True)
+            record(Path(HydraConfig.get().sweep.dir), value)
         except Exception:
             pass
 
