@@ -114,8 +114,24 @@ def survey(config: DictConfig, jobs: list[list[str]]):
         yield cfg, row
 
 
+# the opening count's survey, for the sweeper to launch from (one compose and one re-judged run per job, not two):
+# job key -> (config or exception, cached row or None)
+_SURVEYED: dict[frozenset, tuple] = {}
+
+
+def job_key(job) -> frozenset | None:
+    """A job's overrides as a set, or None when a key comes twice (then their order matters)."""
+    keys = [o.split("=", 1)[0] for o in job]
+    return frozenset(job) if len(set(keys)) == len(keys) else None
+
+
 def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
-    cached = sum(row is not None for _, row in survey(config, jobs))
+    _SURVEYED.clear()
+    cached = 0
+    for job, found in zip(jobs, survey(config, jobs)):
+        cached += found[1] is not None
+        if job_key(job) is not None:
+            _SURVEYED[job_key(job)] = found
     return cached, len(jobs) - cached
 
 
@@ -157,7 +173,7 @@ class SkipCached:
     a job whose run is already in runs_dir is not launched, and a batch is checked with a compose per group choice.
 
     Each batch is surveyed before it is launched (``survey``: one compose per combination of group choices, each
-    job's values applied to a copy). A job whose saved run its config would reuse prints the line that run would
+    job's values applied to a copy), by the sweep's opening count where it found the job. A job whose saved run its config would reuse prints the line that run would
     print and counts as ended; only the others go to the launcher, so a resumed sweep starts no worker process,
     and submits no Slurm job, for the runs it already has. A batch is legal when every job composes, as Hydra's
     basic sweeper checks by composing every job once more before its launcher composes it again; a job that does
@@ -165,8 +181,11 @@ class SkipCached:
     """
 
     def survey_batch(self, config: DictConfig, batch) -> dict:
-        jobs = [list(j) for j in batch]
-        return {tuple(job): found for job, found in zip(jobs, survey(config, jobs))}
+        """Each job of ``batch`` (by its overrides) as ``survey`` finds it: from the opening count, or surveyed now."""
+        found = {tuple(job): _SURVEYED.pop(job_key(job)) for job in batch if job_key(job) in _SURVEYED}
+        rest = [list(job) for job in batch if tuple(job) not in found]
+        found.update({tuple(job): f for job, f in zip(rest, survey(config, rest))})
+        return found
 
     @staticmethod
     def launch_missing(launcher, surveyed: dict, root: Path, batch, initial_job_idx: int):
