@@ -331,3 +331,17 @@ def test_a_states_file_is_read_per_drone_in_time_order(tmp_path):
     t, cols = _states(tmp_path, tmp_path, "trajectory.csv", TRAJECTORY_COLUMNS, 2)
     assert t.tolist() == [0.0, 0.05] and cols["x"].tolist() == [[1.0, 2.0], [4.0, 5.0]]
     assert cols["drone"].dtype == np.int64
+
+
+def test_a_rows_commit_and_dirty_flag_are_what_git_says():
+    """provenance's one ``git status`` gives what ``git rev-parse HEAD`` and ``git status --porcelain`` give."""
+    from towerbench.harness.provenance import _commit_and_dirty, provenance
+
+    def git(*args):
+        return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, check=True).stdout.strip()
+
+    sha, dirty = _commit_and_dirty()
+    assert sha == git("rev-parse", "HEAD") and len(sha) == 40
+    assert dirty is bool(git("status", "--porcelain", "--untracked-files=no"))
+    row = provenance()
+    assert (row["git_sha"], row["git_dirty"]) == (sha, dirty)

@@ -32,11 +32,22 @@ def _cpu() -> str:
     return platform.processor() or platform.machine()
 
 
+def _commit_and_dirty() -> tuple[str, bool | None]:
+    """HEAD's commit and whether a tracked file differs from it, from one ``git status`` (its porcelain v2 header
+    names the commit); ("unknown", None) outside a git checkout, "unknown" before the first commit."""
+    status = _git("status", "--porcelain=v2", "--branch", "--untracked-files=no")
+    if status is None:
+        return "unknown", None
+    lines = status.splitlines()
+    oid = next((ln.split()[2] for ln in lines if ln.startswith("# branch.oid ")), "unknown")
+    return (oid if oid != "(initial)" else "unknown"), any(not ln.startswith("#") for ln in lines)
+
+
 def provenance() -> dict:
-    status = _git("status", "--porcelain", "--untracked-files=no")
+    sha, dirty = _commit_and_dirty()
     out = {
-        "git_sha": _git("rev-parse", "HEAD") or "unknown",
-        "git_dirty": None if status is None else bool(status),
+        "git_sha": sha,
+        "git_dirty": dirty,
         "host": platform.node(),
         "cpu": _cpu(),
         "n_cpus": os.cpu_count(),
