@@ -75,7 +75,7 @@ def test_submitit_local_sweep(tmp_path):
 
 def test_a_native_crash_is_a_row_and_the_rest_completes(tmp_path):
     runs = tmp_path / "runs"
-    proc = _app("-m", "--config-dir", str(ROOT / "tests" / "conf"), "scenario=power_tower_2d4t_short",
+    proc = _app("-m", "--config-dir", str(ROOT / "tests" / "conf"), "scenario=mini_flight",
                 "method=stl,crash", "seed=0", f"runs_dir={runs}", env_extra={"PYTHONPATH": str(ROOT / "tests")})
     assert proc.returncode == 0, proc.stderr
     df = _rows(runs).set_index("method")
@@ -88,10 +88,10 @@ def test_a_native_crash_is_a_row_and_the_rest_completes(tmp_path):
 
 def test_bad_value_in_a_sweep_is_an_error_row(tmp_path):
     runs = tmp_path / "runs"
-    proc = _app("-m", "scenario=power_tower_2d4t_short", "seed=0", "method.knot_dt=0.7,1.0", f"runs_dir={runs}")
+    proc = _app("-m", *MINI, "seed=0", "method.knot_dt=0.7,1.0", f"runs_dir={runs}")
     assert proc.returncode == 0, proc.stderr
     assert "sweep finished: 2 runs: 1 success, 1 not a solution (no plan 1); statuses: 1 error, 1 solved" in proc.stdout
-    assert "method.knot_dt must divide the horizon T = 36.0 (got 0.7)" in proc.stderr
+    assert "method.knot_dt must divide the horizon T = 12.0 (got 0.7)" in proc.stderr
     # the two jobs differ only in a method option: each has its own directory and row
     rows = _rows(runs)
     assert sorted(rows["status"]) == ["error", "solved"]
@@ -99,7 +99,7 @@ def test_bad_value_in_a_sweep_is_an_error_row(tmp_path):
     assert err["overrides"] == "method.knot_dt=0.7" and "must divide the horizon" in err["message"]
     assert err["run_dir"] != rows[rows.status == "solved"].iloc[0]["run_dir"]
     # an error row is not a completed run: a re-run tries it again
-    again = _app("-m", "scenario=power_tower_2d4t_short", "seed=0", "method.knot_dt=0.7,1.0", f"runs_dir={runs}")
+    again = _app("-m", *MINI, "seed=0", "method.knot_dt=0.7,1.0", f"runs_dir={runs}")
     assert "2 runs: 1 cached, 1 to run" in again.stdout
 
 
@@ -211,10 +211,10 @@ def test_make_all_without_results_says_what_to_run(tmp_path):
 def test_seeds_that_plan_the_same_trajectory_are_one_replicate(tmp_path):
     """Issue 12: identical runs are one sample, however many seeds they carry."""
     runs = tmp_path / "runs"
-    proc = _app("-m", "--config-dir", str(ROOT / "tests" / "conf"), "scenario=power_tower_2d4t_short",
+    proc = _app("-m", "--config-dir", str(ROOT / "tests" / "conf"), "scenario=mini_flight",
                 "method=hover", "seed=0,1,2", f"runs_dir={runs}", env_extra={"PYTHONPATH": str(ROOT / "tests")})
     assert proc.returncode == 0, proc.stderr
-    stl = _app("-m", "scenario=power_tower_2d4t_short", "method=stl", "seed=0,1", f"runs_dir={runs}")
+    stl = _app("-m", *MINI, "method=stl", "seed=0,1", f"runs_dir={runs}")
     assert stl.returncode == 0, stl.stderr
     df = _rows(runs)
     assert df.groupby("method")["trajectory_sha256"].nunique().to_dict() == {"hover": 1, "stl": 2}
