@@ -91,7 +91,7 @@ def job_configs(config: DictConfig, jobs: list[list[str]], extra: list[str] = ()
 
 
 def _search(config: DictConfig) -> list[str]:
-    """The command line's ``hydra.searchpath`` overrides (a planner or scenario of one's own), which compose here too."""
+    """The command line's ``hydra.searchpath`` overrides (a planner or scenario of one's own): they compose here too."""
     return [o for o in config.hydra.overrides.hydra if o.split("=", 1)[0].lstrip("+~") == "hydra.searchpath"]
 
 
@@ -168,42 +168,37 @@ def record(root: Path, value: dict) -> None:
     print(f"[{len(done)}/{total or '?'}] elapsed {_fmt(elapsed)}, ETA {eta_s}", flush=True)
 
 
-class SkipCached:
-    """What ``hydra/sweeper=towerbench`` adds to Hydra's basic sweeper (``hydra_plugins.towerbench_launcher.sweeper``):
-    a job whose run is already in runs_dir is not launched, and a batch is checked with a compose per group choice.
+def survey_batch(config: DictConfig, batch) -> dict:
+    """Each job of ``batch`` (by its overrides) as ``survey`` finds it: from the opening count, or surveyed now.
 
-    Each batch is surveyed before it is launched (``survey``: one compose per combination of group choices, each
-    job's values applied to a copy), by the sweep's opening count where it found the job. A job whose saved run its config would reuse prints the line that run would
-    print and counts as ended; only the others go to the launcher, so a resumed sweep starts no worker process,
-    and submits no Slurm job, for the runs it already has. A batch is legal when every job composes, as Hydra's
-    basic sweeper checks by composing every job once more before its launcher composes it again; a job that does
-    not compose here is handed to Hydra's own check, which says why.
-    """
+    For ``hydra/sweeper=towerbench`` (``hydra_plugins.towerbench_launcher.sweeper``), which checks a batch with it
+    (one compose per combination of group choices, where Hydra's basic sweeper composes every job once more before
+    its launcher composes it again) and launches from it (``launch_missing``)."""
+    found = {tuple(job): _SURVEYED.pop(job_key(job)) for job in batch if job_key(job) in _SURVEYED}
+    rest = [list(job) for job in batch if tuple(job) not in found]
+    found.update({tuple(job): f for job, f in zip(rest, survey(config, rest))})
+    return found
 
-    def survey_batch(self, config: DictConfig, batch) -> dict:
-        """Each job of ``batch`` (by its overrides) as ``survey`` finds it: from the opening count, or surveyed now."""
-        found = {tuple(job): _SURVEYED.pop(job_key(job)) for job in batch if job_key(job) in _SURVEYED}
-        rest = [list(job) for job in batch if tuple(job) not in found]
-        found.update({tuple(job): f for job, f in zip(rest, survey(config, rest))})
-        return found
 
-    @staticmethod
-    def launch_missing(launcher, surveyed: dict, root: Path, batch, initial_job_idx: int):
-        todo = []
-        for job in batch:
-            cfg, row = surveyed.get(tuple(job), (None, None))
-            if row is None:
-                todo.append(job)
-                continue
-            from towerbench.harness.config import run_dir_of
+def launch_missing(launcher, surveyed: dict, root: Path, batch, initial_job_idx: int):
+    """``launcher.launch`` for the jobs of ``batch`` without a run on disk; each of the others prints the line its
+    run would print and counts as ended, so a resumed sweep starts no worker process, and submits no Slurm job,
+    for the runs it already has."""
+    from towerbench.harness.config import run_dir_of
 
-            print(cached_line(row, run_dir_of(cfg)), flush=True)
-            if SWEEP_ID in os.environ:  # the sweep's progress callback is configured
-                try:
-                    record(root, outcome(f"cached:{row['status']}", row))
-                except Exception:  # progress is a courtesy
-                    pass
-        return launcher.launch(todo, initial_job_idx=initial_job_idx) if todo else []
+    todo = []
+    for job in batch:
+        cfg, row = surveyed.get(tuple(job), (None, None))
+        if row is None:
+            todo.append(job)
+            continue
+        print(cached_line(row, run_dir_of(cfg)), flush=True)
+        if SWEEP_ID in os.environ:  # the sweep's progress callback is configured
+            try:
+                record(root, outcome(f"cached:{row['status']}", row))
+            except Exception:  # progress is a courtesy
+                pass
+    return launcher.launch(todo, initial_job_idx=initial_job_idx) if todo else []
 
 
 class SweepProgress(Callback):
