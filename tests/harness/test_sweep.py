@@ -140,7 +140,8 @@ def _logging(log):
 
 def test_hydras_basic_sweeper_launches_every_job_and_each_finds_its_run_itself(tmp_path):
     """hydra/sweeper=basic: the jobs with a run are launched too (towerbench's sweeper does not launch them: the
-    joblib test above), and each job tells it is cached, as it would with towerbench's sweeper."""
+    joblib test above), and each job tells it is cached, as it would with towerbench's sweeper; force=true launches
+    every job."""
     runs, log = tmp_path / "runs", tmp_path / "launched.txt"
     arg, env = _logging(log)
     sweep = ("-m", *MINI, "method=hover", f"runs_dir={runs}", *arg)  # a plan in no time: the launches are the test
@@ -149,6 +150,9 @@ def test_hydras_basic_sweeper_launches_every_job_and_each_finds_its_run_itself(t
     basic = _app(*sweep, "seed=0,1,2", "hydra/sweeper=basic", env_extra=env)
     assert basic.returncode == 0 and _launches(log) == ["0", "1", "2"], basic.stderr
     assert "3 runs: 2 cached, 1 to run" in basic.stdout and "statuses: 2 cached:solved, 1 solved" in basic.stdout
+    forced = _app(*sweep, "seed=0,2", "force=true", env_extra=env)  # towerbench's sweeper: force launches all
+    assert forced.returncode == 0 and _launches(log) == ["0", "2"], forced.stderr
+    assert "2 runs: 0 cached, 2 to run" in forced.stdout and "statuses: 2 solved" in forced.stdout
     assert len(_rows(runs)) == 3
 
 
