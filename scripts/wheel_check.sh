@@ -17,7 +17,8 @@ for member in towerbench/conf/config.yaml towerbench/conf/scenario/power_tower_2
               paper_figs/view.py paper_figs/animate.py paper_figs/make_all.py towerbench/report/collect.py \
               towerbench/export/mrs.py towerbench/report/page.py towerbench/report/__main__.py \
               towerbench/conf/suite/ladder.yaml towerbench/suite/__main__.py paper_figs/fig_suite.py \
-              hydra_plugins/towerbench_launcher/slurm.py; do
+              hydra_plugins/towerbench_launcher/slurm.py hydra_plugins/towerbench_launcher/sweeper.py \
+              towerbench/conf/hydra/sweeper/towerbench.yaml; do
   "$PY" -c "import sys, zipfile; sys.exit(0 if sys.argv[2] in zipfile.ZipFile(sys.argv[1]).namelist() else 1)" \
     "$WHEEL" "$member" || { echo "wheel-check: $member is not in $(basename "$WHEEL")" >&2; exit 1; }
 done
@@ -69,10 +70,14 @@ step "python -m towerbench.report runs"
 python -m towerbench.report runs --out report.html
 step "python -m paper_figs.make_all tables"
 python -m paper_figs.make_all tables
-step "python -m towerbench.suite make (a spec of one's own) and towerbench -m suite=DIR"
+step "python -m towerbench.suite make (a spec of one's own) and towerbench -m suite=DIR, then again (all cached)"
 printf 'name: mine\nseeds: 41\ncases:\n  - {n_drones: 1, towers: [1, 2], tightness: 2.0}\n' > spec.yaml
 python -m towerbench.suite make spec.yaml --out mine
 towerbench -m suite=mine method=stl runs_dir=suite_runs
+# resumed from the wheel: both runs are on disk (the installed sweeper and its config), nothing is planned again
+towerbench -m suite=mine method=stl runs_dir=suite_runs > resumed.txt
+grep -q "2 runs: 2 cached, 0 to run" resumed.txt && grep -q "statuses: 2 cached:solved" resumed.txt \
+  && ! grep -q "SUCCESS" resumed.txt || { echo "wheel-check: the resumed suite sweep ran again:" >&2; cat resumed.txt >&2; exit 1; }
 python -m towerbench.collect suite_runs --out suite_tables
 python -c "import pandas as pd; d = pd.read_csv('suite_tables/runs.csv'); assert len(d) == 2 and set(d['suite']) == {'mine'}, d"
 step "the API"
