@@ -192,7 +192,7 @@ def launch_missing(launcher, surveyed: dict, root: Path, batch, initial_job_idx:
         if row is None:
             todo.append(job)
             continue
-        print(cached_line(row, run_dir_of(cfg)), flush=True)
+        print(cached_line(row, run_dir_of(cfg, row["config_hash"])), flush=True)
         if SWEEP_ID in os.environ:  # the sweep's progress callback is configured
             try:
                 record(root, outcome(f"cached:{row['status']}", row))
