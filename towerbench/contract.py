@@ -108,8 +108,9 @@ PROGRESS_ENV = "TOWERBENCH_PROGRESS"
 def report_progress(message: str) -> None:
     """A method's sign of life while it plans, in one line (``"exact stage, round 3: 2512 rows"``).
 
-    The harness shows the latest line beside its heartbeat while the run is running; outside
-    the harness (no TOWERBENCH_PROGRESS) it does nothing. It never raises: progress is a courtesy.
+    The harness shows the latest line beside its heartbeat while the run is running; once plan()
+    returns, the harness says its own phases the same way (checking the plan, how far a flight is).
+    Outside the harness (no TOWERBENCH_PROGRESS) it does nothing. It never raises: progress is a courtesy.
     """
     import os
 

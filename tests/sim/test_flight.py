@@ -3,6 +3,7 @@
 import functools
 import json
 import math
+import os
 import sys
 
 import numpy as np
@@ -249,14 +250,21 @@ def test_unreachable_waypoint_sends_the_drone_back_to_the_plan(mini):
     assert held.replan(0, 3.0, far, np.zeros(3), np.zeros(3), 8.0).action == "hold"
 
 
-def _app(*args):
+def _app(*args, env=None):
     return run_py([sys.executable, "-m", "towerbench", "--config-dir", str(ROOT / "tests" / "conf"), *args],
-                  capture_output=True, text=True, cwd=ROOT, timeout=600)
+                  capture_output=True, text=True, cwd=ROOT, timeout=600,
+                  env=None if env is None else {**os.environ, **env})
 
 
 def test_cli_flight_run_writes_flight_columns_and_files(tmp_path):
-    r = _app("scenario=mini_flight", "method=stl", "flight=nominal", f"runs_dir={tmp_path}")
+    r = _app("scenario=mini_flight", "method=stl", "flight=nominal", f"runs_dir={tmp_path}",
+             env={"TOWERBENCH_HEARTBEAT_S": "0.25"})
     assert r.returncode in (0, 3), r.stderr
+    # while it flies, the heartbeat says how far the flight is, not the planner's last line
+    beats = [x.split("): ", 1)[-1] for x in r.stderr.splitlines() if "still running after" in x]
+    flying = [b for b in beats if b.startswith("flight nominal: ")]
+    assert flying and all(b.endswith("s flown, 0 trigger(s)") for b in flying), r.stderr
+    assert beats.index(flying[0]) == len(beats) - len(flying)  # never a planner's line after the flight began
     run = next(tmp_path.rglob("flown.csv")).parent
     row = json.loads((run / "result.json").read_text())
     assert row["overrides"] == "flight=nominal" and run.name == f"seed0-{row['config_hash']}"

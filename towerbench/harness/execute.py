@@ -11,7 +11,7 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from towerbench.contract import AnytimePoint, PlanResult, Status, recording_anytime
+from towerbench.contract import AnytimePoint, PlanResult, Status, recording_anytime, report_progress
 from towerbench.harness import rundir
 from towerbench.harness.config import validate
 from towerbench.harness.rows import _flat, result_row
@@ -107,6 +107,8 @@ def execute(cfg: DictConfig, stage: Path, overrides: str = "", validated=None) -
     ``harness.isolate=false``); a child validates its config itself."""
     scn, method, fc = validate(cfg) if validated is None else validated
     result, runtime = _timed_plan(scn, method, int(cfg.seed))
+    # the heartbeat's line from here on is the harness's, not the method's last word while it planned
+    report_progress(f"planned in {runtime:.1f} s; checking the plan")
     status, metrics = evaluate_plan(scn, result)
     flight = None
     if fc is not None:

@@ -310,8 +310,9 @@ def heartbeat_s() -> float:
 
 def _wait_with_heartbeat(proc: "subprocess.Popen | _Forked", timeout_s: float, label: str, progress: Path) -> str:
     """The child's stderr once it ends; meanwhile a sign of life on stderr: on a terminal one line that counts the
-    seconds, otherwise a line every ``heartbeat_s()``, each with the method's last ``report_progress`` line.
-    Raises TimeoutExpired past ``timeout_s``."""
+    seconds, otherwise a line every ``heartbeat_s()``, each with the run's last ``report_progress`` line (the
+    method's while it plans, then the harness's own: checking the plan, how far its flight is). Raises
+    TimeoutExpired past ``timeout_s``."""
     tty = sys.stderr.isatty()
     step = 1.0 if tty else heartbeat_s()
     t0 = time.perf_counter()

@@ -98,17 +98,31 @@ def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
     wall0 = time.perf_counter()
     fleet = _Fleet(scn, plan, cfg)
     dt, stride, n = fleet.dt, fleet.stride, fleet.n
+    said = _said_progress(cfg, 0.0, n * dt, 0, None)
     for k in range(n + 1):
         t = k * dt
         now = fleet.tracked(t, k)  # the reference each drone tracks at t
         if k % stride == 0:
             fleet.record(k // stride, t, now)
+            said = _said_progress(cfg, t, n * dt, len(fleet.triggers), said)
         if k == n:
             break
         if fleet.replanner is not None and k > 0 and k % fleet.check_every == 0:
             fleet.check(t, now)
         fleet.step(t, now)
     return fleet.result(time.perf_counter() - wall0)
+
+
+def _said_progress(cfg: FlightConfig, t: float, T: float, n_triggers: int, said: float | None) -> float:
+    """The flight's sign of life for the harness's heartbeat (``report_progress``), at most once a wall second:
+    the wall time it was last said."""
+    wall = time.perf_counter()
+    if said is not None and wall - said < 1.0:
+        return said
+    from towerbench.contract import report_progress
+
+    report_progress(f"flight {cfg.name}: {t:.0f} of {T:.0f} s flown, {n_triggers} trigger(s)")
+    return wall
 
 
 class _Fleet:
