@@ -29,6 +29,9 @@ step "install $(basename "$WHEEL") into a fresh venv"
 "$WORK/venv/bin/python" -c "import towerbench" || { echo "wheel-check: the wheel did not install" >&2; exit 1; }
 BIN="$WORK/venv/bin"
 mkdir "$WORK/empty"
+# a project of one's own under git, the venv inside it (as a .venv in a project is): the rows must not name the
+# project's commit as towerbench's
+git -C "$WORK" init -q && git -C "$WORK" -c user.name=w -c user.email=w@w commit -q --allow-empty -m project
 cd "$WORK/empty"
 export PATH="$BIN:$PATH"
 export PYTHONPATH=  # nothing of the checkout on the path
@@ -64,6 +67,12 @@ python -m towerbench.export "$RUN_DIR" --format mrs --out mrs
 rc=0; towerbench scenario=power_tower_2d4t_short method=rrtstar seed=3 method.motion_checks_per_leg=300 >/dev/null || rc=$?
 [ "$rc" = 0 ] || [ "$rc" = 3 ] || { echo "wheel-check: towerbench method=rrtstar exited $rc" >&2; exit 1; }
 python -m towerbench.collect runs --out tables
+python - <<'EOF'
+import pandas as pd, towerbench
+d = pd.read_csv("tables/runs.csv")
+assert (d["git_sha"] == "unknown").all() and d["git_dirty"].isna().all(), d[["git_sha", "git_dirty"]]
+assert (d["v_towerbench"] == towerbench.__version__).all(), d["v_towerbench"]
+EOF
 python -m towerbench.export_ompl tables/runs.csv --out tb.log
 python -m towerbench.claims tables >/dev/null
 step "python -m towerbench.report runs"

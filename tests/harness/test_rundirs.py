@@ -345,3 +345,33 @@ def test_a_rows_commit_and_dirty_flag_are_what_git_says():
     assert dirty is bool(git("status", "--porcelain", "--untracked-files=no"))
     row = provenance()
     assert (row["git_sha"], row["git_dirty"]) == (sha, dirty)
+    from towerbench import __version__
+
+    assert row["v_towerbench"] == __version__
+
+
+def test_an_install_inside_a_git_repository_of_ones_own_names_no_commit(tmp_path):
+    """towerbench installed into a project's .venv: git, asked from site-packages, would find the project's repo."""
+    import importlib.util
+    import shutil
+
+    repo = tmp_path / "project"
+    site = repo / ".venv" / "lib" / "python3" / "site-packages"
+    shutil.copytree(ROOT / "towerbench", site / "towerbench", ignore=shutil.ignore_patterns("__pycache__"))
+
+    def git(*args):
+        return subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=repo,
+                              capture_output=True, text=True, check=True).stdout.strip()
+
+    git("init", "-q")
+    git("add", "-A")
+    git("commit", "-qm", "a project of one's own, its venv included")
+    assert len(git("rev-parse", "HEAD")) == 40  # git itself, asked in site-packages, would name this commit
+    assert subprocess.run(["git", "rev-parse", "HEAD"], cwd=site / "towerbench" / "harness", capture_output=True,
+                          text=True).stdout.strip() == git("rev-parse", "HEAD")
+    spec = importlib.util.spec_from_file_location("installed_provenance",
+                                                  site / "towerbench" / "harness" / "provenance.py")
+    installed = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(installed)
+    assert installed.CHECKOUT == site
+    assert installed._commit_and_dirty() == ("unknown", None)

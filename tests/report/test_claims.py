@@ -26,6 +26,24 @@ def test_claims_count_replicates_and_state_disagreements():
     assert cells[3] == "20 [15, 30]" and cells[7] == "-1.000"
     assert cells[4] == "seed 3: 40 s, +0.200"  # the slowest replicate, named with its robustness
     assert "ours is a checked solution in 2 of 3 replicates on power_tower_4d8t" in text
+    assert "names no scenario; the table sets it beside power_tower_2d4t" in text  # the paper's 8 s is not 4d8t's
+
+
+def test_provenance_names_the_commits_and_an_install_as_an_install():
+    base = {"scenario": "power_tower_2d4t", "method": "stl", "overrides": "", "status": "solved", "success": True,
+            "runtime_s": 1.0, "robustness": 0.9}
+    git = [dict(base, seed=s, trajectory_sha256=str(s), git_sha=f"{s}" * 40, git_dirty=d)
+           for s, d in ((1, False), (2, True))]
+    wheel = [dict(base, seed=9, trajectory_sha256="9", git_sha="unknown", git_dirty=None, v_towerbench="0.1.0")]
+    assert "The 1 rows were made at commit `111111111111`, every one from a clean tree." in compute(
+        pd.DataFrame(git[:1]))
+    assert "made at commits `111111111111`, `222222222222`, NOT all from a clean tree." in compute(pd.DataFrame(git))
+    text = compute(pd.DataFrame(wheel))
+    assert "The 1 rows were made by an installed towerbench, not a git checkout (version 0.1.0): they name no " \
+           "commit." in text and "clean tree" not in text
+    both = compute(pd.DataFrame(git[:1] + wheel))
+    assert "The 1 rows of a git checkout were made at commit `111111111111`, every one from a clean tree. The 1 " \
+           "rows of an install were made by an installed towerbench" in both
 
 
 def test_a_slow_seed_is_named_as_a_tail_and_milp_rows_state_their_gap_and_checked_incumbents():

@@ -13,10 +13,17 @@ from pathlib import Path
 PACKAGES = ("numpy", "scipy", "casadi", "python-fcl", "hydra-core", "pandas", "matplotlib", "ompl", "rotorpy")
 
 
+# the checkout this code runs from, if it runs from one: towerbench/harness/provenance.py is two folders down
+CHECKOUT = Path(__file__).resolve().parents[2]
+
+
 def _git(*args: str) -> str | None:
+    """git's output in the checkout, or None. Only in a checkout of towerbench itself: an installed towerbench
+    (site-packages) inside a git repository of one's own (a project's .venv) must not name that project's commit."""
+    if not (CHECKOUT / ".git").exists() or not (CHECKOUT / "towerbench" / "harness" / "provenance.py").is_file():
+        return None
     try:
-        out = subprocess.run(["git", *args], cwd=Path(__file__).resolve().parent, capture_output=True,
-                             text=True, timeout=10)
+        out = subprocess.run(["git", *args], cwd=CHECKOUT, capture_output=True, text=True, timeout=10)
     except (OSError, subprocess.TimeoutExpired):
         return None
     return out.stdout.strip() if out.returncode == 0 else None
@@ -61,7 +68,9 @@ def provenance() -> dict:
 def _versions() -> dict:
     """The installed versions of PACKAGES, read once per process (about 20 ms of metadata files a run): what a
     process imported does not change under it, even when a package on disk is upgraded meanwhile."""
-    out = {}
+    from towerbench import __version__
+
+    out = {"v_towerbench": __version__}  # the code itself: all an installed wheel can say of its version
     for pkg in PACKAGES:
         try:
             out[f"v_{pkg.replace('-', '_')}"] = metadata.version(pkg)

@@ -107,15 +107,16 @@ COLUMNS: list[tuple[str, str, str]] = [
     ("replan_prepare_s", "float", "time to build the replanner's NLPs before the flight (s)"),
     ("flight_wall_s", "float", "wall time of the flight simulation (s)"),
     # provenance
-    ("git_sha", "str", "commit of the code that ran"),
-    ("git_dirty", "bool", "tracked files had uncommitted changes"),
+    ("git_sha", "str", "commit of the code that ran; unknown when it ran from an install, not a git checkout "
+                       "(then v_towerbench says which)"),
+    ("git_dirty", "bool", "tracked files had uncommitted changes (empty outside a git checkout)"),
     ("host", "str", "machine name"),
     ("cpu", "str", "CPU model"),
     ("n_cpus", "int", "CPUs seen by the process"),
     ("python", "str", "Python version"),
     ("timestamp_utc", "str", "when the row was written"),
-    ("v_<package>", "str", "version of <package> (numpy, scipy, casadi, python_fcl, hydra_core, pandas, "
-                           "matplotlib, ompl, rotorpy)"),
+    ("v_<package>", "str", "version of <package> (towerbench itself, numpy, scipy, casadi, python_fcl, hydra_core, "
+                           "pandas, matplotlib, ompl, rotorpy)"),
 ]
 
 _PATTERNS = [(re.compile("^" + re.escape(n).replace(re.escape("<"), "<").replace(re.escape(">"), ">")

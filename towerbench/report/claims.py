@@ -69,11 +69,24 @@ def _table(header: list[str], rows: list[list[str]]) -> list[str]:
 def _provenance(df: pd.DataFrame) -> list[str]:
     if "git_sha" not in df or "git_dirty" not in df:
         return []
-    shas = sorted(set(df["git_sha"].astype(str)))
-    clean = bool((df["git_dirty"].astype(str).str.lower() == "false").all())
-    return [f"The {len(df)} rows were made at commit{'s' if len(shas) > 1 else ''} "
-            f"{', '.join(f'`{x[:12]}`' for x in shas)}, "
-            f"{'every one from a clean tree' if clean else 'NOT all from a clean tree'}.", ""]
+    sha = df["git_sha"].astype(str)
+    installed = sha.isin(["unknown", "nan", ""])  # run from an installed towerbench, not a git checkout
+    said = []
+    if (~installed).any():
+        git = df[~installed]
+        shas = sorted(set(git["git_sha"].astype(str)))
+        clean = bool((git["git_dirty"].astype(str).str.lower() == "false").all())
+        said.append(f"The {len(git)} rows{' of a git checkout' if installed.any() else ''} were made at "
+                    f"commit{'s' if len(shas) > 1 else ''} {', '.join(f'`{x[:12]}`' for x in shas)}, "
+                    f"{'every one from a clean tree' if clean else 'NOT all from a clean tree'}.")
+    if installed.any():
+        ver = df.loc[installed, "v_towerbench"] if "v_towerbench" in df else pd.Series(dtype=str)
+        known = sorted(set(ver.dropna().astype(str)))
+        said.append(f"The {int(installed.sum())} rows{' of an install' if (~installed).any() else ''} were made by "
+                    f"an installed towerbench, not a git checkout"
+                    + (f" (version{'s' if len(known) > 1 else ''} {', '.join(known)})" if known else
+                       " (no version recorded)") + ": they name no commit.")
+    return [" ".join(said), ""]
 
 
 SEEDS_TABLE = Path("disturbance_seeds") / "runs.csv"  # beside runs.csv: make disturbance-seeds
@@ -129,7 +142,9 @@ def _paper_sweep(df: pd.DataFrame, disagree: list[str], agree: list[str]) -> lis
                          _med(g, "min_clearance_m"), _med(g, "path_length_m")])
             if meth == "rrtstar":
                 (disagree if ok.mean() < 0.9 else agree).append(
-                    f"The paper's kinodynamic RRT* plans the fleet (it reports 8 s); ours is a checked solution in "
+                    f"The paper's kinodynamic RRT* plans the fleet ("
+                    f"{'it reports 8 s' if paper else 'its one time, 8 s, names no scenario; the table sets it beside power_tower_2d4t'}"
+                    f"); ours is a checked solution in "
                     f"{int(ok.sum())} of {len(g)} replicates on {scn}, in {_f(float(numeric(g, 'runtime_s').median()))}"
                     f" s (median) on this machine.")
             if paper and meth == "stl":
