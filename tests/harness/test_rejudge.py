@@ -101,13 +101,22 @@ def test_check_runs_rejudges_on_worker_processes_as_in_one(edited, tmp_path):
     df = pd.read_csv(out / "runs.csv")
     gone = df.iloc[[0]].assign(run_dir=df["run_dir"][0] + "-gone")
     pd.concat([df, gone, df], ignore_index=True).to_csv(out / "runs.csv", index=False)
-    one, two = (_py("towerbench.check_runs", str(out / "runs.csv"), "--rejudge", "--jobs", j) for j in ("1", "2"))
+    # the folder that holds the runs.csv is the same table
+    one, two = (_py("towerbench.check_runs", str(where), "--rejudge", "--jobs", j)
+                for where, j in ((out / "runs.csv", "1"), (out, "2")))
     assert one.returncode == two.returncode == 1 and one.stderr == two.stderr
     lines = one.stderr.splitlines()
     assert len(lines) == 3 and "edited after it was written" in lines[0] and lines[2] == lines[0]
     assert "-gone" in lines[1]
     bad = _py("towerbench.check_runs", str(out / "runs.csv"), "--rejudge", "--jobs", "0")
     assert bad.returncode == 2 and "--jobs must be a whole number >= 1 (got '0')" in bad.stderr
+    # no table, or no readable one: a named error (exit 2), not a traceback
+    gone = _py("towerbench.check_runs", str(tmp_path / "nothing.csv"))
+    assert gone.returncode == 2 and f"{tmp_path / 'nothing.csv'}: no such file" in gone.stderr
+    (tmp_path / "empty.csv").write_text("")
+    empty = _py("towerbench.check_runs", str(tmp_path / "empty.csv"))
+    assert empty.returncode == 2 and "not a readable runs table (EmptyDataError" in empty.stderr
+    assert "Traceback" not in gone.stderr + empty.stderr
 
 
 @pytest.mark.parametrize("key, delta, caught", [("min_clearance_m", 3e-6, False), ("min_clearance_m", 2e-4, True),

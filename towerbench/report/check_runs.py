@@ -96,8 +96,8 @@ def _jobs(text: str) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("csv")
+    ap = argparse.ArgumentParser(prog="check_runs")
+    ap.add_argument("csv", help="a runs.csv (collect's), or a folder holding one")
     ap.add_argument("--expect", type=int, default=None)
     ap.add_argument("--all-success", action="store_true")
     ap.add_argument("--must-succeed", default="", help="comma-separated methods whose rows must all succeed")
@@ -108,7 +108,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--jobs", type=_jobs, default=_usable_cores(), metavar="N",
                     help="worker processes for --rejudge (default: the cores this process may use)")
     a = ap.parse_args(argv)
-    df = pd.read_csv(a.csv)
+    if Path(a.csv).is_dir() and (Path(a.csv) / "runs.csv").is_file():  # a folder holding one (results)
+        a.csv = str(Path(a.csv) / "runs.csv")
+    try:
+        df = pd.read_csv(a.csv)
+    except FileNotFoundError:
+        ap.error(f"{a.csv}: no such file; give the runs.csv that `python -m towerbench.collect` wrote")
+    except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as e:
+        ap.error(f"{a.csv}: not a readable runs table ({type(e).__name__}: {str(e).strip() or 'empty'})")
     found = problems(df, a.expect, a.all_success, tuple(m for m in a.must_succeed.split(",") if m))
     if a.rejudge:
         found += rejudge_problems(df, Path(a.csv).parent, a.jobs)
