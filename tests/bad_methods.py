@@ -117,3 +117,11 @@ class UnseededMethod(HoverMethod):
         r = super().plan(scenario, seed=seed)
         p = r.trajectory.p + np.random.default_rng().uniform(-0.01, 0.01, (scenario.n_drones, 1, 3))
         return dataclasses.replace(r, trajectory=dataclasses.replace(r.trajectory, p=p))
+
+
+class UntypedMethod(HoverMethod):
+    """Hovers, with a number option taken as it comes (no ``towerbench.options.option`` field): text passes."""
+
+    def __init__(self, name: str = "untyped", height: float = 1.0):
+        super().__init__(name)
+        self.height = height

@@ -54,7 +54,8 @@ def test_the_example_planner_outside_the_package_keeps_the_contract():
 
 
 @pytest.mark.parametrize("method, failing", [("off_grid", "plan returns a PlanResult on the Ts grid"),
-                                             ("unseeded", "the same seed gives the same trajectory")])
+                                             ("unseeded", "the same seed gives the same trajectory"),
+                                             ("untyped", "validate refuses a number option given as text, naming it")])
 def test_a_method_that_breaks_the_contract_is_told_which_check_failed(method, failing):
     proc = _check(*MINI, f"method={method}", pythonpath=[ROOT / "tests"])
     assert proc.returncode == 1, proc.stdout + proc.stderr
@@ -63,6 +64,9 @@ def test_a_method_that_breaks_the_contract_is_told_which_check_failed(method, fa
     assert proc.stdout.strip().endswith("1 checks failed")
     if method == "off_grid":
         assert "p has shape (2, 240, 3), not (2, 241, 3)" in proc.stdout
+    if method == "untyped":  # and what to do about it
+        assert "accepted height='many'; make the options fields of the method's dataclass with " \
+               "towerbench.options.option" in proc.stdout
 
 
 def test_a_config_that_does_not_build_is_the_first_and_only_check():

@@ -89,6 +89,10 @@ def check_options(args: list[str], cfg: DictConfig) -> list[Check]:
     else:
         key = numbers[0]
         bad = _refuses([*args, f"method.{key}='many'"], key)
+        if bad is not None and bad.detail.startswith("accepted"):  # what to do about it
+            bad = Check("", bad.outcome, f"{bad.detail}='many'; make the options fields of the method's dataclass "
+                                         f"with towerbench.options.option (as examples/waypoints does), or raise "
+                                         f"a ValueError naming the key in validate")
         out.append(Check("validate refuses a number option given as text, naming it",
                          "ok" if bad is None else bad.outcome, f"method.{key}='many'" if bad is None else bad.detail))
     return out
