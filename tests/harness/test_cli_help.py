@@ -51,6 +51,14 @@ def test_version_names_towerbench_and_its_solvers():
     (["method=rrtstar", "method.zzz=1"], "towerbench: error: method.zzz: no such key under method; keys under method: "
                                          "_target_, check_dt_s,"),
     (["scenario.params.TT=3"], "towerbench: error: scenario.params.TT: no such key under scenario.params"),
+    # Hydra's own words kept to what to type instead: the argument, and how to quote or sweep it
+    (["scenario.mission.reach_tr1=F[0,11](in(tr9))"], "towerbench: error: scenario.mission.reach_tr1=F[0,11](in(tr9)): "
+     "Hydra cannot read this override (mismatched input '[' expecting <EOF>); quote a value that holds brackets"),
+    (["seed=0,1"], "towerbench: error: seed=0,1: several values in one run; to sweep over them: towerbench -m "
+                   "seed=0,1; a list: seed=[0,1]; text: seed='0,1'"),
+    (["scenario.mission.reach_tr1='F[0,11](in(tr9))'"], "towerbench: error: scenario.mission.reach_tr1: no such key "
+     "under scenario.mission: this scenario's mission is generated from its targets and homes, not written in its "
+     "config; a mission of one's own is written whole and replaces it: +scenario.mission.NAME=\"FORMULA\""),
 ])
 def test_a_misspelt_name_is_one_line_with_the_nearest_names_and_exit_2(tmp_path, args, line, capfd, monkeypatch):
     # one case as a fresh process; the others through the same entry point in this one

@@ -139,7 +139,20 @@ def explain(exc: BaseException, argv: list[str]) -> str:
     """One line for a Hydra composition error: what was not found, the key or the value, and the nearest names."""
     from hydra.errors import MissingConfigException
 
+    from hydra.errors import OverrideParseException
+
     first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+    if isinstance(exc, OverrideParseException):
+        bad = getattr(exc, "override", None) or _unparsable(argv) or "an argument"
+        why = next((ln for ln in str(exc).splitlines() if ln and not ln.startswith(("Error parsing", "See "))), first)
+        return (f"{bad}: Hydra cannot read this override ({why}); quote a value that holds brackets, parentheses, "
+                f"commas or spaces, the quotes inside the shell's: 'scenario.mission.reach_tr1=\"F[0,11](in(tr1))\"'")
+    m = re.match(r"Ambiguous value for argument '([^']+)'", first)
+    if m:
+        arg = m.group(1)
+        key, _, value = arg.partition("=")
+        return (f"{arg}: several values in one run; to sweep over them: towerbench -m {arg}; a list: {key}=[{value}]; "
+                f"text: {key}='{value}'")
     if isinstance(exc, MissingConfigException) and exc.missing_cfg_file and "/" in exc.missing_cfg_file:
         group, name = exc.missing_cfg_file.rsplit("/", 1)
         available = list(exc.options or []) or list(options(group))
@@ -152,9 +165,30 @@ def explain(exc: BaseException, argv: list[str]) -> str:
         known = _keys_at(parent, [a for a in argv if not a.split("=", 1)[0].lstrip("+~") == key])
         hint = did_you_mean(leaf, known) if known else ""
         where = f"under {parent}" if parent else "at the top"
+        if parent == "scenario.mission" and not known:  # a generated mission: nothing in the config to override
+            return (f"{key}: no such key {where}: this scenario's mission is generated from its targets and homes, "
+                    f"not written in its config; a mission of one's own is written whole and replaces it: "
+                    f"+scenario.mission.NAME=\"FORMULA\" for every part (towerbench.api.scenario(...).mission_text "
+                    f"lists the generated parts), or towerbench.api.plan(..., mission=...)")
         return f"{key}: no such key {where}{hint}" + ("" if hint else f"; keys {where}: {', '.join(sorted(known))}"
                                                       if known else "")
     return first
+
+
+def _unparsable(argv: list[str]) -> str | None:
+    """The first argument Hydra's override parser refuses, or None."""
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.errors import OverrideParseException
+
+    parser = OverridesParser.create()
+    for a in argv:
+        if a.startswith("-"):
+            continue
+        try:
+            parser.parse_overrides([a])
+        except OverrideParseException:
+            return a
+    return None
 
 
 def _keys_at(parent: str, argv: list[str]) -> list[str]:
