@@ -103,7 +103,7 @@ def build(data, flight=None, *, speed: float = 4.0, fps: float = 10.0, dpi: int 
     ax.view_init(elev=28, azim=azim)
     trails, dots = [], []
     for d in range(scn.n_drones):
-        c = drone_colour(d + 1)
+        c = drone_colour(d + 1, scn.n_drones)
         if flight is not None:
             ax.plot(*data.p[d].T, color=c, lw=0.8, ls=":", alpha=0.7)
         trails.append(ax.plot([], [], [], color=c, lw=2, label=f"drone {d + 1}")[0])

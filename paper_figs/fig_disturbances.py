@@ -32,7 +32,7 @@ def make(fl: FlightData):
         hull = v[ConvexHull(v[:, :2]).vertices]
         ax2.fill(hull[:, 0], hull[:, 1], color="tab:red", alpha=0.25, lw=0.5, ec="k")
     for d in range(run.p.shape[0]):
-        col = drone_colour(d + 1)
+        col = drone_colour(d + 1, run.p.shape[0])
         for ax, dims in ((ax3, (0, 1, 2)), (ax2, (0, 1))):
             ax.plot(*(run.p[d][:, k] for k in dims), color="0.55", lw=1.0, ls="--",
                     label="planned" if d == 0 else None)

@@ -27,7 +27,7 @@ def make(data: RunData):
             ax = axes[row, d]
             arr = getattr(data, key)[d]
             for i, (name, (wa, wb), region) in enumerate(windows):
-                ax.axvspan(wa, wb, color=drone_colour(d + 1) if name != home.region.name else "magenta",
+                ax.axvspan(wa, wb, color=drone_colour(d + 1, scn.n_drones) if name != home.region.name else "magenta",
                            alpha=0.08 + 0.06 * (i % 2), lw=0)
                 if row == 0:
                     inside = region.contains(data.p[d])

@@ -22,7 +22,7 @@ def make(flights: dict[str, FlightData]):
         scn = run.scenario
         t = run.t
         for d in range(run.p.shape[0]):
-            col = drone_colour(d + 1)
+            col = drone_colour(d + 1, run.p.shape[0])
             for tg in scn.route(d + 1):
                 for r in range(3):
                     for edge in tg.window_s:

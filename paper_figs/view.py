@@ -33,8 +33,13 @@ MAX_HOVER_POINTS = 600  # per drone: the path is drawn from every sample, hover 
 FRAME_STEP_S = 1.0  # the slider's step
 
 
-def _colour(d: int) -> str:
-    return COLOURS[d % len(COLOURS)]
+def _colour(d: int, n_drones: int = 0) -> str:
+    """Drone ``d``'s (0-based) colour: COLOURS up to eight drones, past eight one of many_colours each."""
+    if n_drones <= len(COLOURS):
+        return COLOURS[d % len(COLOURS)]
+    from towerbench.scenarios.draw import many_colours
+
+    return many_colours(n_drones)[d]
 
 
 def _mesh(go, region, colour: str, opacity: float, group: str, show_legend: bool):
@@ -84,9 +89,9 @@ def make(data, flight=None):
     for n, ob in enumerate(scn.obstacles):
         traces.append(_mesh(go, ob, "#7f7f7f", 0.55, "tower and obstacles", n == 0))
     for n, tg in enumerate(scn.targets):
-        traces.append(_mesh(go, tg.region, _colour(tg.drone - 1), 0.25, "targets", n == 0))
+        traces.append(_mesh(go, tg.region, _colour(tg.drone - 1, scn.n_drones), 0.25, "targets", n == 0))
     for n, hm in enumerate(scn.homes):
-        traces.append(_mesh(go, hm.region, _colour(hm.drone - 1), 0.12, "homes", n == 0))
+        traces.append(_mesh(go, hm.region, _colour(hm.drone - 1, scn.n_drones), 0.12, "homes", n == 0))
     stride = max(1, int(np.ceil(t.size / MAX_HOVER_POINTS)))
     for d in range(scn.n_drones):
         speed = np.linalg.norm(v[d], axis=1)
@@ -95,16 +100,16 @@ def make(data, flight=None):
         text = [f"<b>drone {d + 1}</b>  t = {t[k]:.2f} s  |v| = {speed[k]:.2f} m/s<br>"
                 + "<br>".join(f"{name}: {sig[k]:+.3f}" for name, sig in mine) for k in idx]
         traces.append(go.Scatter3d(x=p[d, :, 0], y=p[d, :, 1], z=p[d, :, 2], mode="lines",
-                                   line=dict(color=_colour(d), width=5), name=f"drone {d + 1} plan",
+                                   line=dict(color=_colour(d, scn.n_drones), width=5), name=f"drone {d + 1} plan",
                                    legendgroup=f"d{d}", hoverinfo="skip"))
         traces.append(go.Scatter3d(x=p[d, idx, 0], y=p[d, idx, 1], z=p[d, idx, 2], mode="markers",
-                                   marker=dict(size=2, color=_colour(d), opacity=0.0), text=text,
+                                   marker=dict(size=2, color=_colour(d, scn.n_drones), opacity=0.0), text=text,
                                    hovertemplate="%{text}<extra></extra>", name=f"drone {d + 1} (hover)",
                                    legendgroup=f"d{d}", showlegend=False))
         if flight is not None:
             f = flight.p[d]
             traces.append(go.Scatter3d(x=f[:, 0], y=f[:, 1], z=f[:, 2], mode="lines",
-                                       line=dict(color=_colour(d), width=3, dash="dot"),
+                                       line=dict(color=_colour(d, scn.n_drones), width=3, dash="dot"),
                                        name=f"drone {d + 1} flown", legendgroup=f"d{d}", hoverinfo="skip"))
     # the drones at time t: the one trace the frames move
     steps = np.unique(np.round(np.arange(0.0, t[-1] + 1e-9, FRAME_STEP_S) / scn.params.Ts).astype(int))
@@ -112,7 +117,7 @@ def make(data, flight=None):
 
     def at(k: int):
         return go.Scatter3d(x=p[:, k, 0], y=p[:, k, 1], z=p[:, k, 2], mode="markers+text",
-                            marker=dict(size=6, color=[_colour(d) for d in range(scn.n_drones)],
+                            marker=dict(size=6, color=[_colour(d, scn.n_drones) for d in range(scn.n_drones)],
                                         line=dict(color="black", width=1)),
                             text=[f"d{d + 1}" for d in range(scn.n_drones)], textposition="top center",
                             name="drones at t", hoverinfo="skip")

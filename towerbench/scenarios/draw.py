@@ -7,8 +7,24 @@ import numpy as np
 CLUSTER_COLOURS = ["tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:cyan", "tab:olive", "tab:brown", "tab:pink"]
 
 
-def drone_colour(drone: int) -> str:
-    return CLUSTER_COLOURS[(drone - 1) % len(CLUSTER_COLOURS)]
+def drone_colour(drone: int, n_drones: int = 0) -> str:
+    """Drone ``drone``'s (1-based) colour in a fleet of ``n_drones``: the eight cluster colours up to eight
+    drones, and past eight one colour of ``many_colours`` each, so that no two drones share one."""
+    if n_drones <= len(CLUSTER_COLOURS):
+        return CLUSTER_COLOURS[(drone - 1) % len(CLUSTER_COLOURS)]
+    return many_colours(n_drones)[drone - 1]
+
+
+def many_colours(n: int) -> list[str]:
+    """``n`` distinct colours (hex) for a fleet past the eight cluster colours: ``n`` evenly spaced hues of turbo
+    (its dark ends left out), dealt so that drones k and k + 1 lie half the map apart."""
+    from matplotlib import colormaps
+    from matplotlib.colors import to_hex
+
+    turbo = colormaps["turbo"]
+    half = (n + 1) // 2
+    spots = [i // 2 + (half if i % 2 else 0) for i in range(n)]  # 0, half, 1, half + 1, ...
+    return [to_hex(turbo(0.06 + 0.88 * s / max(1, n - 1))) for s in spots]
 
 
 def face_array(region) -> np.ndarray:
@@ -40,7 +56,7 @@ def draw_scenario(scn, ax, *, alpha: float = 0.25):
     for o in scn.obstacles:
         _polys(ax, o, "tab:red", alpha)
     for t in scn.targets:
-        _polys(ax, t.region, drone_colour(t.drone), min(1.0, alpha + 0.2))
+        _polys(ax, t.region, drone_colour(t.drone, scn.n_drones), min(1.0, alpha + 0.2))
         c = t.region.vertices.mean(axis=0)
         ax.text(c[0], c[1], c[2] + 1.3, t.region.name, fontsize=7, ha="center")
     for h in scn.homes:
