@@ -30,7 +30,7 @@ import numpy as np  # noqa: E402
 from towerbench.harness.io import atomic_write_bytes  # noqa: E402
 from towerbench.metrics.checks import fcl_clearance  # noqa: E402
 from towerbench.harness.rundir import DamagedRunError, MissingRunError, load_run_and_flight  # noqa: E402
-from towerbench.scenarios.draw import drone_colour  # noqa: E402
+from towerbench.scenarios.draw import drone_colour, drone_legend  # noqa: E402
 from paper_figs.registry import Rows, figure  # noqa: E402
 
 
@@ -108,7 +108,7 @@ def build(data, flight=None, *, speed: float = 4.0, fps: float = 10.0, dpi: int 
             ax.plot(*data.p[d].T, color=c, lw=0.8, ls=":", alpha=0.7)
         trails.append(ax.plot([], [], [], color=c, lw=2, label=f"drone {d + 1}")[0])
         dots.append(ax.plot([], [], [], "o", color=c, ms=7, mec="black")[0])
-    ax.legend(loc="upper left", fontsize=8)
+    drone_legend(ax, scn.n_drones)
     rob = data.row.get("robustness")
     fig.suptitle(f"{data.label}{' (flown; plan dotted)' if flight is not None else ''}\nexact robustness "
                  + (f"{rob:+.3f}" if isinstance(rob, (int, float)) else "n/a")

@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from towerbench.harness.rundir import RunData  # noqa: E402
-from towerbench.scenarios.draw import drone_colour  # noqa: E402
+from towerbench.scenarios.draw import drone_colour, drone_legend  # noqa: E402
 from paper_figs.registry import one_run_figure  # noqa: E402
 
 
@@ -26,7 +26,7 @@ def make(data: RunData, *, elev: float = 28, azim: float = -60):
     ax.set_title(f"{data.label}\nexact robustness {rob:+.3f}, min separation {r.get('min_separation_m', float('nan')):.2f} m,"
                  f" min clearance {r.get('min_clearance_m', float('nan')):.2f} m" if rob is not None else data.label,
                  fontsize=9)
-    ax.legend(loc="upper left", fontsize=8)
+    drone_legend(ax, data.p.shape[0])
     fig.tight_layout()
     return fig
 

@@ -44,3 +44,25 @@ def test_the_states_figure_wraps_past_four_drones_into_blocks_of_three_rows(n, s
     titles = [ax.get_title() for ax in shown if ax.get_title()]
     assert titles == [f"drone {d}: windows shaded, time inside a region in grey" for d in range(1, n + 1)]
     plt.close(fig)
+
+
+@pytest.mark.parametrize("n, below", [(2, False), (11, True)])
+def test_past_ten_drones_the_scene_legend_leaves_the_scene_in_rows_of_eight(n, below):
+    import matplotlib.pyplot as plt
+
+    from paper_figs.fig_scene import make
+    from towerbench.harness.rundir import RunData
+    from towerbench.scenarios.generate import tower_family
+
+    scn = tower_family(n, 2 * n, seed=3)
+    t = np.arange(scn.params.n_steps) * scn.params.Ts
+    p = np.repeat(scn.starts[:, None, :], t.size, axis=1)
+    row = {"scenario": scn.name, "method": "hover", "seed": 0, "robustness": None}
+    fig = make(RunData(None, row, scn, t, p, 0 * p, 0 * p))
+    legend = fig.axes[0].get_legend()
+    assert [x.get_text() for x in legend.get_texts()] == [f"drone {d}" for d in range(1, n + 1)]
+    assert legend._ncols == (8 if below else 1)
+    box = legend.get_window_extent(fig.canvas.get_renderer())
+    scene = fig.axes[0].get_window_extent(fig.canvas.get_renderer())
+    assert bool(box.y1 <= scene.y0 + 1) == below  # under the scene, not over it
+    plt.close(fig)

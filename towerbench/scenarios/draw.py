@@ -15,6 +15,16 @@ def drone_colour(drone: int, n_drones: int = 0) -> str:
     return many_colours(n_drones)[drone - 1]
 
 
+def drone_legend(ax, n_drones: int, fontsize: float = 8) -> None:
+    """The drones' legend: in the upper left corner up to ten drones, past ten in rows of eight under the scene
+    (a column of 32 names covers a third of it)."""
+    if n_drones <= 10:
+        ax.legend(loc="upper left", fontsize=fontsize)
+    else:
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=8, fontsize=fontsize - 2, frameon=False,
+                  handlelength=1.2, columnspacing=0.8)
+
+
 def many_colours(n: int) -> list[str]:
     """``n`` distinct colours (hex) for a fleet past the eight cluster colours: ``n`` evenly spaced hues of turbo
     (its dark ends left out), dealt so that drones k and k + 1 lie half the map apart."""
