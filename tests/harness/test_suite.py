@@ -51,6 +51,14 @@ def test_make_writes_every_instance_with_its_digests_and_lists_the_rejected_with
     assert [(r["name"], "holds at most 8 homes in a block" in r["reason"]) for r in m["rejected"]] == \
         [("mini_d10_hblock_s0", True), ("mini_d10_hblock_s1", True)]
     assert "4 instances, 2 rejected" in proc.stdout and "rejected mini_d10_hblock_s0:" in proc.stdout
+    # show checks the folder and lists every instance with its seed and what sets it apart
+    show = _py("towerbench.suite", "show", "suite", cwd=tmp)
+    assert show.returncode == 0, show.stderr
+    lines = show.stdout.splitlines()
+    assert lines[0].startswith("suite mini: 4 instances, 2 rejected, in suite")
+    listed = [ln.split() for ln in lines[1:5]]
+    assert [x[:3] for x in listed] == [[n, "seed", s] for n, s in zip(names, ("0", "1", "0", "1"))]
+    assert all(any(w.startswith("n_drones=") for w in x) for x in listed) and lines[5].startswith("  rejected ")
 
 
 def test_the_committed_ladder_is_what_its_spec_makes_today(tmp_path):

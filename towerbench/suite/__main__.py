@@ -8,16 +8,26 @@ Exit 0 when done, 2 on a bad spec or a folder that does not match its manifest (
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 
 from towerbench.suite import SuiteError, load, make, parse_seeds, read_spec
 
 
-def _show(manifest: dict, root) -> None:
+def _show(manifest: dict, root, listing: bool = False) -> None:
+    """The suite in one line and its rejected instances; with ``listing``, every instance, its seed and the
+    variations that set it apart (those that differ between instances; all of them when none does)."""
     inst, rej = manifest["instances"], manifest["rejected"]
     print(f"suite {manifest['suite']}: {len(inst)} instances, {len(rej)} rejected, in {root} "
           f"(seeds {manifest['seeds'][0]}-{manifest['seeds'][-1]}, {manifest['generator']} "
           f"version {manifest['generator_version']})")
+    if listing and inst:
+        keys = list(inst[0]["variation"])
+        varied = [k for k in keys if len({json.dumps(i["variation"].get(k)) for i in inst}) > 1] or keys
+        width = max(len(i["name"]) for i in inst)
+        for i in inst:
+            print(f"  {i['name']:<{width}}  seed {i['seed']}  "
+                  + ", ".join(f"{k}={i['variation'].get(k)}" for k in varied))
     for r in rej:
         print(f"  rejected {r['name']}: {r['reason']}")
 
@@ -41,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
             _show(manifest, args.out)
             print(f"run it: towerbench -m suite={args.out} method=stl,rrtstar")
         else:
-            _show(load(args.folder).manifest, args.folder)
+            _show(load(args.folder).manifest, args.folder, listing=True)
     except SuiteError as e:
         print(f"towerbench.suite: error: {e}", file=sys.stderr)
         return 2
