@@ -76,9 +76,10 @@ def _compose(args: list[str]) -> DictConfig:
     try:
         with initialize_config_dir(config_dir=str(CONF_DIR), version_base="1.3"):
             return hydra_compose(config_name="config", overrides=args)
-    except (HydraException, OmegaConfBaseException) as e:
-        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
-        raise ConfigError(f"{first} (overrides: {' '.join(args)})") from None
+    except (HydraException, OmegaConfBaseException) as e:  # the CLI's one line: the value, the nearest names
+        from towerbench.harness.cli import explain
+
+        raise ConfigError(f"{explain(e, args)} (overrides: {' '.join(args)})") from None
 
 
 def overrides_of(scenario: str, method: str = "stl", seed: int = 0, *, flight: str | None = None,

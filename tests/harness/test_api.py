@@ -55,8 +55,10 @@ def test_bad_choices_are_the_clis_errors():
 
     with pytest.raises(ValueError, match=r"scenario.params.T must be a finite number > 0 \(got -3.0\)"):
         tb.scenario("power_tower_2d4t_short", **{"params.T": -3})
-    with pytest.raises(ValueError, match="Could not find 'scenario/no_such_tower'"):
+    with pytest.raises(ValueError, match=r"scenario=no_such_tower: no such scenario; options: power_tower_2d4t, "):
         tb.plan("no_such_tower")
+    with pytest.raises(ValueError, match=r"method=stll: no such method \(did you mean stl or stl_milp\?\)"):
+        tb.plan("power_tower_2d4t_short", method="stll")  # the CLI's words for the CLI's mistakes
     with pytest.raises(ValueError, match="seed must be an integer"):
         tb.plan("power_tower_2d4t_short", seed=-1)
 
