@@ -39,6 +39,10 @@ def _files(root):
     ("scenario.params.delta_min=-3", "scenario.params.delta_min must be a finite number > 0 (got -3.0)"),
     ("scenario.params.c=0", "scenario.params.c must be a finite number > 0 (got 0.0)"),
     ("method.knot_dt=0.7", "method.knot_dt must divide the horizon T = 60.0 (got 0.7)"),
+    # the generated windows of T = 40 end at 12.25 s, off the smooth stage's 0.5 s grid: which grid, and one that fits
+    ("scenario.params.T=40", "scenario.mission: end of interval [0, 12.25] in F = 12.25 s is not on the "
+                             "method.eval_dt = 0.5 s grid (stl evaluates the mission on method.eval_dt = 0.5 s in its "
+                             "smooth stage); method.eval_dt=0.25 fits this mission"),
     ("+method.bogus=1", "method.bogus is not an option of STLPlanner (got 1; options: anytime, c, cruise_mps,"),
     ("seed=abc", "seed must be an integer in [0, 4294967295] (got 'abc')"),
     # issue 14: typed values, options checked before anything runs, no tracebacks

@@ -112,7 +112,15 @@ class STLPlanner:
     def validate(self, scenario: Scenario) -> None:
         """Raise ValueError if this configuration cannot plan ``scenario`` (grids, intervals)."""
         self._grid(scenario)
-        scenario.mission.check(self.eval_dt, scenario.params.T)
+        try:
+            scenario.mission.check(self.eval_dt, scenario.params.T)
+        except ValueError as e:  # say which grid, and one that fits
+            fits = next((dt for dt in (0.25, 0.2, 0.1, 0.05, 0.025) if dt >= scenario.params.Ts - 1e-12
+                         and self._fits(scenario, dt)), None)
+            hint = (f"; method.eval_dt={fits:g} fits this mission" if fits is not None else
+                    "; give the mission's times on that grid")
+            raise ValueError(f"scenario.mission: {str(e).replace('Ts = ', 'method.eval_dt = ')} (stl evaluates the "
+                             f"mission on method.eval_dt = {self.eval_dt:g} s in its smooth stage){hint}") from None
         why = ipopt.rejects(self.linear_solver)
         if why is not None:
             raise ValueError(f"method.linear_solver = {self.linear_solver!r} cannot be used by this IPOPT ({why}); "
@@ -232,6 +240,17 @@ class STLPlanner:
                              max_wall_time=self.max_wall_time_s, print_level=self.print_level,
                              linear_solver=self.linear_solver, mumps_pivot_order=self.mumps_pivot_order,
                              mu_max=self.mu_max)
+
+    def _fits(self, scn: Scenario, eval_dt: float) -> bool:
+        """Whether ``eval_dt`` divides T and knot_dt and puts every time of the mission on its grid."""
+        n, r = scn.params.T / eval_dt, self.knot_dt / eval_dt
+        if abs(n - round(n)) > 1e-6 or abs(r - round(r)) > 1e-6:
+            return False
+        try:
+            scn.mission.check(eval_dt, scn.params.T)
+        except ValueError:
+            return False
+        return True
 
     def _grid(self, scn: Scenario):
         p = scn.params
