@@ -34,7 +34,7 @@ from towerbench.harness.run import prepare_runs_dir
 from towerbench.scenarios import Scenario
 
 # the keys Hydra leaves out of a run's `overrides` column (conf/config.yaml, override_dirname)
-_NOT_A_VARIANT = ("scenario=", "method=", "seed=", "runs_dir=", "force=", "harness.")
+_NOT_A_VARIANT = ("scenario=", "method=", "seed=", "runs_dir=", "force=", "harness.", "hydra.")
 
 
 def _value(v: Any) -> str:
@@ -82,28 +82,45 @@ def _compose(args: list[str]) -> DictConfig:
         raise ConfigError(f"{explain(e, args)} (overrides: {' '.join(args)})") from None
 
 
+def _search_path(conf) -> list[str]:
+    """``hydra.searchpath=[file://...]`` for ``conf``: folders of one's own, each with ``scenario/``, ``method/``
+    or ``flight/`` YAMLs (a suite folder is one), searched after the package's own configs."""
+    if conf is None:
+        return []
+    folders = [conf] if isinstance(conf, (str, os.PathLike)) else list(conf) if isinstance(conf, (list, tuple)) \
+        else [conf]
+    out = []
+    for f in folders:
+        if not isinstance(f, (str, os.PathLike)) or not Path(f).is_dir():
+            raise ConfigError(f"conf must be a folder or a list of folders of configs (got {f!r}: no such folder)")
+        out.append(f"file://{Path(f).resolve()}")
+    return [f"hydra.searchpath=[{','.join(out)}]"] if out else []
+
+
 def overrides_of(scenario: str, method: str = "stl", seed: int = 0, *, flight: str | None = None,
                  scenario_overrides: dict | None = None, method_options: dict | None = None,
-                 flight_options: dict | None = None) -> list[str]:
-    """The CLI's arguments for these choices: ``towerbench <these>`` runs the same config."""
+                 flight_options: dict | None = None, conf=None) -> list[str]:
+    """The CLI's arguments for these choices: ``towerbench <these>`` runs the same config. ``conf``: folders of
+    configs of one's own (``hydra.searchpath``), such as a planner's ``conf/method/NAME.yaml``."""
     for key, v in (("scenario_overrides", scenario_overrides), ("method_options", method_options),
                    ("flight_options", flight_options)):
         if v is not None and not isinstance(v, dict):
             raise ConfigError(f"{key} must be a mapping of dotted keys to values, such as {{'params.T': 45}} "
                               f"(got {v!r})")
-    args = [f"scenario={scenario}", f"method={method}", f"seed={_value(seed)}"]
+    args = _search_path(conf) + [f"scenario={scenario}", f"method={method}", f"seed={_value(seed)}"]
     if flight is not None:
         args.append(f"flight={flight}")
     return (args + _flat("scenario", scenario_overrides or {}) + _flat("method", method_options or {})
             + _flat("flight", flight_options or {}))
 
 
-def scenario(name: str, **overrides) -> Scenario:
-    """The scenario ``conf/scenario/<name>.yaml`` with dotted-key overrides, validated as the CLI does.
+def scenario(name: str, *, conf=None, **overrides) -> Scenario:
+    """The scenario ``conf/scenario/<name>.yaml`` with dotted-key overrides, validated as the CLI does; ``conf``:
+    folders of one's own to find it in (``DIR/scenario/<name>.yaml``; a suite folder).
 
     ``scenario("power_tower_2d4t", **{"params.T": 45})``
     """
-    scn, _, _ = validate(_compose(overrides_of(name, scenario_overrides=overrides)))
+    scn, _, _ = validate(_compose(overrides_of(name, scenario_overrides=overrides, conf=conf)))
     return scn
 
 
@@ -188,16 +205,19 @@ class Result:
 
 
 def plan(scenario: str, method: str = "stl", seed: int = 0, *, scenario_overrides: dict | None = None,
-         mission: dict | str | None = None, **method_options) -> Result:
+         mission: dict | str | None = None, conf=None, **method_options) -> Result:
     """Plan ``conf/scenario/<scenario>.yaml`` with ``conf/method/<method>.yaml`` and judge it with the harness.
 
     ``scenario_overrides``: dotted keys under ``scenario`` (``{"params.T": 45}``); ``mission``: the
     mission to plan for instead of the scenario's, as ``{name: formula}`` in the mission language
-    (or one formula; ``tb.scenario(name).mission_text`` shows the stated one); keyword
-    arguments are method options (``max_iter=500``). Raises ``ConfigError`` / ``ScenarioError``
-    (ValueErrors naming the key and the value) before anything runs.
+    (or one formula; ``tb.scenario(name).mission_text`` shows the stated one); ``conf``: folders of
+    configs of one's own, searched after the package's (a planner's ``conf/method/NAME.yaml``, whose
+    module must be importable; a suite folder's scenarios); keyword arguments are method options
+    (``max_iter=500``). Raises ``ConfigError`` / ``ScenarioError`` (ValueErrors naming the key and the
+    value) before anything runs.
     """
-    args = overrides_of(scenario, method, seed, scenario_overrides=scenario_overrides, method_options=method_options)
+    args = overrides_of(scenario, method, seed, scenario_overrides=scenario_overrides, method_options=method_options,
+                        conf=conf)
     args += _mission_override(mission)
     cfg = _compose(args)
     scn, m, _ = validate(cfg)

@@ -1,6 +1,7 @@
 """towerbench.api: the README's example runs as written, and goes through the CLI's code paths."""
 
 import json
+import os
 import re
 import sys
 
@@ -135,3 +136,28 @@ def test_lists_and_the_one_screen_repr():
         assert all(listed.values())
     text = repr(tb.scenario("power_tower_4d8t"))
     assert "\n" not in text and len(text) < 300 and "4 drones, 8 targets" in text and "(" in text
+
+
+def test_a_planner_and_a_scenario_of_ones_own_from_python_are_the_clis_runs(tmp_path, monkeypatch):
+    """conf=: one's own config folders, as hydra.searchpath is to the CLI (the example planner, a scenario file)."""
+    import towerbench.api as tb
+
+    example = ROOT / "examples" / "waypoints"
+    monkeypatch.syspath_prepend(str(example))
+    mine = tmp_path / "mine" / "scenario"
+    mine.mkdir(parents=True)
+    (mine / "short_copy.yaml").write_text("defaults:\n  - power_tower_2d4t_short\n  - _self_\nname: short_copy\n")
+    res = tb.plan("short_copy", method="waypoints", conf=[example / "conf", tmp_path / "mine"])
+    assert res.scenario.name == "short_copy" and res.cfg.method.name == "waypoints"
+    assert res.args[0] == f"hydra.searchpath=[file://{example / 'conf'},file://{tmp_path / 'mine'}]"
+    assert res.variant == ""  # the search path is where configs are found, not a variant of the run
+    assert tb.scenario("short_copy", conf=tmp_path / "mine").to_json() == res.scenario.to_json()
+    run = res.save(tmp_path / "runs")
+    cli = run_py([sys.executable, "-m", "towerbench", *res.args, f"runs_dir={tmp_path / 'runs'}"], cwd=tmp_path,
+                 capture_output=True, text=True, timeout=300, env={**os.environ, "PYTHONPATH": str(example)})
+    assert cli.returncode in (0, 3), cli.stderr
+    assert f"cached (same config, force=true to repeat)" in cli.stdout and str(run) in cli.stdout
+    with pytest.raises(ValueError, match=r"conf must be a folder or a list of folders of configs \(got .*nowhere"):
+        tb.plan("short_copy", conf=tmp_path / "nowhere")
+    with pytest.raises(ValueError, match=r"scenario=short_copy: no such scenario"):
+        tb.plan("short_copy")  # without its folder
