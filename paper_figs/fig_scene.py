@@ -18,8 +18,9 @@ def make(data: RunData, *, elev: float = 28, azim: float = -60):
     data.scenario.draw(ax, alpha=0.18)
     for d in range(data.p.shape[0]):
         p = data.p[d]
-        ax.plot(p[:, 0], p[:, 1], p[:, 2], color=drone_colour(d + 1, data.p.shape[0]), lw=2, label=f"drone {d + 1}")
-        ax.scatter(*p[-1], color=drone_colour(d + 1, data.p.shape[0]), marker="x", s=30)
+        c = drone_colour(d + 1, data.p.shape[0])
+        ax.plot(p[:, 0], p[:, 1], p[:, 2], color=c, lw=2, label=f"drone {d + 1}")
+        ax.scatter(*p[-1], color=c, marker="x", s=30)
     ax.view_init(elev=elev, azim=azim)
     r = data.row
     rob = r.get("robustness")

@@ -87,8 +87,7 @@ def _search_path(conf) -> list[str]:
     or ``flight/`` YAMLs (a suite folder is one), searched after the package's own configs."""
     if conf is None:
         return []
-    folders = [conf] if isinstance(conf, (str, os.PathLike)) else list(conf) if isinstance(conf, (list, tuple)) \
-        else [conf]
+    folders = list(conf) if isinstance(conf, (list, tuple)) else [conf]
     out = []
     for f in folders:
         if not isinstance(f, (str, os.PathLike)) or not Path(f).is_dir():

@@ -137,9 +137,7 @@ def did_you_mean(word: str, choices) -> str:
 
 def explain(exc: BaseException, argv: list[str]) -> str:
     """One line for a Hydra composition error: what was not found, the key or the value, and the nearest names."""
-    from hydra.errors import MissingConfigException
-
-    from hydra.errors import OverrideParseException
+    from hydra.errors import MissingConfigException, OverrideParseException
 
     first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
     if isinstance(exc, OverrideParseException):

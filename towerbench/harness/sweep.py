@@ -130,8 +130,8 @@ def count_cached(config: DictConfig, jobs: list[list[str]]) -> tuple[int, int]:
     cached = 0
     for job, found in zip(jobs, survey(config, jobs)):
         cached += found[1] is not None
-        if job_key(job) is not None:
-            _SURVEYED[job_key(job)] = found
+        if (key := job_key(job)) is not None:
+            _SURVEYED[key] = found
     return cached, len(jobs) - cached
 
 
@@ -174,7 +174,7 @@ def survey_batch(config: DictConfig, batch) -> dict:
     For ``hydra/sweeper=towerbench`` (``hydra_plugins.towerbench_launcher.sweeper``), which checks a batch with it
     (one compose per combination of group choices, where Hydra's basic sweeper composes every job once more before
     its launcher composes it again) and launches from it (``launch_missing``)."""
-    found = {tuple(job): _SURVEYED.pop(job_key(job)) for job in batch if job_key(job) in _SURVEYED}
+    found = {tuple(job): _SURVEYED.pop(key) for job in batch if (key := job_key(job)) in _SURVEYED}
     rest = [list(job) for job in batch if tuple(job) not in found]
     found.update({tuple(job): f for job, f in zip(rest, survey(config, rest))})
     return found

@@ -242,9 +242,8 @@ class STLPlanner:
                              mu_max=self.mu_max)
 
     def _fits(self, scn: Scenario, eval_dt: float) -> bool:
-        """Whether ``eval_dt`` divides T and knot_dt and puts every time of the mission on its grid."""
-        n, r = scn.params.T / eval_dt, self.knot_dt / eval_dt
-        if abs(n - round(n)) > 1e-6 or abs(r - round(r)) > 1e-6:
+        """Whether ``eval_dt`` would pass ``_grid`` with this knot_dt and puts every time of the mission on its grid."""
+        if self._grid_problem(scn.params.T, eval_dt) is not None:
             return False
         try:
             scn.mission.check(eval_dt, scn.params.T)
@@ -252,15 +251,22 @@ class STLPlanner:
             return False
         return True
 
+    def _grid_problem(self, T: float, eval_dt: float) -> str | None:
+        """Why knot_dt and ``eval_dt`` cannot grid the horizon ``T``, or None."""
+        for key, dt in (("knot_dt", self.knot_dt), ("eval_dt", eval_dt)):
+            n = T / dt
+            if not (dt > 0 and abs(n - round(n)) < 1e-6):
+                return f"method.{key} must divide the horizon T = {T} (got {dt})"
+        r = self.knot_dt / eval_dt
+        if abs(r - round(r)) > 1e-6:
+            return f"method.knot_dt must be a multiple of eval_dt (got {self.knot_dt}, {eval_dt})"
+        return None
+
     def _grid(self, scn: Scenario):
         p = scn.params
-        for key, dt in (("knot_dt", self.knot_dt), ("eval_dt", self.eval_dt)):
-            n = p.T / dt
-            if not (dt > 0 and abs(n - round(n)) < 1e-6):
-                raise ValueError(f"method.{key} must divide the horizon T = {p.T} (got {dt})")
-        r = self.knot_dt / self.eval_dt
-        if abs(r - round(r)) > 1e-6:
-            raise ValueError(f"method.knot_dt must be a multiple of eval_dt (got {self.knot_dt}, {self.eval_dt})")
+        why = self._grid_problem(p.T, self.eval_dt)
+        if why is not None:
+            raise ValueError(why)
         K = int(round(p.T / self.knot_dt)) + 1
         M = int(round(p.T / self.eval_dt)) + 1
         return np.linspace(0.0, p.T, K), np.linspace(0.0, p.T, M)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 CLUSTER_COLOURS = ["tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:cyan", "tab:olive", "tab:brown", "tab:pink"]
@@ -25,7 +27,8 @@ def drone_legend(ax, n_drones: int, fontsize: float = 8) -> None:
                   handlelength=1.2, columnspacing=0.8)
 
 
-def many_colours(n: int) -> list[str]:
+@functools.lru_cache(maxsize=16)  # asked once per drone, target and frame of a figure or view
+def many_colours(n: int) -> tuple[str, ...]:
     """``n`` distinct colours (hex) for a fleet past the eight cluster colours: ``n`` evenly spaced hues of turbo
     (its dark ends left out), dealt so that drones k and k + 1 lie half the map apart."""
     from matplotlib import colormaps
@@ -34,7 +37,7 @@ def many_colours(n: int) -> list[str]:
     turbo = colormaps["turbo"]
     half = (n + 1) // 2
     spots = [i // 2 + (half if i % 2 else 0) for i in range(n)]  # 0, half, 1, half + 1, ...
-    return [to_hex(turbo(0.06 + 0.88 * s / max(1, n - 1))) for s in spots]
+    return tuple(to_hex(turbo(0.06 + 0.88 * s / max(1, n - 1))) for s in spots)
 
 
 def face_array(region) -> np.ndarray:
