@@ -2,7 +2,7 @@
 
 Every drone is a ``rotorpy.vehicles.multirotor.Multirotor`` (rigid body, motor lag, frame
 drag, rotor drag and translational lift) with the F450 parameters of ``towerbench.sim.vehicle``,
-commanded at ``rate_hz`` by RotorPy's geometric tracking controller ``SE3Control`` (Lee, Leok
+its derivative computed in scalar arithmetic (``towerbench.sim.rigid_body``; RotorPy's integrator), commanded at ``rate_hz`` by RotorPy's geometric tracking controller ``SE3Control`` (Lee, Leok
 and McClamroch, CDC 2010) from position, velocity and acceleration of the reference (yaw 0).
 The drones start hovering at their plan's first position. Wind enters through RotorPy's
 airspeed (state ``wind``); pushes are world-frame forces added to the rigid body's dynamics.
@@ -12,7 +12,6 @@ the same checks as the plan.
 
 from __future__ import annotations
 
-import functools
 import math
 import time
 from dataclasses import dataclass, field
@@ -25,6 +24,7 @@ from towerbench.scenarios import Scenario
 from towerbench.sim.disturbance import DisturbanceError, Disturbances
 from towerbench.sim.reference import Reference, Segment, flat_output
 from towerbench.sim.replanner import Replanner, ReplannerConfig, ReplannerError, Trigger
+from towerbench.sim.rigid_body import pushed_multirotor
 from towerbench.sim.vehicle import F450, hover_rotor_speed
 
 
@@ -75,22 +75,6 @@ class FlightResult:
     prepare_s: float  # building the replanner's NLPs before the flight
     replanner_enabled: bool
     reference_ref: Reference = field(repr=False)
-
-
-@functools.cache
-def _pushed_multirotor():
-    """RotorPy's Multirotor with an external world-frame force (``f_ext``, N) added to its dynamics."""
-    from rotorpy.vehicles.multirotor import Multirotor
-
-    class PushedMultirotor(Multirotor):
-        f_ext = np.zeros(3)
-
-        def _s_dot_fn(self, t, s, cmd_rotor_speeds):
-            s_dot = super()._s_dot_fn(t, s, cmd_rotor_speeds)
-            s_dot[3:6] += self.f_ext / self.mass
-            return s_dot
-
-    return PushedMultirotor
 
 
 def fly(scn: Scenario, plan: Trajectory, cfg: FlightConfig) -> FlightResult:
@@ -157,7 +141,7 @@ class _Fleet:
         for d in range(D):
             st = {"x": plan.p[d, 0].copy(), "v": plan.v[d, 0].copy(), "q": np.array([0.0, 0.0, 0.0, 1.0]),
                   "w": np.zeros(3), "wind": np.zeros(3), "rotor_speeds": np.full(4, w_hover)}
-            self.vehicles.append(_pushed_multirotor()(F450, initial_state=st, control_abstraction="cmd_motor_speeds",
+            self.vehicles.append(pushed_multirotor()(F450, initial_state=st, control_abstraction="cmd_motor_speeds",
                                                       aero=True))
             self.states.append({k: np.array(v, float) for k, v in st.items()})
         self.P, self.V, self.R, self.A = (np.empty((D, n_grid, 3)) for _ in range(4))
