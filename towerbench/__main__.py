@@ -125,7 +125,8 @@ def main() -> None:
         print(f"towerbench: error: {e}", file=sys.stderr)
         sys.exit(2)
     try:
-        app()
+        with cli.composed_once(sys.argv[1:]):
+            app()
     except Stopped:
         _say_stopped()
         raise

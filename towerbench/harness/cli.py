@@ -7,6 +7,7 @@ scenario file appears in ``towerbench --help`` without editing this module.
 
 from __future__ import annotations
 
+import contextlib
 import difflib
 import os
 import re
@@ -247,3 +248,58 @@ def expand_suite(argv: list[str], conf_dir: str | os.PathLike = CONF_DIR) -> lis
             continue
         rest.append(a)
     return rest + [f"scenario={','.join(names)}", f"hydra.searchpath=[{','.join(paths)}]"]
+
+
+@contextlib.contextmanager
+def composed_once(argv: list[str]):
+    """A run without ``-m`` composes its config once, not twice, while inside this block.
+
+    Hydra's ``hydra.main`` composes the whole config to learn ``hydra.mode`` (``Hydra.get_mode``, a multirun
+    compose) and then composes it again to run it: about a quarter of a second each, the larger part of a
+    cached run's time. Here ``get_mode`` composes the config as the run will (run mode, the same overrides)
+    and the run is handed that config. A config that does not compose that way (a sweep value such as
+    ``seed=0,1`` without ``-m``, a missing group) is left to Hydra's own ``get_mode``, so its error is
+    Hydra's. An experiment whose config sets ``hydra.mode: MULTIRUN`` still sweeps. The one difference in
+    what the run sees: Hydra records ``hydra.mode=RUN`` among ``hydra.overrides.hydra`` when it had to add
+    it; here the mode is ``RUN`` without that entry (towerbench writes no Hydra output directory, so
+    nothing reads it). ``tests/harness/test_cli_compose.py`` compares the two ways' configs.
+    """
+    try:
+        from hydra._internal.hydra import Hydra
+        from hydra.types import RunMode
+    except ImportError:  # another Hydra: its own way
+        yield
+        return
+    if any(a in ("-m", "--multirun") for a in argv) or not callable(getattr(Hydra, "get_mode", None)):
+        yield
+        return
+    hydras_get_mode = Hydra.get_mode
+
+    def get_mode(self, config_name, overrides):
+        loader = self.config_loader
+        key = (config_name, tuple(overrides), RunMode.RUN)
+        try:
+            cfg = loader.load_configuration(config_name=config_name, overrides=list(overrides),
+                                            run_mode=RunMode.RUN)
+        except Exception:
+            return hydras_get_mode(self, config_name, overrides)
+        mode = cfg.hydra.mode
+        if mode is not None and mode != RunMode.RUN:  # an experiment's sweep: Hydra composes it as a multirun
+            return mode
+        loads = loader.load_configuration
+
+        def load_once(config_name, overrides, run_mode, from_shell=True, validate_sweep_overrides=True):
+            del loader.load_configuration  # one use: the class's method again
+            if (config_name, tuple(overrides), run_mode) == key and from_shell and validate_sweep_overrides:
+                return cfg
+            return loads(config_name=config_name, overrides=overrides, run_mode=run_mode, from_shell=from_shell,
+                         validate_sweep_overrides=validate_sweep_overrides)
+
+        loader.load_configuration = load_once
+        return RunMode.RUN
+
+    Hydra.get_mode = get_mode
+    try:
+        yield
+    finally:
+        Hydra.get_mode = hydras_get_mode
