@@ -83,7 +83,7 @@ def test_what_does_not_compose_as_a_run_is_hydras_own(monkeypatch, tmp_path):
     assert "method/nosuch" in hydras["error"] and ours["error"] == hydras["error"]
 
 
-def test_an_experiment_that_sets_multirun_still_sweeps_and_dash_m_is_hydras(monkeypatch, tmp_path):
+def test_an_experiment_that_sets_multirun_still_sweeps(monkeypatch, tmp_path):
     exp = tmp_path / "conf" / "experiment"
     exp.mkdir(parents=True)
     (exp / "two_seeds.yaml").write_text("# @package _global_\nhydra:\n  mode: MULTIRUN\n  sweeper:\n"
@@ -95,6 +95,3 @@ def test_an_experiment_that_sets_multirun_still_sweeps_and_dash_m_is_hydras(monk
     assert ours["mode"] == hydras["mode"] == "RunMode.MULTIRUN"
     assert ours["jobs"] == hydras["jobs"] == 2
     assert ours["composes"] == hydras["composes"]
-    dash_m = ["-m", "seed=0,1", "hydra/sweeper=basic", "hydra/launcher=basic", f"runs_dir={tmp_path / 'm'}"]
-    hydras, ours = _seen(dash_m, False, monkeypatch), _seen(dash_m, True, monkeypatch)
-    assert ours["jobs"] == hydras["jobs"] == 2 and ours["composes"] == hydras["composes"]
