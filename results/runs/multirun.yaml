@@ -7,14 +7,14 @@ hydra:
   launcher:
     _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
   sweeper:
-    _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
+    _target_: hydra_plugins.towerbench_launcher.sweeper.TowerbenchSweeper
     max_batch_size: null
     params:
       scenario: power_tower_2d4t,power_tower_2d4t_short
       method: stl,rrtstar
       flight: paper_disturbances
-      flight.replanner.hold_force_N: '3.0'
-      seed: '0'
+      flight.replanner.hold_force_N: 3.0
+      seed: 0
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-vpxoyy/runs
+    - runs_dir=/tmp/towerbench-paper-zIteg8/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-vpxoyy/tree
+    cwd: /tmp/towerbench-paper-zIteg8/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-vpxoyy/tree/conf
+    - path: /tmp/towerbench-paper-zIteg8/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -149,7 +149,7 @@ hydra:
       hydra/hydra_logging: none
       hydra/hydra_help: default
       hydra/help: default
-      hydra/sweeper: basic
+      hydra/sweeper: towerbench
       hydra/launcher: basic
       hydra/output: default
   verbose: false
@@ -358,7 +358,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-vpxoyy/runs
+runs_dir: /tmp/towerbench-paper-zIteg8/runs
 force: false
 harness:
   isolate: true

@@ -6,7 +6,7 @@ hydra:
     subdir: .
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
-    n_jobs: 2
+    n_jobs: 1
     backend: null
     prefer: processes
     require: null
@@ -18,7 +18,7 @@ hydra:
     max_nbytes: null
     mmap_mode: r
   sweeper:
-    _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
+    _target_: hydra_plugins.towerbench_launcher.sweeper.TowerbenchSweeper
     max_batch_size: null
     params:
       scenario: power_tower_4d8t
@@ -110,10 +110,10 @@ hydra:
   overrides:
     hydra:
     - hydra/launcher=joblib
-    - hydra.launcher.n_jobs=2
+    - hydra.launcher.n_jobs=1
     task:
     - experiment=dropout_seeds_4d8t
-    - runs_dir=/tmp/towerbench-seeds-4fBHta/runs
+    - runs_dir=/tmp/towerbench-seeds-1tJBy2/runs
   job:
     name: __main__
     chdir: false
@@ -139,12 +139,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-seeds-4fBHta/tree
+    cwd: /tmp/towerbench-seeds-1tJBy2/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-seeds-4fBHta/tree/conf
+    - path: /tmp/towerbench-seeds-1tJBy2/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -162,7 +162,7 @@ hydra:
       hydra/hydra_logging: none
       hydra/hydra_help: default
       hydra/help: default
-      hydra/sweeper: basic
+      hydra/sweeper: towerbench
       hydra/launcher: joblib
       hydra/output: default
   verbose: false
@@ -349,23 +349,29 @@ method:
   hull_frac: 0.5
   lazy_min_leaves: 64
   lazy_rounds: 5
+  last_margin_m: 1.0
+  last_hull_frac: null
   polish: true
+  skip_at_ceiling: true
   trust_m: 0.5
   trust_moves: 4
   trust_gain_m: 0.005
   exact_margin_m: 0.4
   mu_strategy: adaptive
+  mu_max: 0.001
   warm_duals: true
   warm_mu_init: 0.0001
+  warm_meets_rows: true
   exact_tol: 1.0e-06
   restarts: 2
   restart_below: 0.95
+  restart_early_below: 0.9
   anytime: true
 flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-seeds-4fBHta/runs
+runs_dir: /tmp/towerbench-seeds-1tJBy2/runs
 force: false
 harness:
   isolate: true
