@@ -78,15 +78,15 @@ slurm-down:
 slurm-check: $(STAMP)
 	scripts/slurm_check.sh
 
-# every committed experiment, from scratch, at one clean commit (scripts/make_paper.sh), then
-# runs.csv, the tables and the figures; then the seeded-disturbance pairs and the committed suite
+# every committed experiment, from scratch, at one clean commit (scripts/make_paper.sh, 49 min on one
+# core at 5a4f2ec), then runs.csv, the tables and the figures; then the seeded-disturbance pairs and the committed suite
 paper: $(STAMP)
 	scripts/make_paper.sh
 	scripts/make_disturbance_seeds.sh
 	scripts/make_ladder.sh
 
 # the seeded-disturbance pairs (replanner on and off, same pushes) at one clean commit, into
-# results/disturbance_seeds (scripts/make_disturbance_seeds.sh; 160 runs: about 3 h on one core, JOBS=2 about 90 min)
+# results/disturbance_seeds (scripts/make_disturbance_seeds.sh; the 140 committed runs: 52 min on one core at 5a4f2ec)
 disturbance-seeds: $(STAMP)
 	scripts/make_disturbance_seeds.sh
 
