@@ -7,10 +7,14 @@ from towerbench.sim.rigid_body import pushed_multirotor
 from towerbench.sim.vehicle import F450, hover_rotor_speed
 
 
-def _vehicle(params=F450, **kw):
-    st = {"x": np.zeros(3), "v": np.zeros(3), "q": np.array([0.0, 0.0, 0.0, 1.0]), "w": np.zeros(3),
-          "wind": np.zeros(3), "rotor_speeds": np.full(4, hover_rotor_speed())}
-    return pushed_multirotor()(params, initial_state=st, control_abstraction="cmd_motor_speeds", **kw)
+def _hover() -> dict:
+    """At rest at the origin, level, the rotors at hover speed."""
+    return {"x": np.zeros(3), "v": np.zeros(3), "q": np.array([0.0, 0.0, 0.0, 1.0]), "w": np.zeros(3),
+            "wind": np.zeros(3), "rotor_speeds": np.full(4, hover_rotor_speed())}
+
+
+def _vehicle(params=F450, cls=None, **kw):
+    return (cls or pushed_multirotor())(params, initial_state=_hover(), control_abstraction="cmd_motor_speeds", **kw)
 
 
 def _random_state(rng):
@@ -39,10 +43,8 @@ def test_a_tracked_flight_integrates_to_rotorpys_path():
 
     paths = []
     for cls in (pushed_multirotor(), pushed_multirotor(scalar=False)):
-        st = {"x": np.zeros(3), "v": np.zeros(3), "q": np.array([0.0, 0.0, 0.0, 1.0]), "w": np.zeros(3),
-              "wind": np.zeros(3), "rotor_speeds": np.full(4, hover_rotor_speed())}
-        veh = cls(F450, initial_state=st, control_abstraction="cmd_motor_speeds", aero=True)
-        ctl, s, xs = SE3Control(F450), {k: np.array(v, float) for k, v in st.items()}, []
+        veh = _vehicle(cls=cls, aero=True)
+        ctl, s, xs = SE3Control(F450), _hover(), []
         for k in range(600):
             t = 0.01 * k
             flat = {"x": np.array([3 * np.sin(t), 3 - 3 * np.cos(t), 0.5 * t]),

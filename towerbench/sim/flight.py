@@ -2,7 +2,8 @@
 
 Every drone is a ``rotorpy.vehicles.multirotor.Multirotor`` (rigid body, motor lag, frame
 drag, rotor drag and translational lift) with the F450 parameters of ``towerbench.sim.vehicle``,
-its derivative computed in scalar arithmetic (``towerbench.sim.rigid_body``; RotorPy's integrator), commanded at ``rate_hz`` by RotorPy's geometric tracking controller ``SE3Control`` (Lee, Leok
+its derivative computed in scalar arithmetic (``towerbench.sim.rigid_body``; RotorPy's integrator),
+commanded at ``rate_hz`` by RotorPy's geometric tracking controller ``SE3Control`` (Lee, Leok
 and McClamroch, CDC 2010) from position, velocity and acceleration of the reference (yaw 0).
 The drones start hovering at their plan's first position. Wind enters through RotorPy's
 airspeed (state ``wind``); pushes are world-frame forces added to the rigid body's dynamics.

@@ -63,18 +63,20 @@ def _terms(v) -> tuple:
     for name, m in (("rotor_drag_matrix", kd), ("drag_matrix", cd)):
         if np.any(m != np.diag(np.diag(m))):
             raise ValueError(f"the scalar quadrotor dynamics take a diagonal {name} (got {m.tolist()!r})")
-    aero = bool(v.aero)
-    return (1.0 / v.tau_m, float(v.k_eta), float(v.k_m), float(v.k_h) if aero else 0.0,
-            float(v.k_flap) if aero else 0.0, aero, tuple(float(x) for x in np.diag(kd)),
-            tuple(float(x) for x in np.diag(cd)),
-            tuple(tuple(float(x) for x in r) for r in v.rotor_geometry), tuple(float(x) for x in v.rotor_dir),
-            tuple(float(x) for x in np.ravel(v.inertia)), tuple(float(x) for x in np.ravel(v.inv_inertia)),
-            float(v.mass), float(v.weight[2]))
+
+    def floats(a) -> tuple:
+        return tuple(float(x) for x in np.ravel(a))
+
+    on = 1.0 if v.aero else 0.0  # without RotorPy's aerodynamics every aero term is zero: thrust alone
+    return (1.0 / v.tau_m, float(v.k_eta), float(v.k_m), float(on * v.k_h), float(on * v.k_flap),
+            floats(on * np.diag(kd)), floats(on * np.diag(cd)), tuple(floats(r) for r in v.rotor_geometry),
+            floats(v.rotor_dir),
+            floats(v.inertia), floats(v.inv_inertia), float(v.mass), float(v.weight[2]))
 
 
 def _s_dot(terms: tuple, s: list, cmd: list, f_ext: list) -> list:
     """d/dt of RotorPy's 20-element state (x, v, q, w, wind, rotor speeds), as RotorPy's ``_s_dot_fn``."""
-    (inv_tau, k_eta, k_m, k_h, k_flap, aero, (kdx, kdy, kdz), (cdx, cdy, cdz), geometry, dirs,
+    (inv_tau, k_eta, k_m, k_h, k_flap, (kdx, kdy, kdz), (cdx, cdy, cdz), geometry, dirs,
      (I00, I01, I02, I10, I11, I12, I20, I21, I22), (J00, J01, J02, J10, J11, J12, J20, J21, J22), mass, g_z) = terms
     _, _, _, v0, v1, v2, qx, qy, qz, qw, w0, w1, w2, u0, u1, u2 = s[:16]
     speeds = s[16:20]
@@ -89,23 +91,17 @@ def _s_dot(terms: tuple, s: list, cmd: list, f_ext: list) -> list:
     b0 = R00 * a0 + R10 * a1 + R20 * a2  # R^T: body frame
     b1 = R01 * a0 + R11 * a1 + R21 * a2
     b2 = R02 * a0 + R12 * a1 + R22 * a2
-    if aero:
-        nb = (b0 * b0 + b1 * b1 + b2 * b2) ** 0.5
-        F0, F1, F2 = -nb * cdx * b0, -nb * cdy * b1, -nb * cdz * b2  # parasitic drag at the centre of mass
-    else:
-        F0 = F1 = F2 = 0.0
+    nb = (b0 * b0 + b1 * b1 + b2 * b2) ** 0.5
+    F0, F1, F2 = -nb * cdx * b0, -nb * cdy * b1, -nb * cdz * b2  # parasitic drag at the centre of mass
     M0 = M1 = M2 = 0.0
     for (r0, r1, r2), om, d in zip(geometry, speeds, dirs):
         l0 = b0 + (w1 * r2 - w2 * r1)  # the rotor's local airspeed: body airspeed + w x r
         l1 = b1 + (w2 * r0 - w0 * r2)
         l2 = b2 + (w0 * r1 - w1 * r0)
         om2 = om * om
-        if aero:
-            f0, f1, f2 = -om * kdx * l0, -om * kdy * l1, k_eta * om2 + k_h * (l0 * l0 + l1 * l1) - om * kdz * l2
-            M0 -= k_flap * om * l1  # flapping: -k_flap w (l x e3)
-            M1 += k_flap * om * l0
-        else:
-            f0, f1, f2 = 0.0, 0.0, k_eta * om2
+        f0, f1, f2 = -om * kdx * l0, -om * kdy * l1, k_eta * om2 + k_h * (l0 * l0 + l1 * l1) - om * kdz * l2
+        M0 -= k_flap * om * l1  # flapping: -k_flap w (l x e3)
+        M1 += k_flap * om * l0
         F0 += f0
         F1 += f1
         F2 += f2
