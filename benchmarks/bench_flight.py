@@ -1,5 +1,5 @@
-"""A flight with the scalar quadrotor derivative (towerbench/sim/rigid_body.py) against the same flight with
-RotorPy's own ``_s_dot_fn``, pair by pair.
+"""A flight with the scalar quadrotor derivative and controller (towerbench/sim/rigid_body.py, se3_control.py)
+against the same flight with RotorPy's own ``Multirotor._s_dot_fn`` and ``SE3Control.update``, pair by pair.
 
     python benchmarks/bench_flight.py [--pairs 3] [--scenario power_tower_2d4t] [--seed 0] [--flight nominal]
 
@@ -24,17 +24,21 @@ TIMES = ("flight_wall_s", "replan_prepare_s", "replan_latency_max_ms", "replan_l
 
 def flown(res, flight: str, scalar: bool) -> tuple[float, np.ndarray, dict]:
     """Wall seconds, flown positions and flight metrics of ``res``'s plan flown under ``flight``."""
+    from rotorpy.controllers.quadrotor_control import SE3Control
+
     import towerbench.sim.flight as flight_mod
     from towerbench.sim.rigid_body import pushed_multirotor
 
-    keep = flight_mod.pushed_multirotor
-    flight_mod.pushed_multirotor = lambda: pushed_multirotor(scalar=scalar)
+    keep = flight_mod.pushed_multirotor, flight_mod.scalar_se3_control
+    if not scalar:
+        flight_mod.pushed_multirotor = lambda: pushed_multirotor(scalar=False)
+        flight_mod.scalar_se3_control = lambda: SE3Control
     try:
         t0 = time.perf_counter()
         out = res.fly(flight)
         wall = time.perf_counter() - t0
     finally:
-        flight_mod.pushed_multirotor = keep
+        flight_mod.pushed_multirotor, flight_mod.scalar_se3_control = keep
     return wall, out.flight.flown.p, out.flight_metrics
 
 
@@ -63,7 +67,7 @@ def main() -> None:
           f"median ratio {statistics.median(b / a for a, b in zip(scalar_s, rotorpy_s)):.2f}x")
     print(f"largest difference: flown positions {worst_p:.2e} m, flight metrics {worst_m:.2e} (relative)")
     if worst_p > 1e-9 or worst_m > 1e-9:
-        raise SystemExit("bench_flight: the two derivatives flew different paths")
+        raise SystemExit("bench_flight: the two ways flew different paths")
 
 
 if __name__ == "__main__":

@@ -4,7 +4,8 @@ Every drone is a ``rotorpy.vehicles.multirotor.Multirotor`` (rigid body, motor l
 drag, rotor drag and translational lift) with the F450 parameters of ``towerbench.sim.vehicle``,
 its derivative computed in scalar arithmetic (``towerbench.sim.rigid_body``; RotorPy's integrator),
 commanded at ``rate_hz`` by RotorPy's geometric tracking controller ``SE3Control`` (Lee, Leok
-and McClamroch, CDC 2010) from position, velocity and acceleration of the reference (yaw 0).
+and McClamroch, CDC 2010; its ``update`` in scalar arithmetic, ``towerbench.sim.se3_control``) from
+position, velocity and acceleration of the reference (yaw 0).
 The drones start hovering at their plan's first position. Wind enters through RotorPy's
 airspeed (state ``wind``); pushes are world-frame forces added to the rigid body's dynamics.
 The flown states are kept on the scenario's Ts grid, so the harness judges the flown path with
@@ -26,6 +27,7 @@ from towerbench.sim.disturbance import DisturbanceError, Disturbances
 from towerbench.sim.reference import Reference, Segment, flat_output
 from towerbench.sim.replanner import Replanner, ReplannerConfig, ReplannerError, Trigger
 from towerbench.sim.rigid_body import pushed_multirotor
+from towerbench.sim.se3_control import scalar_se3_control
 from towerbench.sim.vehicle import F450, hover_rotor_speed
 
 
@@ -114,8 +116,6 @@ class _Fleet:
     """The drones of one flight: their simulated vehicles, controllers and states, and what is measured of them."""
 
     def __init__(self, scn: Scenario, plan: Trajectory, cfg: FlightConfig):
-        from rotorpy.controllers.quadrotor_control import SE3Control
-
         prm = scn.params
         self.prm, self.cfg = prm, cfg
         self.dt = dt = 1.0 / cfg.rate_hz
@@ -128,7 +128,7 @@ class _Fleet:
         # of a flight's time): tracked() lays any replanned segment over it
         steps = np.arange(self.n + 1) * dt  # k * dt, as fly() takes t
         self.plan_at = [self.ref.planned(d, steps) for d in range(plan.n_drones)]
-        self.controllers = [SE3Control(F450) for _ in range(D)]
+        self.controllers = [scalar_se3_control()(F450) for _ in range(D)]
         self.replanner, self.prepare_s, self.check_every = None, 0.0, 0
         if cfg.replanner.enabled:
             ctl = self.controllers[0]  # its gains predict the drone's return to the plan (accept="better")

@@ -74,19 +74,25 @@ def _terms(v) -> tuple:
             floats(v.inertia), floats(v.inv_inertia), float(v.mass), float(v.weight[2]))
 
 
+def rotation(qx: float, qy: float, qz: float, qw: float) -> tuple:
+    """The rotation matrix of the quaternion [x, y, z, w] after normalising it, row by row (as scipy's
+    ``Rotation.from_quat(q).as_matrix()``)."""
+    n = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
+    x, y, z, c = qx / n, qy / n, qz / n, qw / n
+    xx, yy, zz, cc = x * x, y * y, z * z, c * c
+    xy, zc, xz, yc, yz, xc = x * y, z * c, x * z, y * c, y * z, x * c
+    return (xx - yy - zz + cc, 2 * (xy - zc), 2 * (xz + yc),
+            2 * (xy + zc), -xx + yy - zz + cc, 2 * (yz - xc),
+            2 * (xz - yc), 2 * (yz + xc), -xx - yy + zz + cc)
+
+
 def _s_dot(terms: tuple, s: list, cmd: list, f_ext: list) -> list:
     """d/dt of RotorPy's 20-element state (x, v, q, w, wind, rotor speeds), as RotorPy's ``_s_dot_fn``."""
     (inv_tau, k_eta, k_m, k_h, k_flap, (kdx, kdy, kdz), (cdx, cdy, cdz), geometry, dirs,
      (I00, I01, I02, I10, I11, I12, I20, I21, I22), (J00, J01, J02, J10, J11, J12, J20, J21, J22), mass, g_z) = terms
     _, _, _, v0, v1, v2, qx, qy, qz, qw, w0, w1, w2, u0, u1, u2 = s[:16]
     speeds = s[16:20]
-    n = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)  # Rotation.from_quat normalises; quat_dot does not
-    x, y, z, c = qx / n, qy / n, qz / n, qw / n
-    xx, yy, zz, cc = x * x, y * y, z * z, c * c
-    xy, zc, xz, yc, yz, xc = x * y, z * c, x * z, y * c, y * z, x * c
-    R00, R01, R02 = xx - yy - zz + cc, 2 * (xy - zc), 2 * (xz + yc)
-    R10, R11, R12 = 2 * (xy + zc), -xx + yy - zz + cc, 2 * (yz - xc)
-    R20, R21, R22 = 2 * (xz - yc), 2 * (yz + xc), -xx - yy + zz + cc
+    R00, R01, R02, R10, R11, R12, R20, R21, R22 = rotation(qx, qy, qz, qw)  # normalised; quat_dot's q is not
     a0, a1, a2 = v0 - u0, v1 - u1, v2 - u2  # airspeed, world frame
     b0 = R00 * a0 + R10 * a1 + R20 * a2  # R^T: body frame
     b1 = R01 * a0 + R11 * a1 + R21 * a2
