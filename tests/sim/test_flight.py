@@ -526,6 +526,32 @@ def test_a_return_beyond_the_vehicle_with_nothing_checked_stops_and_holds(mini):
     assert paper.replan(0, t, p, rest, rest, 5.0).action == "back_to_plan"
 
 
+def test_a_segment_predicted_to_fail_is_not_flown_for_a_return_beyond_the_vehicle(mini):
+    """Drone 1 never left home (its link was down): at 6.5 s it is there at rest, about 6 m from its plan, and
+    no segment can reach t1 for its 1 s dwell before t1's window closes at 8 s. The return to the plan is beyond
+    the vehicle, so it is not predicted (-inf); every checked candidate is predicted to fail the mission, and
+    none is flown in its place: the controller pulls the drone back to the plan, as it would with no replanner."""
+    plan = leg_plan(mini)
+    ref = Reference(plan)
+    t = 6.5
+    past = plan.p[:, : int(round(t / mini.params.Ts)) + 1].copy()
+    home, rest = mini.starts[0], np.zeros(3)
+    past[0] = home
+    dev = float(np.linalg.norm(home - ref.planned(0, [t])["p"][0]))
+    assert dev > 5.0
+    rp = Replanner(mini, ref, ReplannerConfig(budget_ms=1e4), gains=([6.5] * 3, [4.0] * 3))
+    judge = rp._judge(0, t, home, rest, past)
+    assert judge.beyond and judge.missed == {"reach_t1"}
+    tr = rp.replan(0, t, home, rest, rest, dev, past=past)
+    assert tr.action == "back_to_plan" and not tr.replanned, tr
+    assert tr.tried >= 2 and tr.predicted_segment_m < 0 and tr.predicted_return_m == -math.inf, tr  # checked
+    assert "predicted to fail the mission" in tr.solver_status, tr.solver_status
+    assert ref.active(0, t + 1e-6) is None  # the plan again
+    paper = Replanner(mini, Reference(plan), ReplannerConfig(budget_ms=1e4, accept="always"), gains=([6.5] * 3,
+                                                                                                  [4.0] * 3))
+    assert paper.replan(0, t, home, rest, rest, dev, past=past).replanned  # Sec. IV-B flies the first checked
+
+
 def test_a_held_drone_is_tried_again_at_the_next_check():
     """Drone 1's link is down from 1 s to 4 s; back, it is over 5 m off a plan that reached its target. With no
     budget it holds, and every check tries it again (one trigger per check) until the plan comes back near."""

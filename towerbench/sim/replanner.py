@@ -100,8 +100,9 @@ class ReplannerConfig:
     # replanner plans once it has passed. None: trigger as Sec. IV-B does.
     hold_force_N: float | None = option(3.0, gt=0)
     # beyond the paper: "better" flies a checked segment only when it is predicted to keep the mission's
-    # exact robustness better than the controller pulling the drone back to the plan (by accept_margin_m);
-    # "always" flies every checked segment (Sec. IV-B)
+    # exact robustness better than the controller pulling the drone back to the plan (by accept_margin_m),
+    # and, where that return is beyond the vehicle (not predicted), only a segment predicted to meet the
+    # mission (robustness > 0); "always" flies every checked segment (Sec. IV-B)
     accept: Literal["always", "better"] = "better"
     accept_margin_m: float = option(0.02, ge=0)
     # beyond the paper (accept="better" only): when the controller's return is predicted to miss a target
@@ -327,6 +328,12 @@ class Replanner:
                 if not seg_m > ret_m + cfg.accept_margin_m:
                     clock["status"] = (f"{clock['status']}; the controller's return predicted as good "
                                        f"({ret_m:+.3f} m against {seg_m:+.3f} m)")
+                    continue
+                if judge.beyond and not seg_m > 0:
+                    # the return is not predicted (-inf), not predicted to fail: a segment predicted to fail the
+                    # mission is not flown in its place, and the controller pulls the drone back to the plan
+                    clock["status"] = (f"{clock['status']}; predicted to fail the mission ({seg_m:+.3f} m), "
+                                       "the return beyond the vehicle is not predicted")
                     continue
             self.ref.add(drone, segm)
             return Trigger(drone + 1, t, deviation, legs[-1][0], True, "replanned",
