@@ -43,6 +43,23 @@ def test_level_at_the_reference_it_commands_hover():
     assert u["cmd_thrust"] == pytest.approx(F450["mass"] * 9.81)
 
 
+def test_where_the_law_has_no_attitude_it_raises_as_rotorpys_does_and_says_why():
+    """A reference falling freely (x_ddot = -g at the reference) leaves no desired force; a desired force along the
+    yaw heading leaves no b2. RotorPy's update raises on both (from_matrix of a NaN matrix); so does this one,
+    naming the cause."""
+    ctl = scalar_se3_control()(F450)
+    state = {"x": np.zeros(3), "v": np.zeros(3), "q": np.array([0.0, 0.0, 0.0, 1.0]), "w": np.zeros(3)}
+    rest = {"x": np.zeros(3), "x_dot": np.zeros(3), "x_dddot": np.zeros(3), "x_ddddot": np.zeros(3), "yaw_dot": 0.0}
+    falling = {**rest, "x_ddot": np.array([0.0, 0.0, -9.81]), "yaw": 0.0}
+    sideways = {**rest, "x_ddot": np.array([5.0, 0.0, -9.81]), "yaw": 0.0}  # F along x, the heading
+    for flat, why in ((falling, r"no desired thrust direction \(desired force \[0\.0, 0\.0, 0\.0\] N\)"),
+                      (sideways, r"lies along the yaw heading \(0\.0 rad\)")):
+        with pytest.raises(ValueError, match=why):
+            ctl.update(0.0, state, flat)
+        with np.errstate(invalid="ignore", divide="ignore"), pytest.raises(np.linalg.LinAlgError):
+            ctl.rotorpy_update(0.0, state, flat)
+
+
 def test_a_tracked_flight_with_the_scalar_controller_and_vehicle_flies_rotorpys_path():
     """600 control steps tracking a climbing circle under a push and wind, yawing: the scalar controller on the
     scalar vehicle flies the path RotorPy's controller flies on RotorPy's vehicle."""

@@ -16,6 +16,10 @@ allocation matrix, set by RotorPy's ``__init__``) with ``update`` computing the 
   the motor speeds ``sign(f / k_eta) sqrt(|f / k_eta|)``;
 - the commanded attitude ``cmd_q`` from ``R_des`` by Markley's method, as ``Rotation.from_matrix``.
 
+Where RotorPy's law has no attitude (no desired force, or a force along the yaw heading) RotorPy's
+``update`` raises (``Rotation.from_matrix`` of a NaN matrix); this one raises a ValueError that says why,
+and the flight is a row with ``flight_status`` error and that message.
+
 It returns every key RotorPy's does. The sums run in another order than numpy's (and BLAS's), so the
 commands agree with RotorPy's to rounding (``tests/sim/test_se3_control.py`` compares the two on random
 states and over a tracked flight; ``benchmarks/bench_flight.py`` times whole flights both ways).
@@ -86,10 +90,15 @@ def _update(terms: tuple, state: dict, flat: dict) -> dict:
     u1 = F0 * R02 + F1 * R12 + F2 * R22  # the thrust: the force on the body's z axis
 
     nF = math.sqrt(F0 * F0 + F1 * F1 + F2 * F2)  # b3 = F / |F|
+    if not nF > 0.0:
+        raise ValueError(f"SE3 controller: no desired thrust direction (desired force {[F0, F1, F2]!r} N)")
     b30, b31, b32 = F0 / nF, F1 / nF, F2 / nF
     cy, sy = math.cos(yaw), math.sin(yaw)  # c1 = (cos yaw, sin yaw, 0); b2 = b3 x c1 / |b3 x c1|
     p0, p1, p2 = -b32 * sy, b32 * cy, b30 * sy - b31 * cy
     np2 = math.sqrt(p0 * p0 + p1 * p1 + p2 * p2)
+    if not np2 > 0.0:
+        raise ValueError(f"SE3 controller: the desired thrust axis {[b30, b31, b32]!r} lies along the yaw heading "
+                         f"({yaw!r} rad)")
     b20, b21, b22 = p0 / np2, p1 / np2, p2 / np2
     b10, b11, b12 = b21 * b32 - b22 * b31, b22 * b30 - b20 * b32, b20 * b31 - b21 * b30  # b1 = b2 x b3
 
