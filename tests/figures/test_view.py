@@ -52,18 +52,14 @@ def test_the_view_loads_in_chromium_without_errors_and_draws_the_scene(tmp_path)
     assert "gl-container" in shown and "<canvas" in shown  # plotly built its WebGL scene
     assert "WebGL is not supported" not in shown
 
-    shots = {}
-    blank = tmp_path / "blank.html"
-    blank.write_text("<html><body style='background:white'></body></html>")
-    for name, url in (("view", page.as_uri()), ("blank", blank.as_uri())):
-        shot = tmp_path / f"{name}.png"
-        proc = chromium(tmp_path, url, f"--screenshot={shot}")
-        assert shot.is_file(), proc.stderr[-2000:]
-        import matplotlib.image
+    import matplotlib.image
 
-        shots[name] = matplotlib.image.imread(shot)[..., :3]
-    view, blank = shots["view"], shots["blank"]
-    assert view.shape == blank.shape
+    shot = tmp_path / "view.png"
+    proc = chromium(tmp_path, page.as_uri(), f"--screenshot={shot}")
+    assert shot.is_file(), proc.stderr[-2000:]
+    view = matplotlib.image.imread(shot)[..., :3]
+    assert view.shape == (800, 1200, 3)  # the window
+    blank = np.ones_like(view)  # what a blank page shoots: white
     scene = (slice(80, 540), slice(250, 950))  # where the 3-D scene sits in the 1200 x 800 window
     differs = np.any(np.abs(view[scene] - blank[scene]) > 0.05, axis=-1)
     assert differs.mean() > 0.3, f"only {differs.mean():.0%} of the scene differs from a blank page"
