@@ -100,7 +100,7 @@ hydra:
     hydra: []
     task:
     - experiment=replanner_hold
-    - runs_dir=/tmp/towerbench-paper-zIteg8/runs
+    - runs_dir=/tmp/towerbench-paper-0xNdrY/runs
   job:
     name: __main__
     chdir: false
@@ -126,12 +126,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-paper-zIteg8/tree
+    cwd: /tmp/towerbench-paper-0xNdrY/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-paper-zIteg8/tree/conf
+    - path: /tmp/towerbench-paper-0xNdrY/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -358,7 +358,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-paper-zIteg8/runs
+runs_dir: /tmp/towerbench-paper-0xNdrY/runs
 force: false
 harness:
   isolate: true

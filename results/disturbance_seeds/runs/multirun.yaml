@@ -113,7 +113,7 @@ hydra:
     - hydra.launcher.n_jobs=1
     task:
     - experiment=dropout_seeds_4d8t
-    - runs_dir=/tmp/towerbench-seeds-1tJBy2/runs
+    - runs_dir=/tmp/towerbench-seeds-vEIa3X/runs
   job:
     name: __main__
     chdir: false
@@ -139,12 +139,12 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/towerbench-seeds-1tJBy2/tree
+    cwd: /tmp/towerbench-seeds-vEIa3X/tree
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/towerbench-seeds-1tJBy2/tree/conf
+    - path: /tmp/towerbench-seeds-vEIa3X/tree/conf
       schema: file
       provider: main
     - path: ''
@@ -371,7 +371,7 @@ flight:
   name: none
   enabled: false
 seed: 0
-runs_dir: /tmp/towerbench-seeds-1tJBy2/runs
+runs_dir: /tmp/towerbench-seeds-vEIa3X/runs
 force: false
 harness:
   isolate: true
