@@ -4,17 +4,12 @@ import numpy as np
 import pytest
 
 from towerbench.sim.rigid_body import pushed_multirotor
-from towerbench.sim.vehicle import F450, hover_rotor_speed
-
-
-def _hover() -> dict:
-    """At rest at the origin, level, the rotors at hover speed."""
-    return {"x": np.zeros(3), "v": np.zeros(3), "q": np.array([0.0, 0.0, 0.0, 1.0]), "w": np.zeros(3),
-            "wind": np.zeros(3), "rotor_speeds": np.full(4, hover_rotor_speed())}
+from towerbench.sim.vehicle import F450
+from tracked_circle import fly_circle, hover_state
 
 
 def _vehicle(params=F450, cls=None, **kw):
-    return (cls or pushed_multirotor())(params, initial_state=_hover(), control_abstraction="cmd_motor_speeds", **kw)
+    return (cls or pushed_multirotor())(params, initial_state=hover_state(), control_abstraction="cmd_motor_speeds", **kw)
 
 
 def _random_state(rng):
@@ -41,21 +36,9 @@ def test_a_tracked_flight_integrates_to_rotorpys_path():
     RK45 over the scalar derivative flies the path it flies over RotorPy's."""
     from rotorpy.controllers.quadrotor_control import SE3Control
 
-    paths = []
-    for cls in (pushed_multirotor(), pushed_multirotor(scalar=False)):
-        veh = _vehicle(cls=cls, aero=True)
-        ctl, s, xs = SE3Control(F450), _hover(), []
-        for k in range(600):
-            t = 0.01 * k
-            flat = {"x": np.array([3 * np.sin(t), 3 - 3 * np.cos(t), 0.5 * t]),
-                    "x_dot": np.array([3 * np.cos(t), 3 * np.sin(t), 0.5]),
-                    "x_ddot": np.array([-3 * np.sin(t), 3 * np.cos(t), 0.0]),
-                    "x_dddot": np.zeros(3), "x_ddddot": np.zeros(3), "yaw": 0.0, "yaw_dot": 0.0, "yaw_ddot": 0.0}
-            veh.f_ext = np.array([4.0, 0.0, 0.0]) if 1.0 <= t < 2.0 else np.zeros(3)
-            s["wind"] = np.array([2.0, -1.0, 0.0])
-            s = veh.step(s, ctl.update(t, s, flat), 0.01)
-            xs.append(np.concatenate([s["x"], s["v"], s["q"], s["w"], s["rotor_speeds"]]))
-        paths.append(np.array(xs))
+    ctl = SE3Control(F450)
+    paths = [fly_circle(_vehicle(cls=cls, aero=True), ctl.update)
+             for cls in (pushed_multirotor(), pushed_multirotor(scalar=False))]
     ours, theirs = paths
     assert np.ptp(theirs[:, 0]) > 2.0 and np.ptp(theirs[:, 2]) > 2.0  # it flew the circle and climbed
     scale = np.max(np.abs(theirs), axis=0)  # each state's own size over the flight

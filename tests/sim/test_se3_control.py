@@ -6,6 +6,7 @@ import pytest
 from towerbench.sim.rigid_body import pushed_multirotor
 from towerbench.sim.se3_control import scalar_se3_control
 from towerbench.sim.vehicle import F450, hover_rotor_speed
+from tracked_circle import DT, STEPS, circle, fly_circle, hover_state
 
 
 def _random(rng) -> tuple[dict, dict]:
@@ -63,32 +64,15 @@ def test_where_the_law_has_no_attitude_it_raises_as_rotorpys_does_and_says_why()
 def test_a_tracked_flight_with_the_scalar_controller_and_vehicle_flies_rotorpys_path():
     """600 control steps tracking a climbing circle under a push and wind, yawing: the scalar controller on the
     scalar vehicle flies the path RotorPy's controller flies on RotorPy's vehicle."""
-    paths = []
-    for ours in (True, False):
-        veh = pushed_multirotor(scalar=ours)(F450, control_abstraction="cmd_motor_speeds", aero=True,
-                                             initial_state={"x": np.zeros(3), "v": np.zeros(3),
-                                                            "q": np.array([0.0, 0.0, 0.0, 1.0]), "w": np.zeros(3),
-                                                            "wind": np.zeros(3),
-                                                            "rotor_speeds": np.full(4, hover_rotor_speed())})
-        ctl = scalar_se3_control()(F450)
-        update = ctl.update if ours else ctl.rotorpy_update
-        s, xs = dict(veh.initial_state), []
-        for k in range(600):
-            t = 0.01 * k
-            flat = {"x": np.array([3 * np.sin(t), 3 - 3 * np.cos(t), 0.5 * t]),
-                    "x_dot": np.array([3 * np.cos(t), 3 * np.sin(t), 0.5]),
-                    "x_ddot": np.array([-3 * np.sin(t), 3 * np.cos(t), 0.0]),
-                    "x_dddot": np.zeros(3), "x_ddddot": np.zeros(3), "yaw": 0.3 * t, "yaw_dot": 0.3}
-            veh.f_ext = np.array([4.0, 0.0, 0.0]) if 1.0 <= t < 2.0 else np.zeros(3)
-            s["wind"] = np.array([2.0, -1.0, 0.0])
-            s = veh.step(s, update(t, s, flat), 0.01)
-            xs.append(np.concatenate([s["x"], s["v"], s["q"], s["w"], s["rotor_speeds"]]))
-        paths.append(np.array(xs))
+    ctl = scalar_se3_control()(F450)
+    paths = [fly_circle(pushed_multirotor(scalar=ours)(F450, control_abstraction="cmd_motor_speeds", aero=True,
+                                                       initial_state=hover_state()),
+                        ctl.update if ours else ctl.rotorpy_update, yaw_rate=0.3)
+             for ours in (True, False)]
     ours, theirs = paths
     assert np.ptp(theirs[:, 0]) > 2.0 and np.ptp(theirs[:, 2]) > 2.0  # it flew the circle and climbed
-    t = 0.01 * np.arange(1, 601)  # after each step
-    circle = np.stack([3 * np.sin(t), 3 - 3 * np.cos(t), 0.5 * t], axis=1)
-    assert np.max(np.linalg.norm(theirs[300:, :3] - circle[300:], axis=1)) < 0.5  # and tracked it, the push over
+    after = circle(DT * np.arange(1, STEPS + 1))  # where the reference is after each step
+    assert np.max(np.linalg.norm(theirs[300:, :3] - after[300:], axis=1)) < 0.5  # and tracked it, the push over
     scale = np.max(np.abs(theirs), axis=0)
     assert np.max(np.abs(ours - theirs) / scale) < 1e-12
 

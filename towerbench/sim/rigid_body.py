@@ -54,6 +54,11 @@ def pushed_multirotor(scalar: bool = True):
     return PushedMultirotor
 
 
+def floats(a) -> tuple:
+    """An array's entries as Python floats, flattened."""
+    return tuple(float(x) for x in np.ravel(a))
+
+
 def _terms(v) -> tuple:
     """The vehicle's constants as floats, in the order ``_s_dot`` unpacks them."""
     if v.num_rotors != 4 or v.rotor_geometry.shape != (4, 3):
@@ -63,9 +68,6 @@ def _terms(v) -> tuple:
     for name, m in (("rotor_drag_matrix", kd), ("drag_matrix", cd)):
         if np.any(m != np.diag(np.diag(m))):
             raise ValueError(f"the scalar quadrotor dynamics take a diagonal {name} (got {m.tolist()!r})")
-
-    def floats(a) -> tuple:
-        return tuple(float(x) for x in np.ravel(a))
 
     on = 1.0 if v.aero else 0.0  # without RotorPy's aerodynamics every aero term is zero: thrust alone
     return (1.0 / v.tau_m, float(v.k_eta), float(v.k_m), float(on * v.k_h), float(on * v.k_flap),

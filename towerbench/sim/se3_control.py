@@ -32,7 +32,7 @@ import math
 
 import numpy as np
 
-from towerbench.sim.rigid_body import rotation
+from towerbench.sim.rigid_body import floats, rotation
 
 
 @functools.cache
@@ -57,9 +57,6 @@ def scalar_se3_control():
 
 def _terms(c) -> tuple:
     """The controller's gains and constants as floats, in the order ``_update`` unpacks them."""
-    def floats(a) -> tuple:
-        return tuple(float(x) for x in np.ravel(a))
-
     tm = np.asarray(c.TM_to_f, float)
     if tm.shape != (4, 4):
         raise ValueError(f"the scalar SE3 controller takes 4 rotors (got TM_to_f of shape {tm.shape})")
@@ -117,7 +114,7 @@ def _update(terms: tuple, state: dict, flat: dict) -> dict:
     m2 = I20 * c0 + I21 * c1 + I22 * c2 + (w0 * h1 - w1 * h0)
 
     thrusts = [t0 * u1 + t1 * m0 + t2 * m1 + t3 * m2 for t0, t1, t2, t3 in tm]
-    speeds = [math.copysign(math.sqrt(abs(f / k_eta)), f / k_eta) if f != 0.0 else 0.0 for f in thrusts]
+    speeds = [math.copysign(math.sqrt(abs(r)), r) if r != 0.0 else 0.0 for r in (f / k_eta for f in thrusts)]
     return {"cmd_motor_speeds": np.array(speeds), "cmd_motor_thrusts": np.array(thrusts), "cmd_thrust": u1,
             "cmd_moment": np.array([m0, m1, m2]),
             "cmd_q": np.array(_quat_of((b10, b20, b30), (b11, b21, b31), (b12, b22, b32))),
