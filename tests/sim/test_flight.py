@@ -436,7 +436,9 @@ def test_a_missed_target_gets_a_detour_that_visits_it():
     ref = Reference(plan)
     past = np.stack([ref.planned(k, grid[grid <= t + 1e-9])["p"] for k in range(2)])
     past[0] = p  # drone 1 was held away from its target (a link dropout)
-    rp = Replanner(scn, ref, ReplannerConfig(), gains=gains)
+    # a budget no loaded machine runs out of: the default 500 ms of wall time ran out once in CI before the
+    # detour was checked (the trigger then holds), and this test is about the detour, not the budget
+    rp = Replanner(scn, ref, ReplannerConfig(budget_ms=1e4), gains=gains)
     assert rp._judge(0, t, p, np.zeros(3), past).missed == {"reach_t1"}
     on_plan = ref.planned(0, [t])
     assert rp._judge(0, t, on_plan["p"][0], on_plan["v"][0]).missed == set()  # on the plan: nothing missed
@@ -447,7 +449,7 @@ def test_a_missed_target_gets_a_detour_that_visits_it():
     inside = scn.route(1)[0].region.contains(seg.sample(np.arange(seg.t0, seg.t1, scn.params.Ts))["p"])
     assert inside.sum() * scn.params.Ts >= scn.params.dwell_s  # it holds inside the target for the dwell
     assert rp.check(0, seg) and seg.t1 <= 21.0
-    off = Replanner(scn, Reference(plan), ReplannerConfig(recover=False), gains=gains)
+    off = Replanner(scn, Reference(plan), ReplannerConfig(recover=False, budget_ms=1e4), gains=gains)
     assert off.replan(0, t, p, np.zeros(3), np.zeros(3), 3.5, past=past).detour == ""
 
 
@@ -521,7 +523,8 @@ def test_a_return_beyond_the_vehicle_with_nothing_checked_stops_and_holds(mini):
     seg = ref.active(0, t + 1e-6)
     s = seg.sample(np.arange(seg.t0, seg.t1, mini.params.Ts))
     assert rp.check(0, seg) and np.linalg.norm(s["p"] - p, axis=1).max() < 1e-6 and np.abs(s["v"]).max() < 1e-9
-    assert Replanner(mini, Reference(plan), ReplannerConfig(), gains=gains).replan(0, t, p, rest, rest, 5.0).replanned
+    assert Replanner(mini, Reference(plan), ReplannerConfig(budget_ms=1e4), gains=gains).replan(0, t, p, rest, rest,
+                                                                                                5.0).replanned
     paper = Replanner(mini, Reference(plan), ReplannerConfig(budget_ms=1e-3, accept="always"), gains=gains)
     assert paper.replan(0, t, p, rest, rest, 5.0).action == "back_to_plan"
 
