@@ -15,6 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from towerbench.harness.io import atomic_save_figure  # noqa: E402
 from towerbench.report.frame import succeeded  # noqa: E402
 
 PAPER = {2: 21.0, 4: 43.0}  # Silano et al. 2021, Sec. V: MATLAB + CasADi on an i7-8565U
@@ -75,9 +76,7 @@ def main() -> int:
     a = ap.parse_args()
     out = a.out or a.csv.with_suffix(".png")
     fig = make(pd.read_csv(a.csv))
-    tmp = out.with_name(out.stem + ".tmp.png")
-    fig.savefig(tmp, dpi=130)
-    tmp.replace(out)
+    atomic_save_figure(out, fig, dpi=130)
     print(out)
     return 0
 

@@ -63,7 +63,25 @@ def atomic_write_json(path: str | Path, obj) -> None:
 
 
 def atomic_save_figure(path: str | Path, fig, **savefig_kw) -> None:
-    """Save a matplotlib figure atomically, in the format of the file's suffix."""
+    """Save a matplotlib figure atomically, in the format of the file's suffix.
+
+    A figure laid out once by ``fig.tight_layout()`` keeps an idle placeholder as its layout engine, and for any
+    layout engine savefig draws the whole figure once more before the real draw (for a live layout to act on):
+    about a third of a save, for nothing, as the placeholder does nothing. It is set aside for the save (the same
+    bytes are written) and put back."""
+    import matplotlib as mpl
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+
+    engine = fig.get_layout_engine()
+    # None removes the engine unless the rc settings ask for one (then it stays, and so does the extra draw)
+    idle = isinstance(engine, PlaceHolderLayoutEngine) and not (mpl.rcParams["figure.autolayout"]
+                                                                 or mpl.rcParams["figure.constrained_layout.use"])
+    if idle:
+        fig.set_layout_engine(None)
     buf = io.BytesIO()
-    fig.savefig(buf, format=Path(path).suffix.lstrip(".") or "png", **savefig_kw)
+    try:
+        fig.savefig(buf, format=Path(path).suffix.lstrip(".") or "png", **savefig_kw)
+    finally:
+        if idle:
+            fig.set_layout_engine(engine)
     atomic_write_bytes(path, buf.getvalue())
