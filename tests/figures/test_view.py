@@ -44,7 +44,8 @@ def test_the_view_is_one_file_that_needs_no_network(tmp_path):
 def test_the_view_loads_in_chromium_without_errors_and_draws_the_scene(tmp_path):
     page = tmp_path / "page.html"
     page.write_text(_view(tmp_path).read_text().replace("<head>", "<head>" + RECORDER, 1))
-    dom = chromium(tmp_path, page.as_uri(), "--dump-dom")
+    shot = tmp_path / "view.png"
+    dom = chromium(tmp_path, page.as_uri(), "--dump-dom", f"--screenshot={shot}")  # one load: its DOM and its shot
     assert dom.returncode == 0, dom.stderr[-2000:]
     html_tag = re.search(r"<html[^>]*>", dom.stdout).group(0)
     assert "data-errors" not in html_tag, html_tag  # no error, no console.error
@@ -54,9 +55,7 @@ def test_the_view_loads_in_chromium_without_errors_and_draws_the_scene(tmp_path)
 
     import matplotlib.image
 
-    shot = tmp_path / "view.png"
-    proc = chromium(tmp_path, page.as_uri(), f"--screenshot={shot}")
-    assert shot.is_file(), proc.stderr[-2000:]
+    assert shot.is_file(), dom.stderr[-2000:]
     view = matplotlib.image.imread(shot)[..., :3]
     assert view.shape == (800, 1200, 3)  # the window
     blank = np.ones_like(view)  # what a blank page shoots: white
