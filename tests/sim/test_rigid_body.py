@@ -9,7 +9,8 @@ from tracked_circle import fly_circle, hover_state
 
 
 def _vehicle(params=F450, cls=None, **kw):
-    return (cls or pushed_multirotor())(params, initial_state=hover_state(), control_abstraction="cmd_motor_speeds", **kw)
+    return (cls or pushed_multirotor())(params, initial_state=hover_state(), control_abstraction="cmd_motor_speeds",
+                                        **kw)
 
 
 def _random_state(rng):
